@@ -1,0 +1,7 @@
+file(GLOB ASVSIM_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp")
+foreach(src IN LISTS ASVSIM_BENCH_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE asvsim::core asvsim::io benchmark::benchmark asvsim_warnings)
+  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

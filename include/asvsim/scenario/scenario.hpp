@@ -1,0 +1,89 @@
+#pragma once
+/// \file
+/// A scenario: one YAML file that says everything about a run (DESIGN.md
+/// section 10). docs/scenarios.md documents every key. Loading validates the
+/// whole file: every error names file:line:column, the key path, what was
+/// expected and what was found; unknown keys are errors.
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "asvsim/control/autopilot.hpp"
+#include "asvsim/environment/environment.hpp"
+#include "asvsim/geo/georef.hpp"
+#include "asvsim/vessel/vessel.hpp"
+
+namespace asvsim {
+
+/// How a vessel is controlled in a headless run.
+struct ControlConfig {
+  enum class Mode { kDirect, kAutopilot };
+  Mode mode = Mode::kDirect;
+  std::vector<TimedCommand> direct;        ///< kDirect: schedule (first entry at t = 0)
+  std::vector<TimedSetpoint> setpoints;    ///< kAutopilot: schedule (first entry at t = 0)
+  AutopilotParams gains;                   ///< kAutopilot
+};
+
+/// Initial state of a vessel.
+struct InitialPose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double heading_rad = 0.0;
+  double u_mps = 0.0;  ///< initial surge speed through the water
+};
+
+struct VesselConfig {
+  VesselParams params;
+  InitialPose initial;
+  ControlConfig control;
+};
+
+struct OutputsConfig {
+  bool timeseries = true;   ///< write timeseries.csv
+  bool summary = true;      ///< write summary.json
+  double steady_fraction = 0.25;  ///< the `steady` block averages over this last fraction of the run
+};
+
+struct Scenario {
+  std::string source;                 ///< file the scenario came from (for messages)
+  std::string name;
+  std::string description;
+  double duration_s = 60.0;
+  double physics_step_s = 0.01;
+  double control_period_s = 0.05;     ///< must be a whole multiple of the physics step
+  std::uint64_t seed = 1;
+  LatLon origin{43.5500, 10.2800};    ///< georeference: world-frame origin (off Livorno harbour)
+  EnvironmentParams environment;
+  std::vector<VesselConfig> vessels;  ///< at least one
+  OutputsConfig outputs;
+};
+
+/// A bad scenario: the message is complete and ready to print
+/// ("file:line:col: key.path: expected ..., found ...").
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, int line, int column, std::string key_path, std::string what);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }      ///< 1-based; 0 when unknown
+  int column() const { return column_; }  ///< 1-based; 0 when unknown
+  const std::string& keyPath() const { return key_path_; }
+
+ private:
+  std::string file_;
+  int line_;
+  int column_;
+  std::string key_path_;
+};
+
+/// Loads and validates a scenario file. Each override is "key.path=value"
+/// (value in YAML syntax) and is applied before validation, with the same
+/// checks as the file itself. Throws ScenarioError.
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text; `source` names it in messages.
+Scenario parseScenario(const std::string& yaml_text, const std::string& source,
+                       const std::vector<std::string>& overrides = {});
+
+}  // namespace asvsim

@@ -1,0 +1,18 @@
+# core: one folder per domain; every .cpp below src/core is part of the core library.
+file(GLOB_RECURSE ASVSIM_CORE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp")
+add_library(asvsim_core STATIC ${ASVSIM_CORE_SOURCES})
+add_library(asvsim::core ALIAS asvsim_core)
+target_include_directories(asvsim_core PUBLIC "${PROJECT_SOURCE_DIR}/include"
+                                       PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core")
+target_include_directories(asvsim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(asvsim_core PUBLIC Eigen3::Eigen
+                                  PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)
+target_compile_definitions(asvsim_core PRIVATE ASVSIM_SOURCE_DATA_DIR="${ASVSIM_SOURCE_DATA_DIR}")
+
+# io: recorders and (later) protocol adapters; every .cpp below src/io.
+file(GLOB_RECURSE ASVSIM_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp")
+list(REMOVE_ITEM ASVSIM_IO_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
+add_library(asvsim_io STATIC ${ASVSIM_IO_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
+add_library(asvsim::io ALIAS asvsim_io)
+target_include_directories(asvsim_io PUBLIC "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(asvsim_io PUBLIC asvsim_core PRIVATE nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)

@@ -1,0 +1,69 @@
+#include "asvsim/vessel/vessel.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace asvsim {
+
+BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_r, const ActuatorState& act) {
+  struct Visitor {
+    const BodyVelocity& nu;
+    const ActuatorState& a;
+    BodyVelocity operator()(const SurgeYawParams& p) const { return surgeYawAccelerations(p, nu, a); }
+    BodyVelocity operator()(const Fossen3DofParams& p) const { return fossen3dofAccelerations(p, nu, a); }
+  };
+  return std::visit(Visitor{nu_r, act}, params);
+}
+
+const char* modelName(const DynamicsParams& params) {
+  return std::holds_alternative<SurgeYawParams>(params) ? "surge_yaw" : "fossen3dof";
+}
+
+ActuatorCommand clampCommand(const ActuatorParams& p, const ActuatorCommand& cmd) {
+  ActuatorCommand c;
+  c.rudder_rad = std::clamp(cmd.rudder_rad, -p.rudder_max_rad, p.rudder_max_rad);
+  c.nL_rpm = std::clamp(cmd.nL_rpm, p.rpm_min, p.rpm_max);
+  c.nR_rpm = std::clamp(cmd.nR_rpm, p.rpm_min, p.rpm_max);
+  return c;
+}
+
+void stepActuators(const ActuatorParams& p, const ActuatorCommand& cmd, double dt_s, ActuatorState& act) {
+  const ActuatorCommand c = clampCommand(p, cmd);
+  if (!p.dynamic) {
+    act = {c.rudder_rad, c.nL_rpm, c.nR_rpm};
+    return;
+  }
+  // exact discretisation of tau dn/dt = n_cmd - n with the command held over the step
+  const double alpha = p.rpm_time_constant_s > 0.0 ? 1.0 - std::exp(-dt_s / p.rpm_time_constant_s) : 1.0;
+  act.nL_rpm += alpha * (c.nL_rpm - act.nL_rpm);
+  act.nR_rpm += alpha * (c.nR_rpm - act.nR_rpm);
+  const double max_move = p.rudder_rate_radps * dt_s;
+  act.rudder_rad += std::clamp(c.rudder_rad - act.rudder_rad, -max_move, max_move);
+}
+
+double steadySurgeSpeed(const DynamicsParams& params, double rpm) {
+  // surge acceleration is monotone decreasing in u for both models; bisect
+  const ActuatorState act{0.0, rpm, rpm};
+  auto udot = [&](double u) { return accelerations(params, BodyVelocity{u, 0.0, 0.0}, act).u; };
+  double lo = -20.0, hi = 20.0;
+  if (udot(lo) < 0.0) return lo;
+  if (udot(hi) > 0.0) return hi;
+  for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (udot(mid) > 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double rpmForSurgeSpeed(const DynamicsParams& params, const ActuatorParams& limits, double u_mps) {
+  double lo = limits.rpm_min, hi = limits.rpm_max;
+  if (steadySurgeSpeed(params, hi) <= u_mps) return hi;
+  if (steadySurgeSpeed(params, lo) >= u_mps) return lo;
+  for (int i = 0; i < 100 && hi - lo > 1e-9; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (steadySurgeSpeed(params, mid) < u_mps ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace asvsim

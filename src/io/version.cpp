@@ -1,0 +1,4 @@
+#include "asvsim/version.hpp"
+namespace asvsim {
+const char* versionString() { return "0.1.0"; }
+}  // namespace asvsim

@@ -1,0 +1,13 @@
+# each tests/<domain>/*_test.cpp is its own GoogleTest binary, registered with ctest
+include(GoogleTest)
+file(GLOB_RECURSE ASVSIM_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+foreach(src IN LISTS ASVSIM_TEST_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
+  target_compile_definitions(${name} PRIVATE
+    ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ASVSIM_CLI="$<TARGET_FILE:asvsim>")
+  add_dependencies(${name} asvsim)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
