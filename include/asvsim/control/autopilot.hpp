@@ -67,8 +67,11 @@ struct AutopilotSetpoint {
 
 /// Internal state of the autopilots (integrators).
 struct AutopilotState {
-  double speed_integral = 0.0;     ///< [m]
-  double yaw_rate_integral = 0.0;  ///< [rad]
+  double speed_integral = 0.0;        ///< integral of the speed error [m]
+  double yaw_rate_integral = 0.0;     ///< integral of the yaw-rate error [rad]
+  bool feedforward_valid = false;     ///< the cached feed-forward matches feedforward_speed_mps
+  double feedforward_speed_mps = 0.0; ///< set-point the cached feed-forward was computed for [m/s]
+  double feedforward_rpm = 0.0;       ///< steady rpm for that set-point [rpm]
 };
 
 /// One control period of the speed and heading autopilots.

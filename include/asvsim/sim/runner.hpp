@@ -1,0 +1,130 @@
+#pragma once
+/// \file
+/// Headless runs: a Simulation with its controllers, stepped one control
+/// period at a time, producing one Sample per vessel per control period and
+/// the run's summary statistics.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "asvsim/control/autopilot.hpp"
+#include "asvsim/scenario/scenario.hpp"
+#include "asvsim/sim/simulation.hpp"
+
+namespace asvsim {
+
+/// One row of the time series: what the seed's Properties panel shows, plus
+/// the environment at the vessel. Units at the edge: degrees, rpm.
+struct Sample {
+  double t_s = 0.0;
+  double x_m = 0.0, y_m = 0.0;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double heading_deg = 0.0;   ///< [0, 360)
+  double course_deg = 0.0;    ///< course over ground [0, 360)
+  double sog_mps = 0.0;       ///< speed over ground
+  double u_mps = 0.0, v_mps = 0.0;  ///< through the water
+  double r_dps = 0.0, rdot_dps2 = 0.0;
+  double nl_rpm = 0.0, nr_rpm = 0.0;
+  double rudder_deg = 0.0;
+  double uflow_mps = 0.0;
+  double pitch_deg = 0.0, roll_deg = 0.0;
+  double current_speed_mps = 0.0, current_toward_deg = 0.0;
+  double wind_speed_mps = 0.0, wind_from_deg = 0.0;
+  double wave_amplitude_m = 0.0, wave_period_s = 0.0, wave_length_m = 0.0;
+};
+
+/// Column names of Sample, in order (the CSV header).
+const std::vector<std::string>& sampleColumns();
+/// The Sample's values in the order of sampleColumns().
+std::vector<double> sampleValues(const Sample& s);
+
+/// Means over a window of samples; angles are circular means in [0, 360).
+struct SteadyStats {
+  double heading_deg = 0.0, course_deg = 0.0, sog_mps = 0.0, u_mps = 0.0, v_mps = 0.0, r_dps = 0.0;
+  double x_m = 0.0, y_m = 0.0;
+  double rudder_deg = 0.0, nl_rpm = 0.0, nr_rpm = 0.0;
+  double pitch_deg = 0.0, roll_deg = 0.0;
+  double wave_amplitude_m = 0.0, wave_period_s = 0.0, wave_length_m = 0.0;
+  double from_s = 0.0, to_s = 0.0;  ///< the window
+  std::uint64_t samples = 0;
+};
+
+struct VesselSummary {
+  std::string name;
+  std::string model;
+  Sample final;
+  SteadyStats steady;
+};
+
+struct RunSummary {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;
+  double physics_step_s = 0.0;
+  double control_period_s = 0.0;
+  std::uint64_t physics_steps = 0;
+  std::uint64_t control_periods = 0;
+  std::uint64_t state_hash = 0;     ///< stateHash() of the final state
+  double wall_s = 0.0;              ///< wall-clock time of the run
+  double realtime_factor = 0.0;     ///< simulated seconds per wall second
+  std::vector<VesselSummary> vessels;
+};
+
+/// A running simulation with its controllers.
+class ScenarioRun {
+ public:
+  explicit ScenarioRun(const Scenario& scenario);
+  ScenarioRun(const ScenarioRun& other);
+  ScenarioRun& operator=(const ScenarioRun&) = delete;
+
+  /// Runs the controllers, then the physics steps of one control period.
+  void stepControlPeriod();
+  bool done() const { return state_.t_ns >= end_ns_; }
+
+  const SimModel& model() const { return model_; }
+  const SimState& state() const { return state_; }
+  SimState& mutableState() { return state_; }
+  std::uint64_t controlPeriods() const { return control_periods_; }
+  double timeSeconds() const { return nsToSeconds(state_.t_ns); }
+
+  /// The current sample of a vessel.
+  Sample sample(std::size_t vessel) const;
+
+ private:
+  SimModel model_;
+  SimState state_;
+  std::vector<std::unique_ptr<Controller>> controllers_;
+  SimTimeNs end_ns_ = 0;
+  std::uint64_t control_periods_ = 0;
+};
+
+/// Incremental window statistics over samples (for `steady`).
+class SteadyAccumulator {
+ public:
+  void add(const Sample& s);
+  SteadyStats result() const;
+
+ private:
+  struct Circ {
+    double s = 0.0, c = 0.0;
+  };
+  std::uint64_t n_ = 0;
+  Circ heading_, course_;
+  double sum_[14] = {};
+  double from_s_ = 0.0, to_s_ = 0.0;
+};
+
+struct RunCallbacks {
+  /// Called for every vessel at t = 0 and after every control period.
+  std::function<void(std::size_t vessel, const Sample&)> on_sample;
+  /// Called now and then with the simulated time (for progress displays).
+  std::function<void(double t_s, double duration_s)> on_progress;
+};
+
+/// Runs a scenario to its end as fast as the CPU allows.
+RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks = {});
+
+}  // namespace asvsim

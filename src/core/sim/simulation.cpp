@@ -1,0 +1,170 @@
+#include "asvsim/sim/simulation.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/scenario/scenario.hpp"
+
+namespace asvsim {
+
+SimModel makeModel(const Scenario& scenario) {
+  SimModel m;
+  m.physics_step_ns = secondsToNs(scenario.physics_step_s);
+  m.control_period_ns = secondsToNs(scenario.control_period_s);
+  if (m.physics_step_ns <= 0 || m.control_period_ns % m.physics_step_ns != 0) {
+    throw std::invalid_argument("control period must be a whole multiple of the physics step");
+  }
+  m.georef = Georef(scenario.origin);
+  m.environment = scenario.environment;
+  m.environment.seed = scenario.seed;
+  for (const VesselConfig& v : scenario.vessels) m.vessels.push_back(v.params);
+  return m;
+}
+
+SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
+  SimState s;
+  s.environment = makeEnvironmentState(model.environment);
+  for (const VesselConfig& v : scenario.vessels) {
+    VesselState vs;
+    vs.x_m = v.initial.x_m;
+    vs.y_m = v.initial.y_m;
+    vs.psi_rad = wrapTwoPi(v.initial.heading_rad);
+    vs.nu_r.u = v.initial.u_mps;
+    vs.uflow_mps = v.initial.u_mps;
+    s.vessels.push_back(vs);
+  }
+  s.commands.resize(s.vessels.size());
+  // the wave system and the derived velocities are valid from t = 0
+  const double x0 = s.vessels.empty() ? 0.0 : s.vessels.front().x_m;
+  const double y0 = s.vessels.empty() ? 0.0 : s.vessels.front().y_m;
+  stepEnvironment(model.environment, s.environment, 0.0, 0.0, x0, y0);
+  for (std::size_t i = 0; i < s.vessels.size(); ++i) {
+    VesselState& vs = s.vessels[i];
+    const VelocityNed c = currentAt(model, s, vs.x_m, vs.y_m);
+    const VesselDerivative d = vesselDerivative(model.vessels[i], vs, c);
+    vs.vn_mps = d.dx;
+    vs.ve_mps = d.dy;
+  }
+  return s;
+}
+
+VelocityNed currentAt(const SimModel& model, const SimState& state, double x_m, double y_m) {
+  return sampleField(model.environment.current, state.environment.current_arrows, x_m, y_m);
+}
+
+VelocityNed windAt(const SimModel& model, const SimState& state, double x_m, double y_m) {
+  return sampleField(model.environment.wind, state.environment.wind_arrows, x_m, y_m);
+}
+
+VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, const VelocityNed& current) {
+  const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
+  VesselDerivative d;
+  // kinematics in NED: body velocity through the water rotated to the world, plus the current
+  d.dx = c * s.nu_r.u - sn * s.nu_r.v + current.vn_mps;
+  d.dy = sn * s.nu_r.u + c * s.nu_r.v + current.ve_mps;
+  d.dpsi = s.nu_r.r;
+  d.dnu = accelerations(p.dynamics, s.nu_r, s.actuators);
+  return d;
+}
+
+namespace {
+
+void waveResponse(const WaveState& waves, VesselState& s) {
+  double gx = 0.0, gy = 0.0;
+  waveSlope(waves, s.x_m, s.y_m, gx, gy);
+  // slope along the body axes; the hull lies on the surface (seed 3.3.2.2)
+  const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
+  const double slope_fwd = c * gx + sn * gy;
+  const double slope_stbd = -sn * gx + c * gy;
+  s.pitch_rad = std::atan(slope_fwd);   // surface rising ahead lifts the bow
+  s.roll_rad = -std::atan(slope_stbd);  // surface rising to starboard lifts starboard: port down
+  s.heave_m = waveElevation(waves, s.x_m, s.y_m);
+}
+
+void flowmeter(const FlowmeterParams& p, double t_s, VesselState& s) {
+  if (t_s + 1e-12 < s.flow_next_s) return;
+  s.uflow_mps = s.nu_r.u;
+  const double speed = std::abs(s.nu_r.u);
+  const double interval = speed > 1e-9 ? p.distance_per_reading_m / speed : p.max_interval_s;
+  s.flow_next_s = t_s + std::clamp(interval, p.min_interval_s, p.max_interval_s);
+}
+
+}  // namespace
+
+void step(const SimModel& model, SimState& state) {
+  const double dt = nsToSeconds(model.physics_step_ns);
+  const SimTimeNs t_next = state.t_ns + model.physics_step_ns;
+  const double t_next_s = nsToSeconds(t_next);
+
+  // environment: fields advance, the wave system follows the wind at the first vessel
+  const double xr = state.vessels.empty() ? 0.0 : state.vessels.front().x_m;
+  const double yr = state.vessels.empty() ? 0.0 : state.vessels.front().y_m;
+  stepEnvironment(model.environment, state.environment, t_next_s, dt, xr, yr);
+
+  for (std::size_t i = 0; i < state.vessels.size(); ++i) {
+    const VesselParams& p = model.vessels[i];
+    VesselState& s = state.vessels[i];
+    // actuators, then the hull with the actuators held over the step
+    stepActuators(p.actuators, state.commands[i], dt, s.actuators);
+    if (s.stopped) {
+      s.nu_r = {};
+      s.nu_r_dot = {};
+      s.vn_mps = s.ve_mps = 0.0;
+    } else {
+      auto current_at = [&](double x, double y) { return currentAt(model, state, x, y); };
+      integrateVesselRk4(p, s, dt, current_at);
+      const VesselDerivative d = vesselDerivative(p, s, current_at(s.x_m, s.y_m));
+      s.nu_r_dot = d.dnu;
+      s.vn_mps = d.dx;
+      s.ve_mps = d.dy;
+    }
+    waveResponse(state.environment.waves, s);
+    flowmeter(p.flowmeter, t_next_s, s);
+  }
+  state.t_ns = t_next;
+  ++state.steps;
+}
+
+namespace {
+
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void bytes(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) {
+      h ^= (v >> (8 * i)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  }
+  void num(double d) { bytes(std::bit_cast<std::uint64_t>(d)); }
+  void num(std::int64_t i) { bytes(static_cast<std::uint64_t>(i)); }
+};
+
+}  // namespace
+
+std::uint64_t stateHash(const SimState& state) {
+  Fnv f;
+  f.num(state.t_ns);
+  for (const Arrow& a : state.environment.current_arrows) {
+    f.num(a.speed_mps);
+    f.num(a.toward_rad);
+  }
+  for (const Arrow& a : state.environment.wind_arrows) {
+    f.num(a.speed_mps);
+    f.num(a.toward_rad);
+  }
+  const WaveState& w = state.environment.waves;
+  for (double d : {w.amplitude_m, w.period_s, w.length_m, w.toward_rad, w.phase_rad}) f.num(d);
+  for (const VesselState& s : state.vessels) {
+    for (double d : {s.x_m, s.y_m, s.psi_rad, s.nu_r.u, s.nu_r.v, s.nu_r.r, s.nu_r_dot.u, s.nu_r_dot.v, s.nu_r_dot.r,
+                     s.vn_mps, s.ve_mps, s.actuators.rudder_rad, s.actuators.nL_rpm, s.actuators.nR_rpm, s.uflow_mps,
+                     s.flow_next_s, s.pitch_rad, s.roll_rad, s.heave_m}) {
+      f.num(d);
+    }
+  }
+  return f.h;
+}
+
+}  // namespace asvsim

@@ -1,0 +1,128 @@
+#include "asvsim/io/recorder.hpp"
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace asvsim {
+namespace {
+
+void appendNumber(std::string& out, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, res.ptr);
+}
+
+std::runtime_error ioError(const std::string& what, const std::string& path) {
+  return std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
+}
+
+nlohmann::json sampleJson(const Sample& s) {
+  nlohmann::json j = nlohmann::json::object();
+  const auto& names = sampleColumns();
+  const std::vector<double> values = sampleValues(s);
+  for (std::size_t i = 0; i < names.size(); ++i) j[names[i]] = values[i];
+  return j;
+}
+
+nlohmann::json steadyJson(const SteadyStats& s) {
+  return {{"from_s", s.from_s},
+          {"to_s", s.to_s},
+          {"samples", s.samples},
+          {"heading_deg", s.heading_deg},
+          {"course_deg", s.course_deg},
+          {"sog_mps", s.sog_mps},
+          {"u_mps", s.u_mps},
+          {"v_mps", s.v_mps},
+          {"r_dps", s.r_dps},
+          {"x_m", s.x_m},
+          {"y_m", s.y_m},
+          {"rudder_deg", s.rudder_deg},
+          {"nl_rpm", s.nl_rpm},
+          {"nr_rpm", s.nr_rpm},
+          {"pitch_deg", s.pitch_deg},
+          {"roll_deg", s.roll_deg},
+          {"wave_amplitude_m", s.wave_amplitude_m},
+          {"wave_period_s", s.wave_period_s},
+          {"wave_length_m", s.wave_length_m}};
+}
+
+}  // namespace
+
+CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path) : path_(path) {
+  file_ = std::fopen(path.c_str(), "wb");
+  if (!file_) throw ioError("cannot create time series", path);
+  const auto& names = sampleColumns();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i) buffer_ += ',';
+    buffer_ += names[i];
+  }
+  buffer_ += '\n';
+}
+
+CsvTimeseriesWriter::~CsvTimeseriesWriter() {
+  if (!file_) return;
+  if (!buffer_.empty()) std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
+  std::fclose(file_);
+}
+
+void CsvTimeseriesWriter::write(const Sample& s) {
+  const std::vector<double> values = sampleValues(s);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i) buffer_ += ',';
+    appendNumber(buffer_, values[i]);
+  }
+  buffer_ += '\n';
+  // whole rows only reach the file: a crash loses at most the rows still buffered
+  if (buffer_.size() >= 1 << 16) flush();
+}
+
+void CsvTimeseriesWriter::flush() {
+  if (buffer_.empty()) return;
+  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size() || std::fflush(file_) != 0) {
+    throw ioError("cannot write time series", path_);
+  }
+  buffer_.clear();
+}
+
+std::string summaryToJson(const RunSummary& s) {
+  nlohmann::json j;
+  j["scenario"] = s.scenario;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["physics_step_s"] = s.physics_step_s;
+  j["control_period_s"] = s.control_period_s;
+  j["physics_steps"] = s.physics_steps;
+  j["control_periods"] = s.control_periods;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(s.state_hash));
+  j["state_hash"] = hash;
+  j["wall_s"] = s.wall_s;
+  j["realtime_factor"] = s.realtime_factor;
+  // the first vessel's results at top level; all vessels in `vessels`
+  if (!s.vessels.empty()) {
+    j["final"] = sampleJson(s.vessels.front().final);
+    j["steady"] = steadyJson(s.vessels.front().steady);
+  }
+  nlohmann::json vessels = nlohmann::json::array();
+  for (const VesselSummary& v : s.vessels) {
+    vessels.push_back({{"name", v.name}, {"model", v.model}, {"final", sampleJson(v.final)}, {"steady", steadyJson(v.steady)}});
+  }
+  j["vessels"] = vessels;
+  return j.dump(2) + "\n";
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw ioError("cannot create", tmp);
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0;
+  std::fclose(f);
+  if (!ok) throw ioError("cannot write", tmp);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw ioError("cannot rename to " + path, tmp);
+}
+
+}  // namespace asvsim
