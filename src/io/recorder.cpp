@@ -50,6 +50,32 @@ nlohmann::json steadyJson(const SteadyStats& s) {
           {"wave_length_m", s.wave_length_m}};
 }
 
+nlohmann::json navigationJson(const NavigationSummary& n) {
+  nlohmann::json legs = nlohmann::json::array();
+  for (const LegResult& l : n.legs) {
+    nlohmann::json j = {{"index", l.index},
+                        {"mode", l.mode == MoveToMode::kWaypoint ? "waypoint" : "follow_line"},
+                        {"wp2", {{"x_m", l.wp2.x_m}, {"y_m", l.wp2.y_m}}},
+                        {"reached", l.reached},
+                        {"aborted", l.aborted},
+                        {"finished", l.finished},
+                        {"t_start_s", l.t_start_s},
+                        {"t_end_s", l.t_end_s},
+                        {"t_reached_s", nullptr},
+                        {"max_xte_m", l.max_xte_m},
+                        {"rms_xte_m", l.rms_xte_m},
+                        {"arrival_error_m", l.arrival_error_m},
+                        {"arrival_heading_deg", l.arrival_heading_deg},
+                        {"steady_max_xte_m", l.steady_max_xte_m},
+                        {"steady_course_deg", l.steady_course_deg},
+                        {"steady_heading_deg", l.steady_heading_deg},
+                        {"steady_sog_mps", l.steady_sog_mps}};
+    if (l.reached) j["t_reached_s"] = l.t_reached_s;
+    legs.push_back(std::move(j));
+  }
+  return {{"legs", legs}};
+}
+
 }  // namespace
 
 CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path) : path_(path) {
@@ -106,10 +132,13 @@ std::string summaryToJson(const RunSummary& s) {
   if (!s.vessels.empty()) {
     j["final"] = sampleJson(s.vessels.front().final);
     j["steady"] = steadyJson(s.vessels.front().steady);
+    if (s.vessels.front().navigation) j["navigation"] = navigationJson(*s.vessels.front().navigation);
   }
   nlohmann::json vessels = nlohmann::json::array();
   for (const VesselSummary& v : s.vessels) {
-    vessels.push_back({{"name", v.name}, {"model", v.model}, {"final", sampleJson(v.final)}, {"steady", steadyJson(v.steady)}});
+    nlohmann::json vj = {{"name", v.name}, {"model", v.model}, {"final", sampleJson(v.final)}, {"steady", steadyJson(v.steady)}};
+    if (v.navigation) vj["navigation"] = navigationJson(*v.navigation);
+    vessels.push_back(std::move(vj));
   }
   j["vessels"] = vessels;
   return j.dump(2) + "\n";

@@ -13,17 +13,20 @@
 #include "asvsim/control/autopilot.hpp"
 #include "asvsim/environment/environment.hpp"
 #include "asvsim/geo/georef.hpp"
+#include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/vessel/vessel.hpp"
 
 namespace asvsim {
 
 /// How a vessel is controlled in a headless run.
 struct ControlConfig {
-  enum class Mode { kDirect, kAutopilot };
+  enum class Mode { kDirect, kAutopilot, kNavigation };
   Mode mode = Mode::kDirect;
   std::vector<TimedCommand> direct;        ///< kDirect: schedule (first entry at t = 0)
   std::vector<TimedSetpoint> setpoints;    ///< kAutopilot: schedule (first entry at t = 0)
-  AutopilotParams gains;                   ///< kAutopilot
+  AutopilotParams gains;                   ///< kAutopilot and kNavigation (its speed/heading autopilots)
+  std::vector<MoveTo> mission;             ///< kNavigation: moveTo messages, applied in order at t = 0
+  NavigationParams navigation;             ///< kNavigation: guidance gains and default moveTo parameters
 };
 
 /// Initial state of a vessel.

@@ -7,10 +7,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "asvsim/control/autopilot.hpp"
+#include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/simulation.hpp"
 
@@ -52,11 +54,18 @@ struct SteadyStats {
   std::uint64_t samples = 0;
 };
 
+/// Per-leg results of a vessel run by the reference navigation
+/// (NavigationController::legResults at the end of the run).
+struct NavigationSummary {
+  std::vector<LegResult> legs;  ///< one per moveTo that became a leg, in order; the last may be unfinished
+};
+
 struct VesselSummary {
   std::string name;
   std::string model;
   Sample final;
   SteadyStats steady;
+  std::optional<NavigationSummary> navigation;  ///< set when the vessel ran a NavigationController
 };
 
 struct RunSummary {
@@ -89,6 +98,10 @@ class ScenarioRun {
   SimState& mutableState() { return state_; }
   std::uint64_t controlPeriods() const { return control_periods_; }
   double timeSeconds() const { return nsToSeconds(state_.t_ns); }
+
+  /// A vessel's controller (e.g. to send a NavigationController a moveTo at run time).
+  const Controller* controller(std::size_t vessel) const { return controllers_[vessel].get(); }
+  Controller* mutableController(std::size_t vessel) { return controllers_[vessel].get(); }
 
   /// The current sample of a vessel.
   Sample sample(std::size_t vessel) const;

@@ -8,8 +8,15 @@
 namespace asvsim {
 namespace {
 
-std::unique_ptr<Controller> makeController(const ControlConfig& c) {
-  if (c.mode == ControlConfig::Mode::kAutopilot) return std::make_unique<AutopilotController>(c.gains, c.setpoints);
+std::unique_ptr<Controller> makeController(const ControlConfig& c, const Georef& georef) {
+  switch (c.mode) {
+    case ControlConfig::Mode::kAutopilot:
+      return std::make_unique<AutopilotController>(c.gains, c.setpoints);
+    case ControlConfig::Mode::kNavigation:
+      return std::make_unique<NavigationController>(c.navigation, c.gains, c.mission, georef);
+    case ControlConfig::Mode::kDirect:
+      break;
+  }
   return std::make_unique<DirectController>(c.direct);
 }
 
@@ -42,7 +49,7 @@ ScenarioRun::ScenarioRun(const Scenario& scenario)
     : model_(makeModel(scenario)),
       state_(makeInitialState(model_, scenario)),
       end_ns_(secondsToNs(scenario.duration_s)) {
-  for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control));
+  for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control, model_.georef));
 }
 
 ScenarioRun::ScenarioRun(const ScenarioRun& other)
@@ -159,6 +166,7 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
     v.model = modelName(run.model().vessels[i].dynamics);
     v.final = run.sample(i);
     v.steady = steady[i].result();
+    if (const auto* nav = dynamic_cast<const NavigationController*>(run.controller(i))) v.navigation = NavigationSummary{nav->legResults()};
     summary.vessels.push_back(std::move(v));
   }
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

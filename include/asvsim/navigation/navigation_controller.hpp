@@ -1,0 +1,155 @@
+#pragma once
+/// \file
+/// The reference navigation (DESIGN.md section 8, seed section 2.1): three
+/// layers in one Controller.
+///
+/// - mission: a buffer of moveTo messages (mission.hpp), filled from the
+///   scenario and at run time through send();
+/// - guidance: line-of-sight path following along the current leg with
+///   current compensation (guidance.hpp), arrival inside the tolerance radius,
+///   an optional heading at arrival, a speed profile that never goes below the
+///   minimum speed before arrival;
+/// - control: the decoupled speed and heading/yaw-rate autopilots of
+///   control/autopilot.hpp (autopilotStep), which respect the actuator limits
+///   and the maximum yaw rate without wind-up.
+///
+/// Inputs and outputs are plain data (ControllerInput in, ActuatorCommand out,
+/// MoveTo messages), so a navigation in another process can replace it. After
+/// the last waypoint the motors stop (0 rpm, rudder amidships) and the vessel
+/// drifts. docs/navigation.md gives the equations and how to tune the gains.
+
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "asvsim/control/autopilot.hpp"
+#include "asvsim/navigation/guidance.hpp"
+#include "asvsim/navigation/mission.hpp"
+
+namespace asvsim {
+
+/// How the guidance cancels a current.
+enum class CurrentCompensation {
+  kNone,         ///< plain LOS on the heading: a cross current leaves a steady cross-track offset
+  kIntegralLos,  ///< integral LOS on the heading: the integral state learns the crab angle
+  kCourse,       ///< LOS on the course; the heading crabs by the angle the estimated current needs
+};
+
+/// Guidance parameters (immutable during a run).
+struct NavigationParams {
+  double lookahead_m = 10.0;  ///< LOS lookahead distance Delta [m]
+  CurrentCompensation compensation = CurrentCompensation::kCourse;
+  double ilos_sigma = 1.0;                 ///< ILOS integral gain sigma [-] (kIntegralLos)
+  double current_filter_time_s = 5.0;      ///< low-pass time constant of the current estimate [s] (kCourse)
+  double slowdown_distance_m = 15.0;       ///< before the last waypoint the speed falls linearly to min speed over this distance [m]
+  double approach_distance_m = 15.0;       ///< with an arrival heading, the last stretch of the leg runs along that heading [m]
+  MoveToParams defaults;                   ///< parameters of a moveTo that carries none
+};
+
+/// Results of one leg (one moveTo).
+struct LegResult {
+  std::size_t index = 0;  ///< order of the moveTo among all received (0-based)
+  MoveToMode mode = MoveToMode::kWaypoint;
+  PointNed wp2;           ///< the goal [m]
+  bool reached = false;   ///< arrived inside the tolerance radius (and heading tolerance)
+  bool aborted = false;   ///< replaced by a NEW_WP before arrival
+  bool finished = false;  ///< false while the leg is still running
+  double t_start_s = 0.0;
+  double t_end_s = 0.0;   ///< arrival, abort, or the latest update while running [s]
+  double t_reached_s = std::numeric_limits<double>::quiet_NaN();  ///< NaN when not reached [s]
+  double max_xte_m = 0.0;        ///< largest |cross-track error| over the leg [m]
+  double rms_xte_m = 0.0;        ///< RMS cross-track error over the leg [m]
+  double arrival_error_m = 0.0;  ///< distance to WP2 when the leg ended [m]
+  double arrival_heading_deg = 0.0;  ///< heading when the leg ended [0, 360)
+  // over the middle half of the leg by time (steady state)
+  double steady_max_xte_m = 0.0;     ///< largest |cross-track error| [m]
+  double steady_course_deg = 0.0;    ///< circular mean of the course over ground [0, 360)
+  double steady_heading_deg = 0.0;   ///< circular mean of the heading [0, 360)
+  double steady_sog_mps = 0.0;       ///< mean speed over ground [m/s]
+};
+
+/// What the guidance asked for in the latest update (for displays and tests).
+struct GuidanceStatus {
+  bool active = false;          ///< a leg is running
+  double course_d_rad = 0.0;    ///< desired course [rad]
+  double heading_d_rad = 0.0;   ///< heading set-point given to the autopilot [rad]
+  double speed_d_mps = 0.0;     ///< speed set-point given to the autopilot [m/s]
+  double cross_track_m = 0.0;   ///< current cross-track error [m]
+  double distance_m = 0.0;      ///< distance to WP2 [m]
+  CurrentEstimate current;      ///< filtered current estimate [m/s]
+};
+
+/// The reference navigation as a Controller.
+class NavigationController final : public Controller {
+ public:
+  /// `mission` is applied in order as if sent at t = 0 (so a NEW_WP in it
+  /// clears the entries before it). `georef` converts latitude/longitude
+  /// waypoints; without it they are rejected. Throws std::invalid_argument
+  /// for an invalid moveTo.
+  NavigationController(NavigationParams params, AutopilotParams autopilot, const std::vector<MoveTo>& mission = {},
+                       std::optional<Georef> georef = std::nullopt, IsWater is_water = {});
+
+  ActuatorCommand update(const ControllerInput& in) override;
+  std::unique_ptr<Controller> clone() const override;
+
+  /// Receives a moveTo at run time: validated (std::invalid_argument naming
+  /// the field), then ADD_WP appends it to the buffer and NEW_WP aborts the
+  /// current leg, clears the buffer and makes it the next leg. It takes
+  /// effect at the next update.
+  void send(const MoveTo& m);
+
+  /// Finished legs in order, then the running one (finished = false).
+  std::vector<LegResult> legResults() const;
+  /// moveTo messages waiting behind the running leg.
+  std::size_t pendingMoves() const { return buffer_.size(); }
+  /// True while a leg runs; false before the first and after the last waypoint.
+  bool active() const { return leg_.has_value(); }
+  const GuidanceStatus& status() const { return status_; }
+
+ private:
+  struct Pending {
+    std::size_t index;
+    MoveToMode mode;
+    PointNed wp1, wp2;
+    MoveToParams params;
+  };
+  struct Record {
+    double t_s, heading_rad, course_rad, sog_mps, xte_m;
+  };
+  struct Leg {
+    Pending move;
+    std::vector<PointNed> points;  ///< the path: 2 points, 3 with an approach stretch
+    std::size_t segment = 0;       ///< active segment (points[segment] -> points[segment + 1])
+    bool aligning = false;         ///< inside the radius, turning to the arrival heading
+    double t_start_s = 0.0;
+    double sum_xte2 = 0.0;
+    double max_xte = 0.0;
+    std::vector<Record> records;
+  };
+
+  void startLeg(const ControllerInput& in);
+  void finishLeg(double t_s, const VesselState& s, bool reached, bool aborted);
+  LegResult summarise(const Leg& leg, double t_end_s, double distance_m, double heading_rad) const;
+
+  // parameters
+  NavigationParams params_;
+  AutopilotParams autopilot_;
+  std::optional<Georef> georef_;
+  IsWater is_water_;
+  // state (all copyable)
+  std::deque<Pending> buffer_;
+  std::optional<Leg> leg_;
+  std::vector<LegResult> results_;
+  std::size_t received_ = 0;
+  AutopilotState autopilot_state_;
+  double ilos_integral_m_ = 0.0;
+  bool current_valid_ = false;
+  GuidanceStatus status_;
+  double last_t_s_ = 0.0;
+  VesselState last_state_;
+};
+
+}  // namespace asvsim
