@@ -1,0 +1,575 @@
+#include "asvsim/scenario/scenario.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <span>
+#include <string_view>
+
+#include "asvsim/core/units.hpp"
+#include "scenario/yaml_reader.hpp"
+
+// The scenario schema (docs/scenarios.md documents every key). Units are in
+// the key names and converted to SI here, once (STYLE.md 9).
+
+namespace asvsim {
+
+namespace {
+
+std::string composeMessage(const std::string& file, int line, int column, const std::string& key_path,
+                           const std::string& message) {
+  std::string s = file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  s += ": ";
+  if (!key_path.empty()) s += key_path + ": ";
+  return s + message;
+}
+
+}  // namespace
+
+ScenarioError::ScenarioError(std::string file, int line, int column, std::string key_path, std::string message)
+    : std::runtime_error(composeMessage(file, line, column, key_path, message)),
+      file_(std::move(file)),
+      line_(line),
+      column_(column),
+      key_path_(std::move(key_path)) {}
+
+namespace {
+
+using scenario_detail::Context;
+using scenario_detail::describe;
+using scenario_detail::formatNumber;
+using scenario_detail::MapView;
+using scenario_detail::Override;
+using scenario_detail::Range;
+
+// Otter propeller limits: fossen3dof.hpp has no kOtterRpmMax/kOtterRpmMin yet;
+// 992 rpm is the published maximum (DESIGN.md section 4). Replace with those
+// constants once the fossen3dof header defines them.
+constexpr double kOtterRpmLimit = 992.0;
+
+constexpr double kMaxDurationS = 1e7;
+constexpr double kMaxControlPeriodS = 10.0;
+constexpr double kMaxCurrentKn = 4.0;
+constexpr double kMaxWindKn = 30.0;
+constexpr double kMaxAutopilotSpeedMps = 10.0;
+constexpr int kMaxFieldArrows = 200;  // per side
+
+// ---------------------------------------------------------------------------
+// model coefficients: one row per field of the model's params struct
+
+template <class P>
+struct CoefficientRow {
+  std::string_view name;  ///< the struct field's name, also the scenario key
+  double P::*member;
+  std::string_view unit;
+  Range range;
+};
+
+constexpr std::array<CoefficientRow<SurgeYawParams>, 12> kSurgeYawCoefficients{{
+    {"mass_kg", &SurgeYawParams::mass_kg, "kg", Range::positive()},
+    {"Xu", &SurgeYawParams::Xu, "N s/m", Range::any()},
+    {"Xuu", &SurgeYawParams::Xuu, "N s^2/m^2", Range::any()},
+    {"Xuuu", &SurgeYawParams::Xuuu, "N s^3/m^3", Range::any()},
+    {"Xuuuu", &SurgeYawParams::Xuuuu, "N s^4/m^4", Range::any()},
+    {"Knn", &SurgeYawParams::Knn, "N/rpm^2", Range::any()},
+    {"Xu2d2", &SurgeYawParams::Xu2d2, "N s^2/(m^2 rad^2)", Range::any()},
+    {"Iz", &SurgeYawParams::Iz, "kg m^2", Range::positive()},
+    {"Krr", &SurgeYawParams::Krr, "N m s/rad", Range::any()},
+    {"Kr", &SurgeYawParams::Kr, "N m s^2/rad^2", Range::any()},
+    {"Kud", &SurgeYawParams::Kud, "N m s/(m rad)", Range::any()},
+    {"Kdiff", &SurgeYawParams::Kdiff, "N m/rpm^2", Range::any()},
+}};
+
+// to add a field of Fossen3DofParams to scenarios, add its row here
+constexpr std::array<CoefficientRow<Fossen3DofParams>, 18> kFossen3DofCoefficients{{
+    {"mass_kg", &Fossen3DofParams::mass_kg, "kg", Range::positive()},
+    {"xg_m", &Fossen3DofParams::xg_m, "m", Range::any()},
+    {"Iz_kgm2", &Fossen3DofParams::Iz_kgm2, "kg m^2", Range::positive()},
+    {"Xudot", &Fossen3DofParams::Xudot, "kg", Range::nonNegative()},
+    {"Yvdot", &Fossen3DofParams::Yvdot, "kg", Range::nonNegative()},
+    {"Nrdot", &Fossen3DofParams::Nrdot, "kg m^2", Range::nonNegative()},
+    {"Xu", &Fossen3DofParams::Xu, "N s/m", Range::nonNegative()},
+    {"Yv", &Fossen3DofParams::Yv, "N s/m", Range::nonNegative()},
+    {"Nr", &Fossen3DofParams::Nr, "N m s", Range::nonNegative()},
+    {"length_m", &Fossen3DofParams::length_m, "m", Range::positive()},
+    {"draft_m", &Fossen3DofParams::draft_m, "m", Range::positive()},
+    {"Cd_2d", &Fossen3DofParams::Cd_2d, "-", Range::nonNegative()},
+    {"rho_kgm3", &Fossen3DofParams::rho_kgm3, "kg/m^3", Range::positive()},
+    {"k_pos", &Fossen3DofParams::k_pos, "N s^2", Range::nonNegative()},
+    {"k_neg", &Fossen3DofParams::k_neg, "N s^2", Range::nonNegative()},
+    {"prop_y_m", &Fossen3DofParams::prop_y_m, "m", Range::nonNegative()},
+    {"Yd", &Fossen3DofParams::Yd, "N s^2/(m^2 rad)", Range::any()},
+    {"Nd", &Fossen3DofParams::Nd, "N s^2/(m rad)", Range::any()},
+}};
+
+template <class P, std::size_t N>
+void readCoefficients(const MapView& m, const std::array<CoefficientRow<P>, N>& rows, std::string_view model,
+                      P& params) {
+  std::vector<std::string_view> names;
+  for (const auto& row : rows) names.push_back(row.name);
+  m.allow(names, "for model " + std::string(model));
+  for (const auto& row : rows) params.*row.member = m.number(row.name, params.*row.member, row.range, row.unit);
+}
+
+// ---------------------------------------------------------------------------
+// small shared pieces
+
+/// An angle in degrees, any finite value, wrapped to [0, 2 pi).
+std::optional<double> optionalAngle(const MapView& m, std::string_view key) {
+  const auto deg = m.optionalNumber(key, Range::any());
+  if (!deg) return std::nullopt;
+  return degToRad(wrap360(*deg));
+}
+
+/// `toward_deg` or `from_deg` (not both) -> direction of travel [rad].
+double readToward(const MapView& m) {
+  if (m.has("toward_deg") && m.has("from_deg")) {
+    m.fail("from_deg", "expected either toward_deg or from_deg, found both");
+  }
+  if (const auto from = optionalAngle(m, "from_deg")) return wrapTwoPi(*from + kPi);
+  return optionalAngle(m, "toward_deg").value_or(0.0);
+}
+
+/// A list under `key`; absent -> an empty list.
+std::vector<YAML::Node> readList(const MapView& m, std::string_view key, bool non_empty) {
+  if (!m.has(key)) return {};
+  const YAML::Node node = m.value(key);
+  if (!node.IsSequence()) m.fail(key, "expected a list, found " + describe(node));
+  if (non_empty && node.size() == 0) m.fail(key, "expected a non-empty list, found an empty list");
+  std::vector<YAML::Node> items;
+  for (const auto& item : node) items.push_back(item);
+  return items;
+}
+
+// ---------------------------------------------------------------------------
+// vessel
+
+enum class Model { kSurgeYaw, kFossen3Dof };
+
+ActuatorParams presetActuators(Model model) {
+  ActuatorParams a;  // hydronet: the struct's defaults
+  if (model == Model::kFossen3Dof) {
+    // otter: propeller limits and lag after Fossen's otter.py (T_n = 0.1 s)
+    a.rpm_max = kOtterRpmLimit;
+    a.rpm_min = -kOtterRpmLimit;
+    a.rudder_max_rad = degToRad(30.0);
+    a.dynamic = true;
+    a.rpm_time_constant_s = 0.1;
+  }
+  return a;
+}
+
+HullParams presetHull(Model model) {
+  if (model == Model::kFossen3Dof) {
+    // otter.py: L = 2.0 m, B = 1.08 m; draft T = (m + mp) / rho / (2 Cb B_pont L)
+    // = 80 / 1026 / (2 * 0.4 * 0.25 * 2.0) = 0.195 m with the 25 kg payload
+    return {2.0, 1.08, 0.195};
+  }
+  // hydronet: the seed's 1.991 m x 1.164 m catamaran (seed 2.1)
+  return {1.991, 1.164, 0.3};
+}
+
+ActuatorParams readActuators(const MapView& m, Model model) {
+  m.allow({"rpm_max", "rpm_min", "rudder_max_deg", "dynamic_motors", "rpm_time_constant_s", "rudder_rate_dps"});
+  ActuatorParams a = presetActuators(model);
+  a.rpm_max = m.number("rpm_max", a.rpm_max, Range::openClosed(0.0, 1e5));
+  a.rpm_min = m.number("rpm_min", a.rpm_min, Range::closed(-1e5, 0.0));
+  if (const auto deg = m.optionalNumber("rudder_max_deg", Range::closed(0.0, 90.0))) {
+    a.rudder_max_rad = degToRad(*deg);
+  }
+  a.dynamic = m.boolean("dynamic_motors", a.dynamic);
+  a.rpm_time_constant_s = m.number("rpm_time_constant_s", a.rpm_time_constant_s, Range::openClosed(0.0, 100.0));
+  if (const auto dps = m.optionalNumber("rudder_rate_dps", Range::openClosed(0.0, 1000.0))) {
+    a.rudder_rate_radps = degToRad(*dps);
+  }
+  return a;
+}
+
+FlowmeterParams readFlowmeter(const MapView& m) {
+  m.allow({"distance_per_reading_m", "min_interval_s", "max_interval_s"});
+  FlowmeterParams f;
+  f.distance_per_reading_m = m.number("distance_per_reading_m", f.distance_per_reading_m, Range::openClosed(0.0, 1000.0));
+  f.min_interval_s = m.number("min_interval_s", f.min_interval_s, Range::openClosed(0.0, 3600.0));
+  f.max_interval_s = m.number("max_interval_s", f.max_interval_s, Range::openClosed(0.0, 3600.0));
+  if (f.max_interval_s < f.min_interval_s) {
+    const std::string key = m.has("max_interval_s") ? "max_interval_s" : "min_interval_s";
+    m.fail(key, "expected min_interval_s <= max_interval_s, found " + formatNumber(f.min_interval_s) + " > " +
+                    formatNumber(f.max_interval_s));
+  }
+  return f;
+}
+
+HullParams readHull(const MapView& m, Model model) {
+  m.allow({"length_m", "beam_m", "draft_m"});
+  HullParams h = presetHull(model);
+  h.length_m = m.number("length_m", h.length_m, Range::openClosed(0.0, 500.0));
+  h.beam_m = m.number("beam_m", h.beam_m, Range::openClosed(0.0, 200.0));
+  h.draft_m = m.number("draft_m", h.draft_m, Range::openClosed(0.0, 50.0));
+  return h;
+}
+
+InitialPose readInitial(const MapView& m, const Georef& georef) {
+  m.allow({"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps"});
+  InitialPose p;
+  const bool ned = m.has("x_m") || m.has("y_m");
+  const bool geo = m.has("lat_deg") || m.has("lon_deg");
+  if (ned && geo) {
+    m.fail(m.has("lat_deg") ? "lat_deg" : "lon_deg", "expected either x_m/y_m or lat_deg/lon_deg, found both");
+  }
+  if (geo) {
+    const double lat = m.requiredNumber("lat_deg", Range::closed(-90.0, 90.0), "with lon_deg");
+    const double lon = m.requiredNumber("lon_deg", Range::closed(-180.0, 180.0), "with lat_deg");
+    const PointNed q = georef.toNed({lat, lon});
+    p.x_m = q.x_m;
+    p.y_m = q.y_m;
+  } else {
+    p.x_m = m.number("x_m", 0.0, Range::closed(-1e7, 1e7));
+    p.y_m = m.number("y_m", 0.0, Range::closed(-1e7, 1e7));
+  }
+  p.heading_rad = optionalAngle(m, "heading_deg").value_or(0.0);
+  p.u_mps = m.number("speed_mps", 0.0, Range::closed(-10.0, 10.0));
+  return p;
+}
+
+// the fields of each control mode, for the mode map and its schedule entries
+const std::vector<std::string_view> kDirectFields{"rudder_deg", "nL_rpm", "nR_rpm"};
+const std::vector<std::string_view> kAutopilotFields{"heading_deg", "speed_mps", "speed_reference"};
+
+std::vector<std::string_view> withKeys(std::vector<std::string_view> front, const std::vector<std::string_view>& fields,
+                                       std::vector<std::string_view> back = {}) {
+  front.insert(front.end(), fields.begin(), fields.end());
+  front.insert(front.end(), back.begin(), back.end());
+  return front;
+}
+
+/// The direct-mode fields in `m`, each absent one keeping its value in `prev`.
+ActuatorCommand readCommand(const MapView& m, const ActuatorParams& a, ActuatorCommand prev) {
+  // rounded so that 30 deg reads back as 30, not 29.999999999999996
+  const double rudder_max_deg = std::round(radToDeg(a.rudder_max_rad) * 1e9) / 1e9;
+  if (const auto deg = m.optionalNumber("rudder_deg", Range::closed(-rudder_max_deg, rudder_max_deg))) {
+    prev.rudder_rad = degToRad(*deg);
+  }
+  const Range rpm = Range::closed(a.rpm_min, a.rpm_max);
+  prev.nL_rpm = m.number("nL_rpm", prev.nL_rpm, rpm);
+  prev.nR_rpm = m.number("nR_rpm", prev.nR_rpm, rpm);
+  return prev;
+}
+
+/// The autopilot fields in `m`, each absent one keeping its value in `prev`.
+AutopilotSetpoint readSetpoint(const MapView& m, AutopilotSetpoint prev) {
+  prev.heading_rad = optionalAngle(m, "heading_deg").value_or(prev.heading_rad);
+  prev.speed_mps = m.number("speed_mps", prev.speed_mps, Range::closed(0.0, kMaxAutopilotSpeedMps));
+  prev.speed_over_ground =
+      m.choice("speed_reference", prev.speed_over_ground, {{"water", false}, {"ground", true}});
+  return prev;
+}
+
+AutopilotParams readGains(const MapView& m, Model model, const ActuatorParams& a) {
+  m.allow({"speed_kp", "speed_ki", "heading_k", "max_yaw_rate_dps", "yaw_rate_kp", "yaw_rate_ki", "steering",
+           "differential_rpm"});
+  AutopilotParams g;
+  g.speed_kp = m.number("speed_kp", g.speed_kp, Range::nonNegative());
+  g.speed_ki = m.number("speed_ki", g.speed_ki, Range::nonNegative());
+  g.heading_k = m.number("heading_k", g.heading_k, Range::nonNegative());
+  if (const auto dps = m.optionalNumber("max_yaw_rate_dps", Range::openClosed(0.0, 180.0))) {
+    g.max_yaw_rate_radps = degToRad(*dps);
+  }
+  g.yaw_rate_kp = m.number("yaw_rate_kp", g.yaw_rate_kp, Range::nonNegative());
+  g.yaw_rate_ki = m.number("yaw_rate_ki", g.yaw_rate_ki, Range::nonNegative());
+  const SteeringMode def = model == Model::kSurgeYaw ? SteeringMode::kRudder : SteeringMode::kDifferential;
+  g.steering = m.choice("steering", def,
+                        {{"rudder", SteeringMode::kRudder},
+                         {"differential", SteeringMode::kDifferential},
+                         {"both", SteeringMode::kBoth}});
+  g.differential_rpm = m.number("differential_rpm", g.differential_rpm, Range::closed(0.0, a.rpm_max - a.rpm_min));
+  // a steering mode whose actuator cannot move would leave the heading loop without effect
+  if (g.steering == SteeringMode::kRudder && a.rudder_max_rad == 0.0) {
+    m.fail("steering", std::string("expected differential or both when actuators.rudder_max_deg is 0, found rudder") +
+                           (m.has("steering") ? "" : " (the default of this model)"));
+  }
+  if (g.steering == SteeringMode::kDifferential && g.differential_rpm == 0.0) {
+    m.fail("differential_rpm", "expected a number > 0 with steering differential, found 0");
+  }
+  return g;
+}
+
+ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a) {
+  ControlConfig c;
+  c.mode = m.choice("mode", ControlConfig::Mode::kDirect,
+                    {{"direct", ControlConfig::Mode::kDirect}, {"autopilot", ControlConfig::Mode::kAutopilot}});
+  const bool direct = c.mode == ControlConfig::Mode::kDirect;
+  const std::vector<std::string_view>& fields = direct ? kDirectFields : kAutopilotFields;
+  const std::string note = direct ? "in mode direct" : "in mode autopilot";
+  m.allow(withKeys({"mode"}, fields, direct ? std::vector<std::string_view>{"schedule"}
+                                            : std::vector<std::string_view>{"schedule", "gains"}),
+          note);
+
+  if (direct) {
+    c.direct.push_back({0.0, readCommand(m, a, {})});
+  } else {
+    c.setpoints.push_back({0.0, readSetpoint(m, {})});
+    c.gains = readGains(m.map("gains"), model, a);
+  }
+
+  const std::vector<YAML::Node> schedule = readList(m, "schedule", false);
+  double prev_t = 0.0;
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    const MapView e(m.context(), schedule[i], scenario_detail::joinPath(m.path("schedule"), i));
+    e.allow(withKeys({"t_s"}, fields), "in a schedule of " + note.substr(3));
+    const double t = e.requiredNumber("t_s", Range::positive());
+    if (t <= prev_t) {
+      e.fail("t_s", "expected a number > " + formatNumber(prev_t) + " (later than the entry before), found " +
+                        describe(e.value("t_s")));
+    }
+    prev_t = t;
+    if (direct) {
+      c.direct.push_back({t, readCommand(e, a, c.direct.back().command)});
+    } else {
+      c.setpoints.push_back({t, readSetpoint(e, c.setpoints.back().setpoint)});
+    }
+  }
+  return c;
+}
+
+VesselConfig readVessel(const MapView& m, const std::string& default_name, const Georef& georef) {
+  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "initial", "control"});
+  VesselConfig v;
+  v.params.name = m.string("name", default_name);
+  if (v.params.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
+
+  const Model model = m.choice("model", Model::kSurgeYaw, {{"surge_yaw", Model::kSurgeYaw}, {"fossen3dof", Model::kFossen3Dof}});
+  const std::string_view model_name = model == Model::kSurgeYaw ? "surge_yaw" : "fossen3dof";
+  const std::string_view preset_name = model == Model::kSurgeYaw ? "hydronet" : "otter";
+  if (m.has("preset")) {
+    const YAML::Node preset = m.value("preset");
+    if (!preset.IsScalar() || preset.Scalar() != preset_name) {
+      m.fail("preset", "expected " + std::string(preset_name) + " (the only preset of model " + std::string(model_name) +
+                           "), found " + describe(preset));
+    }
+  }
+
+  if (model == Model::kSurgeYaw) {
+    SurgeYawParams p;  // hydronet: the struct's defaults
+    readCoefficients(m.map("coefficients"), kSurgeYawCoefficients, model_name, p);
+    v.params.dynamics = p;
+  } else {
+    Fossen3DofParams p = otterParams();
+    readCoefficients(m.map("coefficients"), kFossen3DofCoefficients, model_name, p);
+    v.params.dynamics = p;
+  }
+  v.params.actuators = readActuators(m.map("actuators"), model);
+  v.params.flowmeter = readFlowmeter(m.map("flowmeter"));
+  v.params.hull = readHull(m.map("hull"), model);
+  v.initial = readInitial(m.map("initial"), georef);
+  v.control = readControl(m.map("control"), model, v.params.actuators);
+  return v;
+}
+
+// ---------------------------------------------------------------------------
+// environment
+
+struct FieldDefaults {
+  int cols;
+  int rows;
+  double speed_bound_kn;  ///< upper end of every speed of this kind
+  double speed_sigma_kn;
+};
+
+void readField(const MapView& m, const FieldDefaults& d, VectorFieldParams& p) {
+  m.allow({"cols", "rows", "spacing_m", "origin_x_m", "origin_y_m", "speed_min_kn", "speed_max_kn", "speed_sigma_kn",
+           "direction_sigma_deg", "mu_per_s", "update_period_s"});
+  p.cols = m.integer("cols", d.cols, 2, kMaxFieldArrows);
+  p.rows = m.integer("rows", d.rows, 2, kMaxFieldArrows);
+  p.spacing_m = m.number("spacing_m", 500.0, Range::openClosed(0.0, 1e5));
+  // default: the grid centred on the world origin
+  p.origin_x_m = m.number("origin_x_m", -(p.rows - 1) * p.spacing_m / 2.0, Range::closed(-1e7, 1e7));
+  p.origin_y_m = m.number("origin_y_m", -(p.cols - 1) * p.spacing_m / 2.0, Range::closed(-1e7, 1e7));
+  const Range speed = Range::closed(0.0, d.speed_bound_kn);
+  const double min_kn = m.number("speed_min_kn", 0.0, speed);
+  const double max_kn = m.number("speed_max_kn", d.speed_bound_kn, speed);
+  if (max_kn < min_kn) {
+    const std::string key = m.has("speed_max_kn") ? "speed_max_kn" : "speed_min_kn";
+    m.fail(key, "expected speed_min_kn <= speed_max_kn, found " + formatNumber(min_kn) + " > " + formatNumber(max_kn));
+  }
+  const double sigma_kn = m.number("speed_sigma_kn", d.speed_sigma_kn, Range::closed(0.0, d.speed_bound_kn), "kn/sqrt(s)");
+  const double dir_sigma_deg = m.number("direction_sigma_deg", 0.5, Range::closed(0.0, 360.0), "deg/sqrt(s)");
+  const double mu = m.number("mu_per_s", 0.0, Range::closed(0.0, 100.0));
+  p.update_period_s = m.number("update_period_s", 1.0, Range::openClosed(0.0, 3600.0));
+  p.speed = {knotsToMps(min_kn), knotsToMps(max_kn), mu, knotsToMps(sigma_kn), false};
+  p.direction = {0.0, kTwoPi, mu, degToRad(dir_sigma_deg), true};
+}
+
+VectorFieldParams readFlow(const MapView& m, const FieldDefaults& d) {
+  m.allow({"mode", "speed_kn", "toward_deg", "from_deg", "field"});
+  VectorFieldParams p;
+  p.manual = m.choice("mode", false, {{"auto", false}, {"manual", true}});
+  // the manual values and the field are both checked whatever the mode, so
+  // `--set ...mode=` can switch between them
+  p.manual_speed_mps = knotsToMps(m.number("speed_kn", 0.0, Range::closed(0.0, d.speed_bound_kn)));
+  p.manual_toward_rad = readToward(m);
+  readField(m.map("field"), d, p);
+  return p;
+}
+
+WaveParams readWaves(const MapView& m) {
+  m.allow({"mode", "depth_m", "amplitude_m", "period_s", "length_m", "toward_deg", "from_deg"});
+  WaveParams w;
+  w.mode = m.choice("mode", WaveParams::Mode::kFromWind,
+                    {{"from_wind", WaveParams::Mode::kFromWind},
+                     {"manual", WaveParams::Mode::kManual},
+                     {"off", WaveParams::Mode::kOff}});
+  w.depth_m = m.number("depth_m", w.depth_m, Range::openClosed(0.0, 11000.0));
+  const Range amplitude = Range::closed(0.0, 20.0);
+  const Range period = Range::openClosed(0.0, 60.0);
+  const Range length = Range::openClosed(0.0, 5000.0);
+  if (w.mode == WaveParams::Mode::kManual) {
+    w.amplitude_m = m.requiredNumber("amplitude_m", amplitude, "in mode manual");
+    w.period_s = m.requiredNumber("period_s", period, "in mode manual");
+    w.length_m = m.requiredNumber("length_m", length, "in mode manual");
+  } else {
+    w.amplitude_m = m.number("amplitude_m", 0.0, amplitude);
+    w.period_s = m.number("period_s", 0.0, period);
+    w.length_m = m.number("length_m", 0.0, length);
+  }
+  w.toward_rad = readToward(m);
+  return w;
+}
+
+EnvironmentParams readEnvironment(const MapView& m) {
+  m.allow({"current", "wind", "waves"});
+  EnvironmentParams e;
+  e.current = readFlow(m.map("current"), {8, 5, kMaxCurrentKn, 0.01});
+  e.wind = readFlow(m.map("wind"), {9, 6, kMaxWindKn, 0.1});
+  e.waves = readWaves(m.map("waves"));
+  return e;
+}
+
+// ---------------------------------------------------------------------------
+// top level
+
+Scenario readScenario(const Context& ctx, const YAML::Node& root) {
+  if (!root.IsDefined() || root.IsNull()) ctx.fail(root, "", "expected a map of scenario keys, found an empty document");
+  if (!root.IsMap()) ctx.fail(root, "", "expected a map of scenario keys, found " + describe(root));
+  const MapView m(ctx, root, "");
+  m.allow({"name", "description", "duration_s", "seed", "physics_step_s", "control_period_s", "origin", "vessel",
+           "vessels", "environment", "outputs"});
+
+  Scenario s;
+  s.source = ctx.source();
+  s.name = m.string("name", std::filesystem::path(ctx.source()).stem().string());
+  if (s.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
+  s.description = m.string("description", "");
+  s.duration_s = m.number("duration_s", s.duration_s, Range::openClosed(0.0, kMaxDurationS));
+  s.seed = m.uint64("seed", s.seed);
+  s.physics_step_s = m.number("physics_step_s", s.physics_step_s, Range::openClosed(0.0, 1.0));
+  s.control_period_s =
+      m.number("control_period_s", s.control_period_s, Range::openClosed(0.0, kMaxControlPeriodS));
+  {
+    const double ratio = s.control_period_s / s.physics_step_s;
+    const double whole = std::round(ratio);
+    if (whole < 1.0 || std::abs(ratio - whole) > 1e-9 * ratio) {
+      const std::string key = m.has("control_period_s") ? "control_period_s" : "physics_step_s";
+      m.fail(key, "expected control_period_s to be a whole multiple of physics_step_s (" +
+                      formatNumber(s.physics_step_s) + " s), found " + formatNumber(s.control_period_s) + " s");
+    }
+  }
+  {
+    const MapView o = m.map("origin");
+    o.allow({"lat_deg", "lon_deg"});
+    if (m.has("origin")) {
+      s.origin.lat_deg = o.requiredNumber("lat_deg", Range::closed(-90.0, 90.0));
+      s.origin.lon_deg = o.requiredNumber("lon_deg", Range::closed(-180.0, 180.0));
+    }
+  }
+  const Georef georef(s.origin);
+
+  if (m.has("vessel") && m.has("vessels")) m.fail("vessels", "expected either vessel or vessels, found both");
+  if (m.has("vessel")) {
+    s.vessels.push_back(readVessel(m.map("vessel"), VesselParams{}.name, georef));
+  } else if (m.has("vessels")) {
+    const std::vector<YAML::Node> items = readList(m, "vessels", true);
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      const MapView v(ctx, items[i], scenario_detail::joinPath("vessels", i));
+      s.vessels.push_back(readVessel(v, VesselParams{}.name + std::to_string(i), georef));
+      // vessels are told apart by name in outputs and messages
+      for (std::size_t j = 0; j < i; ++j) {
+        if (s.vessels[j].params.name == s.vessels[i].params.name) {
+          v.fail("name", "expected a name no other vessel has, found '" + s.vessels[i].params.name +
+                             "' (also the name of vessels." + std::to_string(j) + ")");
+        }
+      }
+    }
+  } else {
+    ctx.fail(root, "vessel", "expected a vessel map (or a vessels list), found neither");
+  }
+
+  s.environment = readEnvironment(m.map("environment"));
+  s.environment.seed = s.seed;
+
+  const MapView out = m.map("outputs");
+  out.allow({"timeseries", "summary", "steady_fraction"});
+  s.outputs.timeseries = out.boolean("timeseries", s.outputs.timeseries);
+  s.outputs.summary = out.boolean("summary", s.outputs.summary);
+  s.outputs.steady_fraction = out.number("steady_fraction", s.outputs.steady_fraction, Range::openClosed(0.0, 1.0));
+  return s;
+}
+
+int lineOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; }
+int columnOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.column + 1; }
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, lineOf(e.mark), columnOf(e.mark), "",
+                        "expected valid YAML, found a syntax error: " + e.msg);
+  }
+  if (docs.size() > 1) {
+    const YAML::Mark mark = docs[1].Mark();
+    throw ScenarioError(source, lineOf(mark), columnOf(mark), "",
+                        "expected one YAML document, found " + std::to_string(docs.size()));
+  }
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+
+  std::vector<Override> parsed;
+  for (const std::string& text : overrides) {
+    parsed.push_back(scenario_detail::parseOverride(text));
+    scenario_detail::applyOverride(root, parsed.back());
+  }
+  const Context ctx(source, std::move(parsed));
+  try {
+    return readScenario(ctx, root);
+  } catch (const YAML::Exception& e) {
+    // not expected: every read above checks the node type first
+    throw ScenarioError(source, lineOf(e.mark), columnOf(e.mark), "", std::string("YAML error: ") + e.msg);
+  }
+}
+
+Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) {
+    throw ScenarioError(path, 0, 0, "", std::string("cannot open scenario file: ") + std::strerror(errno));
+  }
+  std::string text;
+  char buf[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
+  const bool failed = std::ferror(f) != 0;
+  const int err = errno;
+  std::fclose(f);
+  if (failed) throw ScenarioError(path, 0, 0, "", std::string("cannot open scenario file: ") + std::strerror(err));
+  return parseScenario(text, path, overrides);
+}
+
+}  // namespace asvsim
