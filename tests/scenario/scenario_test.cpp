@@ -254,8 +254,8 @@ TEST(Scenario, AutopilotDefaultsFollowTheModel) {
   EXPECT_EQ(b.vessels[0].control.gains.steering, SteeringMode::kDifferential);
   EXPECT_TRUE(p.actuators.dynamic);
   EXPECT_EQ(p.actuators.rpm_time_constant_s, 0.1);
-  EXPECT_EQ(p.actuators.rpm_max, 992.0);
-  EXPECT_EQ(p.actuators.rpm_min, -992.0);
+  EXPECT_EQ(p.actuators.rpm_max, kOtterRpmMax);  // 992.5 rpm, otter.py n_max
+  EXPECT_EQ(p.actuators.rpm_min, kOtterRpmMin);  // -971.5 rpm
   EXPECT_EQ(p.hull.length_m, 2.0);
   EXPECT_EQ(p.hull.beam_m, 1.08);
 }

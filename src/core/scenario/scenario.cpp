@@ -49,11 +49,6 @@ using scenario_detail::MapView;
 using scenario_detail::Override;
 using scenario_detail::Range;
 
-// Otter propeller limits: fossen3dof.hpp has no kOtterRpmMax/kOtterRpmMin yet;
-// 992 rpm is the published maximum (DESIGN.md section 4). Replace with those
-// constants once the fossen3dof header defines them.
-constexpr double kOtterRpmLimit = 992.0;
-
 constexpr double kMaxDurationS = 1e7;
 constexpr double kMaxControlPeriodS = 10.0;
 constexpr double kMaxCurrentKn = 4.0;
@@ -88,7 +83,7 @@ constexpr std::array<CoefficientRow<SurgeYawParams>, 12> kSurgeYawCoefficients{{
 }};
 
 // to add a field of Fossen3DofParams to scenarios, add its row here
-constexpr std::array<CoefficientRow<Fossen3DofParams>, 18> kFossen3DofCoefficients{{
+constexpr std::array<CoefficientRow<Fossen3DofParams>, 19> kFossen3DofCoefficients{{
     {"mass_kg", &Fossen3DofParams::mass_kg, "kg", Range::positive()},
     {"xg_m", &Fossen3DofParams::xg_m, "m", Range::any()},
     {"Iz_kgm2", &Fossen3DofParams::Iz_kgm2, "kg m^2", Range::positive()},
@@ -98,6 +93,7 @@ constexpr std::array<CoefficientRow<Fossen3DofParams>, 18> kFossen3DofCoefficien
     {"Xu", &Fossen3DofParams::Xu, "N s/m", Range::nonNegative()},
     {"Yv", &Fossen3DofParams::Yv, "N s/m", Range::nonNegative()},
     {"Nr", &Fossen3DofParams::Nr, "N m s", Range::nonNegative()},
+    {"Nrr", &Fossen3DofParams::Nrr, "N m s^2", Range::nonNegative()},
     {"length_m", &Fossen3DofParams::length_m, "m", Range::positive()},
     {"draft_m", &Fossen3DofParams::draft_m, "m", Range::positive()},
     {"Cd_2d", &Fossen3DofParams::Cd_2d, "-", Range::nonNegative()},
@@ -157,8 +153,8 @@ ActuatorParams presetActuators(Model model) {
   ActuatorParams a;  // hydronet: the struct's defaults
   if (model == Model::kFossen3Dof) {
     // otter: propeller limits and lag after Fossen's otter.py (T_n = 0.1 s)
-    a.rpm_max = kOtterRpmLimit;
-    a.rpm_min = -kOtterRpmLimit;
+    a.rpm_max = kOtterRpmMax;
+    a.rpm_min = kOtterRpmMin;
     a.rudder_max_rad = degToRad(30.0);
     a.dynamic = true;
     a.rpm_time_constant_s = 0.1;
