@@ -118,9 +118,12 @@ TEST(Navigation, Seed43WaypointWithoutCurrent) {
     EXPECT_EQ(tr.samples[i].nl_rpm, 0.0);
     EXPECT_EQ(tr.samples[i].nr_rpm, 0.0);
   }
+  // it enters the 3 m circle at 1 m/s and coasts (m/|Xuu| ln(1 + |Xuu|/|Xu|) = 2.3 m) to a stop inside it
   const Sample& last = tr.samples.back();
-  EXPECT_LT(last.u_mps, 0.1);
-  EXPECT_LT(std::hypot(last.x_m - goal.x_m, last.y_m - goal.y_m), 3.0 + 15.0);
+  const double stop_distance = std::hypot(last.x_m - goal.x_m, last.y_m - goal.y_m);
+  std::printf("4.3: stopped %.2f m from the goal, u %.4f m/s\n", stop_distance, last.u_mps);
+  EXPECT_LT(last.u_mps, 0.05);
+  EXPECT_LT(stop_distance, 3.0);
 }
 
 TEST(Navigation, Seed44WaypointCrabsIntoTheCurrent) {
@@ -177,6 +180,243 @@ TEST(Navigation, FollowLineMissionHoldsTheLines) {
   }
   // the first leg starts 20 m off its line: the error is largest at the start
   EXPECT_GT(legs[0].max_xte_m, 19.0);
+}
+
+Scenario otterNavScenario(double duration_s) {
+  Scenario sc = navScenario(duration_s);
+  VesselConfig& v = sc.vessels[0];
+  v.params.dynamics = Fossen3DofParams{};
+  v.params.actuators.rpm_max = kOtterRpmMax;
+  v.params.actuators.rpm_min = kOtterRpmMin;
+  v.params.actuators.dynamic = true;
+  v.control.gains.steering = SteeringMode::kDifferential;
+  return sc;
+}
+
+TEST(Navigation, Seed43WithTheOtterSteeringByDifferentialThrust) {
+  Scenario sc = otterNavScenario(300.0);
+  const PointNed goal = atBearing(25.0, 300.0);
+  sc.vessels[0].control.mission = {waypoint(goal)};
+  const Trace tr = runTrace(sc);
+  const LegResult& leg = tr.summary.vessels[0].navigation->legs.at(0);
+  double max_xte = 0.0, min_speed = 1e9, dn_lo = 1e9, dn_hi = -1e9;
+  bool reached_min = false;
+  std::size_t arrival = 0;
+  for (; arrival < tr.samples.size() && tr.active[arrival]; ++arrival) {
+    const Sample& s = tr.samples[arrival];
+    if (s.u_mps >= 1.0) reached_min = true;
+    if (reached_min) min_speed = std::min(min_speed, s.u_mps);
+    if (s.t_s < 20.0) continue;
+    max_xte = std::max(max_xte, lineDistance({0, 0}, goal, {s.x_m, s.y_m}));
+    if (s.t_s < leg.t_reached_s - 20.0) {
+      dn_lo = std::min(dn_lo, s.nl_rpm - s.nr_rpm);
+      dn_hi = std::max(dn_hi, s.nl_rpm - s.nr_rpm);
+    }
+  }
+  std::printf("4.3 otter: t_reached %.1f s, max xte %.3f m (leg max %.3f), min speed %.3f m/s, nL-nR %.2f..%.2f rpm, "
+              "steady course %.2f sog %.3f\n",
+              leg.t_reached_s, max_xte, leg.max_xte_m, min_speed, dn_lo, dn_hi, leg.steady_course_deg, leg.steady_sog_mps);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_LT(max_xte, 1.0);
+  EXPECT_GE(min_speed, 1.0 - 0.02);
+  EXPECT_LT(dn_hi - dn_lo, 20.0);  // a steady differential thrust, the Otter's "rudder"
+  EXPECT_NEAR(leg.steady_course_deg, 25.0, 0.5);
+  EXPECT_NEAR(leg.steady_sog_mps, 1.5, 0.02);
+  ASSERT_LT(arrival, tr.samples.size());
+  // the Otter's propellers spin down with their first-order lag (0.1 s) once the command is 0
+  for (std::size_t i = arrival + 1; i < tr.samples.size(); ++i) {
+    if (tr.samples[i].t_s < tr.samples[arrival].t_s + 3.0) continue;
+    EXPECT_LT(std::abs(tr.samples[i].nl_rpm), 1e-6);
+    EXPECT_LT(std::abs(tr.samples[i].nr_rpm), 1e-6);
+  }
+}
+
+TEST(Navigation, Seed44WithTheOtter) {
+  Scenario sc = otterNavScenario(900.0);
+  sc.environment.current.manual_speed_mps = knotsToMps(2.0);
+  sc.environment.current.manual_toward_rad = degToRad(90.0);
+  const PointNed goal = atBearing(236.09, 300.0);
+  sc.vessels[0].control.mission = {waypoint(goal)};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  std::printf("4.4 otter: t_reached %.1f s, steady course %.3f heading %.3f sog %.3f, steady max xte %.3f, drift %.3f m/s toward %.2f\n",
+              leg.t_reached_s, leg.steady_course_deg, leg.steady_heading_deg, leg.steady_sog_mps, leg.steady_max_xte_m,
+              r.vessels[0].final.sog_mps, r.vessels[0].final.course_deg);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_NEAR(leg.steady_course_deg, 236.09, 1.0);
+  EXPECT_NEAR(leg.steady_heading_deg, 258.6, 1.5);
+  EXPECT_NEAR(r.vessels[0].final.sog_mps, knotsToMps(2.0), 0.01);
+}
+
+TEST(Navigation, Seed44WithIntegralLos) {
+  // no current estimate: the ILOS integral state learns the crab angle from the cross-track error
+  Scenario sc = navScenario(900.0);
+  sc.environment.current.manual_speed_mps = knotsToMps(2.0);
+  sc.environment.current.manual_toward_rad = degToRad(90.0);
+  sc.vessels[0].control.navigation.compensation = CurrentCompensation::kIntegralLos;
+  sc.vessels[0].control.mission = {waypoint(atBearing(236.09, 300.0))};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  std::printf("4.4 ILOS: t_reached %.1f s, steady course %.3f heading %.3f sog %.3f, max xte %.3f steady max xte %.3f\n",
+              leg.t_reached_s, leg.steady_course_deg, leg.steady_heading_deg, leg.steady_sog_mps, leg.max_xte_m,
+              leg.steady_max_xte_m);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_NEAR(leg.steady_course_deg, 236.09, 1.0);
+  EXPECT_NEAR(leg.steady_heading_deg, 258.6, 1.5);
+}
+
+TEST(Navigation, PlainLosLeavesACrossTrackOffsetInACurrent) {
+  // the reason for compensation: heading = LOS course gives e = Delta tan(crab) at steady state
+  Scenario sc = navScenario(900.0);
+  sc.environment.current.manual_speed_mps = knotsToMps(2.0);
+  sc.environment.current.manual_toward_rad = degToRad(90.0);
+  sc.vessels[0].control.navigation.compensation = CurrentCompensation::kNone;
+  sc.vessels[0].control.mission = {waypoint(atBearing(236.09, 300.0))};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  EXPECT_GT(leg.steady_max_xte_m, 0.5 * 10.0 * std::tan(degToRad(22.5)));
+}
+
+TEST(Navigation, GroundSpeedReferenceHoldsCruiseOverGround) {
+  // 1.5 m/s over ground to the north with 0.5 m/s toward east takes |(1.5, -0.5)| = 1.58 m/s through
+  // the water, within the rpm limit (the 4.4 geometry would take 2.4 m/s: more than 1000 rpm gives)
+  Scenario sc = navScenario(300.0);
+  sc.environment.current.manual_speed_mps = 0.5;
+  sc.environment.current.manual_toward_rad = degToRad(90.0);
+  MoveTo m = waypoint({300.0, 0.0});
+  m.params->speed_reference = SpeedReference::kGround;
+  sc.vessels[0].control.mission = {m};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  const double expected_heading = wrap360(radToDeg(std::atan2(-0.5, 1.5)));
+  std::printf("ground reference: steady course %.3f heading %.3f (expected %.3f) sog %.3f\n", leg.steady_course_deg,
+              leg.steady_heading_deg, expected_heading, leg.steady_sog_mps);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_NEAR(leg.steady_sog_mps, 1.5, 0.01);
+  EXPECT_NEAR(wrapPi(degToRad(leg.steady_course_deg)), 0.0, degToRad(0.5));
+  EXPECT_NEAR(leg.steady_heading_deg, expected_heading, 0.5);
+}
+
+TEST(Navigation, ArrivesWithTheRequestedHeading) {
+  Scenario sc = navScenario(300.0);
+  MoveTo m = waypoint({200.0, 0.0});
+  m.params->arrival_heading_rad = degToRad(60.0);
+  m.params->arrival_heading_tolerance_rad = degToRad(5.0);
+  sc.vessels[0].control.mission = {m};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  std::printf("arrival heading: reached %d at %.1f s, heading %.2f, error %.2f m\n", leg.reached, leg.t_reached_s,
+              leg.arrival_heading_deg, leg.arrival_error_m);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_NEAR(leg.arrival_heading_deg, 60.0, 5.0);
+  EXPECT_LE(leg.arrival_error_m, 3.0);
+}
+
+TEST(Navigation, RespectsTheMissionsMaximumYawRate) {
+  Scenario sc = navScenario(120.0);
+  sc.vessels[0].initial.u_mps = 1.5;
+  MoveTo m = waypoint({-100.0, 30.0});  // behind the vessel: a long turn
+  m.params->max_yaw_rate_radps = degToRad(4.0);
+  sc.vessels[0].control.mission = {m};
+  double max_rate = 0.0;
+  runScenario(sc, {[&](std::size_t, const Sample& s) { max_rate = std::max(max_rate, std::abs(s.r_dps)); }, {}});
+  EXPECT_LT(max_rate, 4.0 * 1.1);
+  EXPECT_GT(max_rate, 4.0 * 0.8);
+}
+
+TEST(Navigation, AddWpAppendsAtRunTime) {
+  Scenario sc = navScenario(400.0);
+  sc.vessels[0].control.mission = {waypoint({100.0, 0.0})};
+  ScenarioRun run(sc);
+  auto* nav = dynamic_cast<NavigationController*>(run.mutableController(0));
+  ASSERT_NE(nav, nullptr);
+  while (run.timeSeconds() < 10.0) run.stepControlPeriod();
+  nav->send(waypoint({100.0, 100.0}, MoveToFlag::kAddWp));
+  EXPECT_EQ(nav->pendingMoves(), 1u);
+  while (!run.done()) run.stepControlPeriod();
+  const std::vector<LegResult> legs = nav->legResults();
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_TRUE(legs[0].reached);
+  EXPECT_TRUE(legs[1].reached);
+  EXPECT_EQ(legs[1].index, 1u);
+  EXPECT_GT(legs[1].t_start_s, legs[0].t_reached_s - 1e-9);
+  EXPECT_NEAR(run.sample(0).y_m, 100.0, 20.0);
+}
+
+TEST(Navigation, NewWpReplacesTheBufferAtRunTime) {
+  Scenario sc = navScenario(300.0);
+  sc.vessels[0].control.mission = {waypoint({200.0, 0.0}), waypoint({200.0, 200.0})};
+  ScenarioRun run(sc);
+  auto* nav = dynamic_cast<NavigationController*>(run.mutableController(0));
+  while (run.timeSeconds() < 30.0) run.stepControlPeriod();
+  EXPECT_EQ(nav->pendingMoves(), 1u);
+  nav->send(waypoint({0.0, -100.0}, MoveToFlag::kNewWp));
+  while (!run.done()) run.stepControlPeriod();
+  const std::vector<LegResult> legs = nav->legResults();
+  ASSERT_EQ(legs.size(), 2u);  // the first leg aborted, the second never started, the new one reached
+  EXPECT_TRUE(legs[0].aborted);
+  EXPECT_FALSE(legs[0].reached);
+  EXPECT_NEAR(legs[0].t_end_s, 30.0, 0.06);
+  EXPECT_EQ(legs[1].index, 2u);
+  EXPECT_TRUE(legs[1].reached);
+  EXPECT_NEAR(legs[1].wp2.y_m, -100.0, 1e-12);
+  EXPECT_LT(std::hypot(run.sample(0).x_m, run.sample(0).y_m + 100.0), 20.0);
+}
+
+TEST(Navigation, NewWpInTheScenarioMissionClearsTheEntriesBeforeIt) {
+  const NavigationController nav(NavigationParams{}, AutopilotParams{},
+                                 {waypoint({10, 0}), waypoint({20, 0}), waypoint({30, 0}, MoveToFlag::kNewWp), waypoint({40, 0})});
+  EXPECT_EQ(nav.pendingMoves(), 2u);
+  EXPECT_FALSE(nav.active());
+}
+
+TEST(Navigation, RejectsAnInvalidMoveToAndKeepsItsBuffer) {
+  NavigationController nav(NavigationParams{}, AutopilotParams{}, {waypoint({10, 0})}, std::nullopt,
+                           [](double x, double) { return x < 1000.0; });
+  MoveTo bad = waypoint({2000.0, 0.0}, MoveToFlag::kNewWp);
+  EXPECT_THROW(nav.send(bad), std::invalid_argument);
+  MoveTo latlon = waypoint({}, MoveToFlag::kNewWp);
+  latlon.wp2 = LatLon{43.55, 10.28};
+  EXPECT_THROW(nav.send(latlon), std::invalid_argument);  // no georeference to convert it
+  EXPECT_EQ(nav.pendingMoves(), 1u);
+}
+
+TEST(Navigation, LatLonWaypointsConvertWithTheScenarioGeoreference) {
+  Scenario sc = navScenario(150.0);
+  const Georef geo(sc.origin);
+  const PointNed goal{150.0, 40.0};
+  MoveTo m = waypoint({});
+  m.wp2 = geo.toLatLon(goal);
+  sc.vessels[0].control.mission = {m};
+  const RunSummary r = runScenario(sc);
+  const LegResult& leg = r.vessels[0].navigation->legs.at(0);
+  EXPECT_TRUE(leg.reached);
+  EXPECT_NEAR(leg.wp2.x_m, goal.x_m, 1e-6);
+  EXPECT_NEAR(leg.wp2.y_m, goal.y_m, 1e-6);
+}
+
+TEST(Navigation, DefaultParametersApplyToAMoveToWithoutItsOwn) {
+  Scenario sc = navScenario(200.0);
+  sc.vessels[0].control.navigation.defaults.cruise_speed_mps = 1.0;
+  sc.vessels[0].control.navigation.defaults.min_speed_mps = 0.5;
+  MoveTo m = waypoint({300.0, 0.0});
+  m.params.reset();
+  sc.vessels[0].control.mission = {m};
+  const RunSummary r = runScenario(sc);
+  EXPECT_NEAR(r.vessels[0].navigation->legs.at(0).steady_sog_mps, 1.0, 0.01);
+}
+
+TEST(Navigation, RunsAreDeterministicAndClonesContinueIdentically) {
+  Scenario sc = navScenario(60.0);
+  sc.environment.current.manual_speed_mps = 0.5;
+  sc.vessels[0].control.mission = {waypoint({100.0, 50.0}), line({100, 50}, {0, 100})};
+  ScenarioRun a(sc);
+  while (a.timeSeconds() < 20.0) a.stepControlPeriod();
+  ScenarioRun b(a);
+  while (!a.done()) a.stepControlPeriod();
+  while (!b.done()) b.stepControlPeriod();
+  EXPECT_EQ(stateHash(a.state()), stateHash(b.state()));
+  EXPECT_EQ(runScenario(sc).state_hash, runScenario(sc).state_hash);
 }
 
 }  // namespace
