@@ -8,7 +8,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "asvsim/core/units.hpp"
+#include "asvsim/io/recorder.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sim/runner.hpp"
 
@@ -417,6 +420,29 @@ TEST(Navigation, RunsAreDeterministicAndClonesContinueIdentically) {
   while (!b.done()) b.stepControlPeriod();
   EXPECT_EQ(stateHash(a.state()), stateHash(b.state()));
   EXPECT_EQ(runScenario(sc).state_hash, runScenario(sc).state_hash);
+}
+
+TEST(Navigation, SummaryJsonCarriesTheLegs) {
+  Scenario sc = navScenario(200.0);
+  sc.vessels[0].control.mission = {waypoint({100.0, 0.0}), waypoint({100.0, 500.0})};
+  const nlohmann::json j = nlohmann::json::parse(summaryToJson(runScenario(sc)));
+  ASSERT_TRUE(j.contains("navigation"));
+  const nlohmann::json& legs = j["navigation"]["legs"];
+  ASSERT_EQ(legs.size(), 2u);
+  EXPECT_TRUE(legs[0]["reached"].get<bool>());
+  EXPECT_GT(legs[0]["t_reached_s"].get<double>(), 60.0);
+  for (const char* key : {"max_xte_m", "rms_xte_m", "arrival_error_m", "steady_course_deg", "steady_heading_deg", "steady_sog_mps"}) {
+    EXPECT_TRUE(legs[0][key].is_number()) << key;
+  }
+  // the second leg is still running when the run ends
+  EXPECT_FALSE(legs[1]["reached"].get<bool>());
+  EXPECT_FALSE(legs[1]["finished"].get<bool>());
+  EXPECT_TRUE(legs[1]["t_reached_s"].is_null());
+  EXPECT_EQ(j["vessels"][0]["navigation"], j["navigation"]);
+  // a vessel without the navigation has no navigation object
+  Scenario ap = navScenario(1.0);
+  ap.vessels[0].control.mode = ControlConfig::Mode::kAutopilot;
+  EXPECT_FALSE(nlohmann::json::parse(summaryToJson(runScenario(ap))).contains("navigation"));
 }
 
 }  // namespace
