@@ -4,6 +4,7 @@ file(GLOB_RECURSE ASVSIM_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_
 foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
   target_compile_definitions(${name} PRIVATE
     ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -7,21 +7,16 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/sim/runner.hpp"
+#include "support/calm_sea.hpp"
 
 namespace asvsim {
 namespace {
 
 Scenario autopilotScenario(double heading_deg, double speed_mps, double duration_s) {
-  Scenario sc;
-  sc.name = "autopilot";
-  sc.duration_s = duration_s;
-  sc.environment.current.manual = true;
-  sc.environment.wind.manual = true;
-  sc.environment.waves.mode = WaveParams::Mode::kOff;
-  VesselConfig v;
-  v.control.mode = ControlConfig::Mode::kAutopilot;
-  v.control.setpoints.push_back({0.0, AutopilotSetpoint{degToRad(heading_deg), speed_mps, false}});
-  sc.vessels.push_back(v);
+  Scenario sc = test::calmSea(duration_s, "autopilot");
+  ControlConfig& c = sc.vessels[0].control;
+  c.mode = ControlConfig::Mode::kAutopilot;
+  c.setpoints.push_back({0.0, AutopilotSetpoint{degToRad(heading_deg), speed_mps, false}});
   return sc;
 }
 

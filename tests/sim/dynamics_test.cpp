@@ -9,21 +9,14 @@
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/sim/simulation.hpp"
+#include "support/calm_sea.hpp"
 
 namespace asvsim {
 namespace {
 
 Scenario directScenario(double rpm_left, double rpm_right, double rudder_deg, double duration_s) {
-  Scenario sc;
-  sc.name = "test";
-  sc.duration_s = duration_s;
-  sc.environment.current.manual = true;
-  sc.environment.wind.manual = true;
-  sc.environment.waves.mode = WaveParams::Mode::kOff;
-  VesselConfig v;
-  v.control.mode = ControlConfig::Mode::kDirect;
-  v.control.direct.push_back({0.0, ActuatorCommand{degToRad(rudder_deg), rpm_left, rpm_right}});
-  sc.vessels.push_back(v);
+  Scenario sc = test::calmSea(duration_s);
+  sc.vessels[0].control.direct.push_back({0.0, ActuatorCommand{degToRad(rudder_deg), rpm_left, rpm_right}});
   return sc;
 }
 

@@ -7,24 +7,19 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/sim/runner.hpp"
+#include "support/calm_sea.hpp"
 
 namespace asvsim {
 namespace {
 
 Scenario otterScenario(double duration_s) {
-  Scenario sc;
-  sc.name = "otter";
-  sc.duration_s = duration_s;
-  sc.environment.current.manual = true;
-  sc.environment.wind.manual = true;
-  sc.environment.waves.mode = WaveParams::Mode::kOff;
-  VesselConfig v;
+  Scenario sc = test::calmSea(duration_s, "otter");
+  VesselConfig& v = sc.vessels[0];
   v.params.dynamics = Fossen3DofParams{};
   v.params.actuators.rpm_max = kOtterRpmMax;
   v.params.actuators.rpm_min = kOtterRpmMin;
   v.params.actuators.dynamic = true;
   v.control.gains.steering = SteeringMode::kDifferential;
-  sc.vessels.push_back(v);
   return sc;
 }
 

@@ -1,0 +1,20 @@
+#pragma once
+// Test scenarios built as structs: a calm sea (manual zero current and wind,
+// no waves) with one default vessel, which each test then adjusts.
+
+#include "asvsim/scenario/scenario.hpp"
+
+namespace asvsim::test {
+
+inline Scenario calmSea(double duration_s, const char* name = "test") {
+  Scenario sc;
+  sc.name = name;
+  sc.duration_s = duration_s;
+  sc.environment.current.manual = true;
+  sc.environment.wind.manual = true;
+  sc.environment.waves.mode = WaveParams::Mode::kOff;
+  sc.vessels.emplace_back();
+  return sc;
+}
+
+}  // namespace asvsim::test
