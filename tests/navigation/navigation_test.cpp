@@ -14,20 +14,14 @@
 #include "asvsim/io/recorder.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sim/runner.hpp"
+#include "support/calm_sea.hpp"
 
 namespace asvsim {
 namespace {
 
 Scenario navScenario(double duration_s) {
-  Scenario sc;
-  sc.name = "navigation";
-  sc.duration_s = duration_s;
-  sc.environment.current.manual = true;
-  sc.environment.wind.manual = true;
-  sc.environment.waves.mode = WaveParams::Mode::kOff;
-  VesselConfig v;
-  v.control.mode = ControlConfig::Mode::kNavigation;
-  sc.vessels.push_back(v);
+  Scenario sc = test::calmSea(duration_s, "navigation");
+  sc.vessels[0].control.mode = ControlConfig::Mode::kNavigation;
   return sc;
 }
 
