@@ -188,3 +188,49 @@ TEST(BadInput, BadCommandLine) {
 }
 
 }  // namespace
+
+namespace {
+
+// seed chapter 4.3/4.4 through the shipped scenario files and the CLI
+TEST(Validation, Seed43Waypoint) {
+  const auto j = runValidation("validation/4.3-waypoint.yaml", "43");
+  const auto& leg = j["navigation"]["legs"][0];
+  EXPECT_TRUE(leg["reached"].get<bool>());
+  EXPECT_LE(leg["arrival_error_m"].get<double>(), 3.0);
+  EXPECT_NEAR(leg["steady_course_deg"].get<double>(), 25.0, 1.0);
+  EXPECT_LT(leg["steady_max_xte_m"].get<double>(), 1.0);
+  EXPECT_EQ(j["final"]["nl_rpm"].get<double>(), 0.0);
+  EXPECT_EQ(j["final"]["nr_rpm"].get<double>(), 0.0);
+}
+
+TEST(Validation, Seed44WaypointWithCurrent) {
+  const auto j = runValidation("validation/4.4-waypoint-current.yaml", "44");
+  const auto& leg = j["navigation"]["legs"][0];
+  EXPECT_TRUE(leg["reached"].get<bool>());
+  EXPECT_NEAR(leg["steady_course_deg"].get<double>(), 236.09, 1.0);
+  EXPECT_NEAR(leg["steady_heading_deg"].get<double>(), 258.6, 1.5);
+  // after arrival the motors stop and the current carries the vessel east
+  EXPECT_EQ(j["final"]["nl_rpm"].get<double>(), 0.0);
+  EXPECT_NEAR(j["final"]["sog_mps"].get<double>(), 2.0 * 1852.0 / 3600.0, 0.01);
+  EXPECT_NEAR(j["final"]["course_deg"].get<double>(), 90.0, 1.0);
+}
+
+TEST(Validation, FollowLineOffLivornoHarbour) {
+  const auto j = runValidation("livorno-harbour-follow-line.yaml", "followline");
+  const auto& legs = j["navigation"]["legs"];
+  ASSERT_EQ(legs.size(), 4u);
+  for (const auto& leg : legs) {
+    EXPECT_TRUE(leg["reached"].get<bool>()) << leg.dump();
+    EXPECT_LT(leg["steady_max_xte_m"].get<double>(), 1.0) << leg.dump();
+  }
+}
+
+TEST(BadInput, MinSpeedAboveCruiseSpeed) {
+  const CliResult r = runBad(
+      "vessel:\n  control:\n    mode: navigation\n    mission:\n"
+      "      - {mode: waypoint, wp2: {x_m: 100, y_m: 0}, cruise_speed_mps: 1.0, min_speed_mps: 1.5}\n",
+      "minspeed");
+  expectOneErrorLine(r, "vessel.control.mission.0.min_speed_mps: expected min_speed_mps <= cruise_speed_mps");
+}
+
+}  // namespace

@@ -296,10 +296,105 @@ AutopilotParams readGains(const MapView& m, Model model, const ActuatorParams& a
   return g;
 }
 
+/// A waypoint: {x_m, y_m} (world frame) or {lat_deg, lon_deg}, kept as given
+/// (the navigation converts lat/lon with the scenario's georeference).
+Waypoint readWaypoint(const MapView& m) {
+  m.allow({"x_m", "y_m", "lat_deg", "lon_deg"});
+  const bool geo = m.has("lat_deg") || m.has("lon_deg");
+  if (geo && (m.has("x_m") || m.has("y_m"))) {
+    m.fail(m.has("lat_deg") ? "lat_deg" : "lon_deg", "expected either x_m/y_m or lat_deg/lon_deg, found both");
+  }
+  if (geo) {
+    return LatLon{m.requiredNumber("lat_deg", Range::closed(-90.0, 90.0), "with lon_deg"),
+                  m.requiredNumber("lon_deg", Range::closed(-180.0, 180.0), "with lat_deg")};
+  }
+  return PointNed{m.requiredNumber("x_m", Range::closed(-1e7, 1e7), "with y_m"),
+                  m.requiredNumber("y_m", Range::closed(-1e7, 1e7), "with x_m")};
+}
+
+const std::vector<std::string_view> kMoveToParamKeys{"cruise_speed_mps", "min_speed_mps", "speed_reference",
+                                                     "max_yaw_rate_dps", "tolerance_m", "arrival_heading_deg",
+                                                     "arrival_heading_tolerance_deg"};
+
+/// The moveTo parameters present in `m`, each absent one keeping its value in `p`.
+MoveToParams readMoveToParams(const MapView& m, MoveToParams p) {
+  p.cruise_speed_mps = m.number("cruise_speed_mps", p.cruise_speed_mps, Range::openClosed(0.0, kMaxAutopilotSpeedMps));
+  p.min_speed_mps = m.number("min_speed_mps", p.min_speed_mps, Range::closed(0.0, kMaxAutopilotSpeedMps));
+  if (p.min_speed_mps > p.cruise_speed_mps) {
+    m.fail(m.has("min_speed_mps") ? "min_speed_mps" : "cruise_speed_mps",
+           "expected min_speed_mps <= cruise_speed_mps, found min " + formatNumber(p.min_speed_mps) + " > cruise " +
+               formatNumber(p.cruise_speed_mps));
+  }
+  p.speed_reference = m.choice("speed_reference", p.speed_reference,
+                               {{"water", SpeedReference::kWater}, {"ground", SpeedReference::kGround}});
+  if (const auto dps = m.optionalNumber("max_yaw_rate_dps", Range::closed(0.0, 180.0))) p.max_yaw_rate_radps = degToRad(*dps);
+  p.tolerance_m = m.number("tolerance_m", p.tolerance_m, Range::openClosed(0.0, 1e4));
+  if (const auto h = optionalAngle(m, "arrival_heading_deg")) p.arrival_heading_rad = *h;
+  if (const auto tol = m.optionalNumber("arrival_heading_tolerance_deg", Range::closed(0.0, 180.0))) {
+    p.arrival_heading_tolerance_rad = degToRad(*tol);
+  }
+  return p;
+}
+
+NavigationParams readNavigation(const MapView& m) {
+  m.allow({"lookahead_m", "compensation", "ilos_sigma", "current_filter_time_s", "slowdown_distance_m",
+           "approach_distance_m", "defaults"});
+  NavigationParams n;
+  n.lookahead_m = m.number("lookahead_m", n.lookahead_m, Range::openClosed(0.0, 1e4));
+  n.compensation = m.choice("compensation", n.compensation,
+                            {{"course", CurrentCompensation::kCourse},
+                             {"integral_los", CurrentCompensation::kIntegralLos},
+                             {"none", CurrentCompensation::kNone}});
+  n.ilos_sigma = m.number("ilos_sigma", n.ilos_sigma, Range::nonNegative());
+  n.current_filter_time_s = m.number("current_filter_time_s", n.current_filter_time_s, Range::openClosed(0.0, 1e4));
+  n.slowdown_distance_m = m.number("slowdown_distance_m", n.slowdown_distance_m, Range::closed(0.0, 1e4));
+  n.approach_distance_m = m.number("approach_distance_m", n.approach_distance_m, Range::closed(0.0, 1e4));
+  const MapView d = m.map("defaults");
+  d.allow(kMoveToParamKeys);
+  n.defaults = readMoveToParams(d, n.defaults);
+  return n;
+}
+
+/// One moveTo of a mission. Parameters given in the entry are the user's
+/// values (the popup's "user defined"); none given means the navigation's defaults.
+MoveTo readMoveTo(const MapView& m, const NavigationParams& nav) {
+  m.allow(withKeys({"mode", "flag", "wp1", "wp2"}, kMoveToParamKeys));
+  MoveTo mv;
+  mv.mode = m.choice("mode", MoveToMode::kWaypoint,
+                     {{"waypoint", MoveToMode::kWaypoint}, {"follow_line", MoveToMode::kFollowLine}});
+  mv.flag = m.choice("flag", MoveToFlag::kAddWp, {{"add_wp", MoveToFlag::kAddWp}, {"new_wp", MoveToFlag::kNewWp}});
+  if (!m.has("wp2")) m.failHere("expected key 'wp2' (the goal), found none");
+  mv.wp2 = readWaypoint(m.map("wp2"));
+  if (mv.mode == MoveToMode::kFollowLine) {
+    if (!m.has("wp1")) m.failHere("expected key 'wp1' (the start of the line) in mode follow_line, found none");
+    mv.wp1 = readWaypoint(m.map("wp1"));
+  } else if (m.has("wp1")) {
+    m.fail("wp1", "expected no wp1 in mode waypoint (the leg starts where the vessel is), found one");
+  }
+  bool user = false;
+  for (std::string_view k : kMoveToParamKeys) user = user || m.has(k);
+  if (user) mv.params = readMoveToParams(m, nav.defaults);
+  if (const std::string err = validateMoveTo(mv); !err.empty()) m.failHere("expected a valid moveTo: " + err);
+  return mv;
+}
+
 ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a) {
   ControlConfig c;
   c.mode = m.choice("mode", ControlConfig::Mode::kDirect,
-                    {{"direct", ControlConfig::Mode::kDirect}, {"autopilot", ControlConfig::Mode::kAutopilot}});
+                    {{"direct", ControlConfig::Mode::kDirect},
+                     {"autopilot", ControlConfig::Mode::kAutopilot},
+                     {"navigation", ControlConfig::Mode::kNavigation}});
+  if (c.mode == ControlConfig::Mode::kNavigation) {
+    m.allow({"mode", "gains", "navigation", "mission"}, "in mode navigation");
+    c.gains = readGains(m.map("gains"), model, a);
+    c.navigation = readNavigation(m.map("navigation"));
+    const std::vector<YAML::Node> mission = readList(m, "mission", false);
+    for (std::size_t i = 0; i < mission.size(); ++i) {
+      c.mission.push_back(
+          readMoveTo(MapView(m.context(), mission[i], scenario_detail::joinPath(m.path("mission"), i)), c.navigation));
+    }
+    return c;
+  }
   const bool direct = c.mode == ControlConfig::Mode::kDirect;
   const std::vector<std::string_view>& fields = direct ? kDirectFields : kAutopilotFields;
   const std::string note = direct ? "in mode direct" : "in mode autopilot";
