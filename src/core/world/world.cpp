@@ -1,0 +1,259 @@
+#include "asvsim/world/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "asvsim/core/units.hpp"
+
+namespace asvsim {
+
+namespace {
+
+std::string describe(const char* what, std::uint32_t index, std::uint32_t generation) {
+  return std::string(what) + " id (index " + std::to_string(index) + ", generation " + std::to_string(generation) + ")";
+}
+
+}  // namespace
+
+std::array<Vec2, 7> heptagonHull(double length_m, double width_m) {
+  const double l = length_m, w = 0.5 * width_m;
+  return {Vec2{0.5 * l, 0.0}, Vec2{l / 6.0, w}, Vec2{-l / 3.0, w}, Vec2{-0.5 * l, 0.8 * w},
+          Vec2{-0.5 * l, -0.8 * w}, Vec2{-l / 3.0, -w}, Vec2{l / 6.0, -w}};
+}
+
+World::World(std::shared_ptr<const LandMap> map, WorldParams params) : map_(std::move(map)), params_(params) {
+  if (!map_) throw std::invalid_argument("World: the map is null");
+  if (!(params_.boat_cell_m > 0.0) || params_.boat_block_cells < 1) throw std::invalid_argument("World: bad boat grid parameters");
+  boat_grid_ = BlockedGrid::make(map_->bounds, params_.boat_cell_m, params_.boat_block_cells);
+  block_slot_.assign(static_cast<std::size_t>(boat_grid_.blocks.nx) * static_cast<std::size_t>(boat_grid_.blocks.ny), -1);
+}
+
+// ---------------------------------------------------------------- boats
+
+void World::updateHull(Boat& b) const {
+  const auto body = heptagonHull(b.def.length_m, b.def.width_m);
+  const double c = std::cos(b.state.heading_rad), s = std::sin(b.state.heading_rad);
+  b.box = Box2{};
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    // body x forward, y starboard -> NED with heading psi
+    b.hull[i] = {b.state.x_m + c * body[i].x - s * body[i].y, b.state.y_m + s * body[i].x + c * body[i].y};
+    b.box.add(b.hull[i]);
+  }
+}
+
+std::vector<std::uint32_t>& World::cellList(int ix, int iy) {
+  const std::size_t b = static_cast<std::size_t>(boat_grid_.blockIndex(ix / boat_grid_.block, iy / boat_grid_.block));
+  if (block_slot_[b] < 0) {
+    block_slot_[b] = static_cast<std::int32_t>(blocks_.size());
+    BoatBlock blk;
+    blk.cells.resize(static_cast<std::size_t>(boat_grid_.block) * static_cast<std::size_t>(boat_grid_.block));
+    blocks_.push_back(std::move(blk));
+  }
+  return blocks_[static_cast<std::size_t>(block_slot_[b])].cells[static_cast<std::size_t>(boat_grid_.localIndex(ix, iy))];
+}
+
+const std::vector<std::uint32_t>* World::cellListIfAny(int ix, int iy) const {
+  const std::size_t b = static_cast<std::size_t>(boat_grid_.blockIndex(ix / boat_grid_.block, iy / boat_grid_.block));
+  const std::int32_t s = block_slot_[b];
+  if (s < 0) return nullptr;
+  const auto& list = blocks_[static_cast<std::size_t>(s)].cells[static_cast<std::size_t>(boat_grid_.localIndex(ix, iy))];
+  return list.empty() ? nullptr : &list;
+}
+
+void World::indexInsert(std::uint32_t slot) {
+  BoatSlot& bs = boats_[slot];
+  const GridGeometry& g = boat_grid_.cells;
+  bs.cx0 = g.cellX(bs.boat.box.min_x);
+  bs.cx1 = g.cellX(bs.boat.box.max_x);
+  bs.cy0 = g.cellY(bs.boat.box.min_y);
+  bs.cy1 = g.cellY(bs.boat.box.max_y);
+  for (int ix = bs.cx0; ix <= bs.cx1; ++ix)
+    for (int iy = bs.cy0; iy <= bs.cy1; ++iy) {
+      cellList(ix, iy).push_back(slot);
+      const std::size_t b = static_cast<std::size_t>(boat_grid_.blockIndex(ix / boat_grid_.block, iy / boat_grid_.block));
+      ++blocks_[static_cast<std::size_t>(block_slot_[b])].count;
+    }
+}
+
+void World::indexRemove(std::uint32_t slot) {
+  BoatSlot& bs = boats_[slot];
+  for (int ix = bs.cx0; ix <= bs.cx1; ++ix)
+    for (int iy = bs.cy0; iy <= bs.cy1; ++iy) {
+      auto& list = cellList(ix, iy);
+      const auto it = std::find(list.begin(), list.end(), slot);
+      if (it != list.end()) {
+        *it = list.back();
+        list.pop_back();
+        const std::size_t b = static_cast<std::size_t>(boat_grid_.blockIndex(ix / boat_grid_.block, iy / boat_grid_.block));
+        --blocks_[static_cast<std::size_t>(block_slot_[b])].count;
+      }
+    }
+  bs.cx1 = bs.cx0 - 1;  // listed nowhere
+}
+
+void World::reindex(std::uint32_t slot) {
+  BoatSlot& bs = boats_[slot];
+  const GridGeometry& g = boat_grid_.cells;
+  // most steps move a boat by centimetres: its cells do not change
+  if (g.cellX(bs.boat.box.min_x) == bs.cx0 && g.cellX(bs.boat.box.max_x) == bs.cx1 && g.cellY(bs.boat.box.min_y) == bs.cy0 &&
+      g.cellY(bs.boat.box.max_y) == bs.cy1)
+    return;
+  indexRemove(slot);
+  indexInsert(slot);
+}
+
+BoatId World::addBoat(const BoatDef& def) {
+  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.height_m >= 0.0) || !(def.draft_m >= 0.0))
+    throw std::invalid_argument("addBoat: length and width must be > 0, height and draft >= 0 (got length " + std::to_string(def.length_m) +
+                                " m, width " + std::to_string(def.width_m) + " m)");
+  if (!map_->inBounds({def.x_m, def.y_m}))
+    throw std::invalid_argument("addBoat: position (" + std::to_string(def.x_m) + ", " + std::to_string(def.y_m) + ") m is off the map");
+  std::uint32_t slot;
+  if (!free_boats_.empty()) {
+    slot = free_boats_.back();
+    free_boats_.pop_back();
+  } else {
+    slot = static_cast<std::uint32_t>(boats_.size());
+    boats_.emplace_back();
+  }
+  BoatSlot& bs = boats_[slot];
+  bs.live = true;
+  bs.boat.def = def;
+  bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0};
+  updateHull(bs.boat);
+  indexInsert(slot);
+  ++boat_count_;
+  return BoatId{slot, bs.generation};
+}
+
+const World::BoatSlot& World::liveSlot(BoatId id) const {
+  if (!contains(id)) {
+    if (id.valid() && id.index < boats_.size())
+      throw std::invalid_argument("stale " + describe("boat", id.index, id.generation) + ": the slot is now at generation " +
+                                  std::to_string(boats_[id.index].generation) + (boats_[id.index].live ? "" : " and empty"));
+    throw std::invalid_argument("unknown " + describe("boat", id.index, id.generation));
+  }
+  return boats_[id.index];
+}
+World::BoatSlot& World::liveSlot(BoatId id) { return const_cast<BoatSlot&>(static_cast<const World*>(this)->liveSlot(id)); }
+
+bool World::contains(BoatId id) const {
+  return id.valid() && id.index < boats_.size() && boats_[id.index].live && boats_[id.index].generation == id.generation;
+}
+
+bool World::removeBoat(BoatId id) {
+  if (!contains(id)) return false;
+  indexRemove(id.index);
+  BoatSlot& bs = boats_[id.index];
+  bs.live = false;
+  ++bs.generation;
+  free_boats_.push_back(id.index);
+  --boat_count_;
+  return true;
+}
+
+const Boat& World::boat(BoatId id) const { return liveSlot(id).boat; }
+
+void World::moveBoat(BoatId id, double x_m, double y_m, double heading_rad) {
+  BoatSlot& bs = liveSlot(id);
+  if (!map_->inBounds({x_m, y_m}))
+    throw std::invalid_argument("moveBoat: position (" + std::to_string(x_m) + ", " + std::to_string(y_m) + ") m is off the map");
+  bs.boat.state.x_m = x_m;
+  bs.boat.state.y_m = y_m;
+  bs.boat.state.heading_rad = wrapTwoPi(heading_rad);
+  updateHull(bs.boat);
+  reindex(id.index);
+}
+
+void World::setBoatSpeed(BoatId id, double speed_mps) { liveSlot(id).boat.state.speed_mps = speed_mps; }
+
+std::vector<BoatId> World::boatIds() const {
+  std::vector<BoatId> ids;
+  ids.reserve(boat_count_);
+  forEachBoat([&](const Boat&, BoatId id) { ids.push_back(id); });
+  return ids;
+}
+
+void World::stepTraffic(const WaveState& waves, double dt_s) {
+  const bool wavy = waves.period_s > 0.0 && waves.amplitude_m != 0.0;
+  for (std::uint32_t slot = 0; slot < boats_.size(); ++slot) {
+    BoatSlot& bs = boats_[slot];
+    if (!bs.live) continue;
+    BoatState& st = bs.boat.state;
+    const double c = std::cos(st.heading_rad), s = std::sin(st.heading_rad);
+    const double step = st.speed_mps * dt_s;
+    const double nx = st.x_m + c * step, ny = st.y_m + s * step;
+    // bow and shoulders at the new position, on the side the boat moves toward
+    const auto body = heptagonHull(bs.boat.def.length_m, bs.boat.def.width_m);
+    const double dir = step >= 0.0 ? 1.0 : -1.0;
+    bool blocked = false;
+    for (int k : {0, 1, 6}) {
+      const Vec2 b{dir * body[static_cast<std::size_t>(k)].x, body[static_cast<std::size_t>(k)].y};
+      const Vec2 p{nx + c * b.x - s * b.y, ny + s * b.x + c * b.y};
+      if (!map_->inBounds(p) || map_->isLand(p)) {
+        blocked = true;
+        break;
+      }
+    }
+    if (blocked) {
+      st.heading_rad = wrapTwoPi(st.heading_rad + kPi);
+    } else {
+      st.x_m = nx;
+      st.y_m = ny;
+    }
+    st.heave_m = wavy ? waveElevation(waves, st.x_m, st.y_m) : 0.0;
+    updateHull(bs.boat);
+    reindex(slot);
+  }
+}
+
+// ---------------------------------------------------------------- shallows
+
+ShallowId World::addShallow(const ShallowDef& def) {
+  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.depth_m >= 0.0))
+    throw std::invalid_argument("addShallow: length and width must be > 0 and depth >= 0");
+  std::uint32_t slot;
+  if (!free_shallows_.empty()) {
+    slot = free_shallows_.back();
+    free_shallows_.pop_back();
+  } else {
+    slot = static_cast<std::uint32_t>(shallows_.size());
+    shallows_.emplace_back();
+  }
+  shallows_[slot].def = def;
+  shallows_[slot].live = true;
+  return ShallowId{slot, shallows_[slot].generation};
+}
+
+bool World::contains(ShallowId id) const {
+  return id.valid() && id.index < shallows_.size() && shallows_[id.index].live && shallows_[id.index].generation == id.generation;
+}
+
+bool World::removeShallow(ShallowId id) {
+  if (!contains(id)) return false;
+  shallows_[id.index].live = false;
+  ++shallows_[id.index].generation;
+  free_shallows_.push_back(id.index);
+  return true;
+}
+
+const ShallowDef& World::shallow(ShallowId id) const {
+  if (!contains(id)) throw std::invalid_argument("stale or unknown " + describe("shallow", id.index, id.generation));
+  return shallows_[id.index].def;
+}
+
+void World::setShallow(ShallowId id, const ShallowDef& def) {
+  if (!contains(id)) throw std::invalid_argument("stale or unknown " + describe("shallow", id.index, id.generation));
+  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.depth_m >= 0.0))
+    throw std::invalid_argument("setShallow: length and width must be > 0 and depth >= 0");
+  shallows_[id.index].def = def;
+}
+
+std::vector<ShallowId> World::shallowIds() const {
+  std::vector<ShallowId> ids;
+  forEachShallow([&](const ShallowDef&, ShallowId id) { ids.push_back(id); });
+  return ids;
+}
+
+}  // namespace asvsim
