@@ -1,0 +1,81 @@
+#include "asvsim/sensors/nav_sensors.hpp"
+
+#include <gtest/gtest.h>
+
+#include "../world/test_maps.hpp"
+#include "asvsim/core/units.hpp"
+#include "asvsim/sensors/laser.hpp"
+#include "asvsim/sensors/scheduler.hpp"
+#include "asvsim/sensors/sonar.hpp"
+
+using namespace asvsim;
+using asvsim::testing::openSeaMap;
+
+TEST(Gps, PositionSpeedAndCourse) {
+  const Georef g({43.55, 10.30});
+  VesselPose pose;
+  pose.x_m = 111.1;  // about 0.001 deg of latitude
+  pose.vn_mps = -1.0;
+  pose.ve_mps = 1.0;
+  const GpsFix f = readGps({}, g, pose);
+  EXPECT_NEAR(f.position.lat_deg, 43.551, 1e-5);
+  EXPECT_NEAR(f.position.lon_deg, 10.30, 1e-9);
+  EXPECT_NEAR(f.sog_mps, std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(f.cog_rad, degToRad(135.0), 1e-12);
+}
+
+TEST(Gps, NoiseIsDeterministicBySeed) {
+  const Georef g({43.55, 10.30});
+  GpsParams p;
+  p.position_std_m = 2.0;
+  p.sog_std_mps = 0.05;
+  Rng a(5), b(5), c(6);
+  const GpsFix fa = readGps(p, g, {}, &a), fb = readGps(p, g, {}, &b), fc = readGps(p, g, {}, &c);
+  EXPECT_EQ(fa.position.lat_deg, fb.position.lat_deg);
+  EXPECT_EQ(fa.sog_mps, fb.sog_mps);
+  EXPECT_NE(fa.position.lat_deg, fc.position.lat_deg);
+  EXPECT_THROW(readGps(p, g, {}, nullptr), std::invalid_argument);
+  // the spread is the configured one
+  Rng r(1);
+  double s2 = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) {
+    const PointNed q = g.toNed(readGps(p, g, {}, &r).position);
+    s2 += q.x_m * q.x_m;
+  }
+  EXPECT_NEAR(std::sqrt(s2 / n), 2.0, 0.1);
+}
+
+TEST(Compass, WrapsHeading) {
+  VesselPose pose;
+  pose.psi_rad = -0.5;
+  EXPECT_NEAR(readCompass({}, pose), kTwoPi - 0.5, 1e-12);
+}
+
+TEST(DepthSounder, BathymetryAndShallows) {
+  World w(openSeaMap());
+  DepthSounderParams p;
+  p.transducer_depth_m = 0.3;
+  EXPECT_NEAR(readDepth(p, w, {}), 19.7, 1e-12);
+  ShallowDef s;
+  s.depth_m = 1.5;
+  w.addShallow(s);
+  EXPECT_NEAR(readDepth(p, w, {}), 1.2, 1e-12);
+  VesselPose away;
+  away.x_m = 100;
+  EXPECT_NEAR(readDepth(p, w, away), 19.7, 1e-12);
+}
+
+// laser at 40 Hz, GPS at 1 Hz, sonar pings at 2 * 25 / 1500 s, over 1 s of 10 ms ticks
+TEST(RateScheduler, RunsEachTaskAtItsRate) {
+  RateScheduler sched;
+  const auto laser = sched.add("laser", laserPeriodNs(hokuyoUtm30lx()));
+  const auto gps = sched.add("gps", kNsPerSecond);
+  const auto sonar = sched.add("sonar", sonarPingNs(SonarParams{}, 25.0));
+  int counts[3] = {0, 0, 0};
+  for (SimTimeNs t = 0; t < kNsPerSecond; t += 10'000'000) sched.runDue(t, [&](std::size_t i) { ++counts[i]; });
+  EXPECT_EQ(counts[laser], 40);
+  EXPECT_EQ(counts[gps], 1);
+  EXPECT_EQ(counts[sonar], 30);  // 33.3 ms pings checked every 10 ms: due at 0, 33.3, ..., 966.7 ms
+  EXPECT_THROW(sched.add("bad", 0), std::invalid_argument);
+}
