@@ -250,3 +250,49 @@ TEST(Laser, LivornoCoastInRange) {
   EXPECT_GT(coast_p, 50);
   EXPECT_GT(coast_m, 50);
 }
+
+// the scan (edges and boats gathered once, spread over the beams they span)
+// agrees with single beams walked through the grid, on the Livorno mask with
+// traffic, waves and a tilted vessel
+TEST(Laser, ScanAgreesWithSingleBeams) {
+  const auto dir = std::filesystem::path(ASVSIM_SOURCE_DIR) / "data/maps/livorno";
+  auto mask = std::make_shared<const LandMap>(loadRasterMap(dir / "livorno_harbour_1m.png"));
+  World w(mask);
+  const PointNed p = mask->georef.toNed({43.5500, 10.3051});
+  Rng rng(3);
+  for (int i = 0; i < 60; ++i) {
+    BoatDef d;
+    d.x_m = p.x_m + rng.uniform(-40, 40);
+    d.y_m = p.y_m + rng.uniform(-40, 40);
+    d.heading_rad = rng.uniform(0, kTwoPi);
+    if (std::hypot(d.x_m - p.x_m, d.y_m - p.y_m) < 10 || mask->isLand({d.x_m, d.y_m})) continue;
+    w.addBoat(d);
+  }
+  WaveState waves;
+  waves.amplitude_m = 0.5;
+  waves.period_s = 5;
+  waves.length_m = 39;
+  waves.toward_rad = 1.0;
+  w.stepTraffic(waves, 0.0);
+  const LaserParams lp = hokuyoUtm30lx();
+  int kinds[4] = {0, 0, 0, 0};
+  for (double pitch : {-1.5, 0.0, 2.0}) {
+    VesselPose pose;
+    pose.x_m = p.x_m;
+    pose.y_m = p.y_m;
+    pose.psi_rad = 1.3;
+    pose.pitch_rad = degToRad(pitch);
+    pose.roll_rad = degToRad(-1.0);
+    pose.heave_m = waveElevation(waves, p.x_m, p.y_m);
+    const LaserScan s = scan(w, pose, waves, lp);
+    for (int i = 0; i < 1081; ++i) {
+      const LaserReturn r = castLaserBeam(lp, w, waves, pose, laserBeamAngle(lp, i));
+      ASSERT_NEAR(s.ranges_mm[static_cast<std::size_t>(i)], r.range_m * 1000.0, 1.0) << "pitch " << pitch << " beam " << i;
+      ASSERT_EQ(s.hits[static_cast<std::size_t>(i)], r.hit) << "pitch " << pitch << " beam " << i;
+      ++kinds[static_cast<int>(r.hit)];
+    }
+  }
+  EXPECT_GT(kinds[1], 20);
+  EXPECT_GT(kinds[2], 50);
+  EXPECT_GT(kinds[3], 50);
+}

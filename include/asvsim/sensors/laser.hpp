@@ -92,5 +92,7 @@ void scanLaser(const LaserParams& p, const World& world, const WaveState& waves,
 /// First crossing of the 3-D ray o + s d (d a unit vector, z up) with the
 /// wave surface for s in [0, s_max]; kNoHit if none (0 if o is under water).
 double seaSurfaceRange(const WaveState& waves, const double o[3], const double d[3], double s_max);
+/// Root-finder iterations of seaSurfaceRange so far on this thread (for the benchmark).
+long seaSurfaceIterations();
 
 }  // namespace asvsim

@@ -38,6 +38,30 @@ class CoastIndex {
   template <class F>
   void forEachCrossing(Vec2 o, Vec2 d, double t_max, F&& f) const;
 
+  /// Appends to out the indices of the edges listed in the cells that
+  /// overlap b, sorted and without duplicates (for sensors that gather the
+  /// edges around them once per scan).
+  void edgesInBox(const Box2& b, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    if (edges_.empty() || b.empty()) return;
+    const GridGeometry& g = grid_.cells;
+    const int bx0 = g.cellX(b.min_x) / grid_.block, bx1 = g.cellX(b.max_x) / grid_.block;
+    const int by0 = g.cellY(b.min_y) / grid_.block, by1 = g.cellY(b.max_y) / grid_.block;
+    for (int bx = bx0; bx <= bx1; ++bx)
+      for (int by = by0; by <= by1; ++by) {
+        if (block_slot_[static_cast<std::size_t>(grid_.blockIndex(bx, by))] < 0) continue;  // empty block: skipped whole
+        const int ix0 = std::max(g.cellX(b.min_x), bx * grid_.block), ix1 = std::min(g.cellX(b.max_x), bx * grid_.block + grid_.block - 1);
+        const int iy0 = std::max(g.cellY(b.min_y), by * grid_.block), iy1 = std::min(g.cellY(b.max_y), by * grid_.block + grid_.block - 1);
+        for (int ix = ix0; ix <= ix1; ++ix)
+          for (int iy = iy0; iy <= iy1; ++iy) {
+            const CellRange r = cellEdges(ix, iy);
+            out.insert(out.end(), r.begin, r.end);
+          }
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
  private:
   struct Block {
     std::uint32_t first_offset = 0;  ///< index into cell_offsets_ of this block's first cell

@@ -15,39 +15,74 @@ LaserParams seedLaser() {
   return p;
 }
 
-double seaSurfaceRange(const WaveState& w, const double o[3], const double d[3], double s_max) {
-  const bool wavy = w.period_s > 0.0 && w.length_m > 0.0 && w.amplitude_m != 0.0;
-  if (!wavy) {
+thread_local long g_sea_iterations = 0;
+long seaSurfaceIterations() { return g_sea_iterations; }
+
+namespace {
+
+/// What does not change between the beams of one scan: the wave, and its
+/// phase at the sensor.
+struct SeaConsts {
+  bool wavy = false;
+  double o[3] = {0, 0, 0};
+  double a = 0, k = 0, cw = 1, sw = 0;  ///< amplitude, wave number, direction cosines
+  double c0 = 1, s0 = 0;                ///< cos and sin of the phase at the sensor
+};
+
+SeaConsts seaConsts(const WaveState& w, const double o[3]) {
+  SeaConsts c;
+  c.o[0] = o[0];
+  c.o[1] = o[1];
+  c.o[2] = o[2];
+  c.wavy = w.period_s > 0.0 && w.length_m > 0.0 && w.amplitude_m != 0.0;
+  if (!c.wavy) return c;
+  c.a = std::abs(w.amplitude_m);
+  c.k = kTwoPi / w.length_m;
+  c.cw = std::cos(w.toward_rad);
+  c.sw = std::sin(w.toward_rad);
+  // the regular long-crested wave of environment.hpp: eta = A cos(phase - k * along)
+  const double th0 = w.phase_rad - c.k * (o[0] * c.cw + o[1] * c.sw);
+  c.c0 = std::cos(th0);
+  c.s0 = std::sin(th0);
+  return c;
+}
+
+double seaRange(const SeaConsts& c, const double d[3], double s_max) {
+  const double* o = c.o;
+  if (!c.wavy) {
     // still water at z = 0
     if (o[2] <= 0.0) return 0.0;
     if (d[2] >= 0.0) return kNoHit;
     const double s = -o[2] / d[2];
     return s <= s_max ? s : kNoHit;
   }
-  const double a = std::abs(w.amplitude_m);
-  const double k = kTwoPi / w.length_m;
-  // component of the beam along the wave's travel direction: the surface only
-  // varies along it
-  const double along = d[0] * std::cos(w.toward_rad) + d[1] * std::sin(w.toward_rad);
-  const double lip = std::abs(d[2]) + a * k * std::abs(along);  // bound of |h'|
-  const double curv = a * k * k * along * along;                // bound of |h''|
-  auto h = [&](double s) { return o[2] + s * d[2] - waveElevation(w, o[0] + s * d[0], o[1] + s * d[1]); };
-  if (h(0.0) <= 0.0) return 0.0;
+  const double a = c.a;
+  // along the beam the surface is a sinusoid in s: eta(s) = A cos(th0 - kappa s),
+  // kappa = k times the beam's component along the wave's travel direction
+  const double kappa = c.k * (d[0] * c.cw + d[1] * c.sw);
+  const double lip = std::abs(d[2]) + a * std::abs(kappa);  // bound of |h'|
+  const double curv = a * kappa * kappa;                     // bound of |h''|
+  if (o[2] - a * c.c0 <= 0.0) return 0.0;
   double s = 0.0;
   // the surface lies within [-A, A]: skip to where the beam enters that band
   if (o[2] > a) {
     if (d[2] >= 0.0) return kNoHit;
     s = (o[2] - a) / -d[2];
   }
-  constexpr double kTolS = 2e-5;  // [m] range resolution of the root
+  // a rising beam leaves the band for good
+  if (d[2] > 0.0) s_max = std::min(s_max, (a - o[2]) / d[2]);
+  constexpr double kTolS = 1e-4;  // [m] range resolution of the root (the output is in mm)
   for (int iter = 0; iter < 200; ++iter) {
     if (s > s_max) return kNoHit;
-    const double px = o[0] + s * d[0], py = o[1] + s * d[1];
-    const double hs = o[2] + s * d[2] - waveElevation(w, px, py);
+    ++g_sea_iterations;
+    // cos and sin of th0 - kappa s by the angle difference (small argument)
+    const double ks = kappa * s;
+    const double cks = std::cos(ks), sks = std::sin(ks);
+    const double cph = c.c0 * cks + c.s0 * sks;
+    const double sph = c.s0 * cks - c.c0 * sks;
+    const double hs = o[2] + s * d[2] - a * cph;
     if (hs <= 0.0) return s;
-    double gx = 0.0, gy = 0.0;
-    waveSlope(w, px, py, gx, gy);
-    const double dh = d[2] - (gx * d[0] + gy * d[1]);
+    const double dh = d[2] - a * kappa * sph;
     double step = lip > 0.0 ? hs / lip : kNoHit;
     double step_curv;
     if (curv > 1e-15) {
@@ -61,6 +96,31 @@ double seaSurfaceRange(const WaveState& w, const double o[3], const double d[3],
     s += step;
   }
   return kNoHit;  // a grazing beam that never settles: treat as passing over the crest
+}
+
+/// Unit deck directions of the beams, cached per beam table.
+struct BeamTable {
+  int n = -1;
+  double fov = 0.0;
+  std::vector<double> bx, by;
+  void build(const LaserParams& p) {
+    if (n == p.beam_count && fov == p.fov_rad) return;
+    n = p.beam_count;
+    fov = p.fov_rad;
+    bx.resize(static_cast<std::size_t>(std::max(n, 0)));
+    by.resize(bx.size());
+    for (int i = 0; i < n; ++i) {
+      const double a = laserBeamAngle(p, i);
+      bx[static_cast<std::size_t>(i)] = std::cos(a);
+      by[static_cast<std::size_t>(i)] = -std::sin(a);  // counter-clockwise sensor angle -> starboard-positive body y
+    }
+  }
+};
+
+}  // namespace
+
+double seaSurfaceRange(const WaveState& w, const double o[3], const double d[3], double s_max) {
+  return seaRange(seaConsts(w, o), d, s_max);
 }
 
 namespace {
@@ -164,7 +224,7 @@ LaserReturn beam(const LaserParams& p, const World& world, const WaveState& wave
   }
   // the sea surface, up to the nearest return so far
   const double s_sea = seaSurfaceRange(waves, f.o, d, best.range_m);
-  if (s_sea < best.range_m || (s_sea == best.range_m && best.hit == LaserHit::kNone)) {
+  if (s_sea < best.range_m) {
     best.range_m = s_sea;
     best.hit = LaserHit::kSea;
   }
@@ -183,17 +243,220 @@ LaserReturn castLaserBeam(const LaserParams& p, const World& world, const WaveSt
   return beam(p, world, waves, f, angle_rad);
 }
 
+namespace {
+
+/// Scratch of a fan scan, reused between scans of a thread (no allocation per scan).
+struct FanScratch {
+  static constexpr int kMaxCrossings = 6;
+  std::vector<double> d;            ///< 3 per beam: direction, z up
+  std::vector<double> ux, uy, ch, slope;
+  std::vector<double> cross;        ///< kMaxCrossings per beam, sorted
+  std::vector<int> n_cross;         ///< crossings found per beam (may exceed kMaxCrossings)
+  std::vector<double> boat_r;       ///< nearest boat return per beam (horizontal)
+  std::vector<std::uint32_t> edges;
+};
+
+/// Calls f(i) for each beam index whose sensor angle may lie in [lo, hi]
+/// (lo in [-pi, pi), hi - lo < 2 pi), with one beam of margin each side.
+template <class F>
+void forBeamsInInterval(const LaserParams& p, int n, double lo, double hi, F&& f) {
+  const double step = n > 1 ? p.fov_rad / (n - 1) : 1.0;
+  const double start = -0.5 * p.fov_rad;
+  for (double shift : {0.0, -kTwoPi}) {
+    const double l = lo + shift, h = hi + shift;
+    if (h < start - step || l > -start + step) continue;
+    const int i0 = std::max(0, static_cast<int>(std::ceil((l - start) / step)) - 1);
+    const int i1 = std::min(n - 1, static_cast<int>(std::floor((h - start) / step)) + 1);
+    for (int i = i0; i <= i1; ++i) f(i);
+  }
+}
+
+}  // namespace
+
 void scanLaser(const LaserParams& p, const World& world, const WaveState& waves, const VesselPose& pose, LaserScan& out, Rng* noise) {
   if (p.range_noise_std_m > 0.0 && noise == nullptr) throw std::invalid_argument("scanLaser: range noise needs an Rng");
   const BeamFrame f = makeFrame(p, world, pose);
-  const std::size_t n = static_cast<std::size_t>(std::max(p.beam_count, 0));
-  out.ranges_mm.resize(n);
-  out.hits.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    LaserReturn r = beam(p, world, waves, f, laserBeamAngle(p, static_cast<int>(i)));
+  const int n = std::max(p.beam_count, 0);
+  const std::size_t nz = static_cast<std::size_t>(n);
+  out.ranges_mm.resize(nz);
+  out.hits.resize(nz);
+  if (n == 0) return;
+  thread_local FanScratch sc;
+  constexpr int K = FanScratch::kMaxCrossings;
+  sc.d.resize(3 * nz);
+  sc.ux.resize(nz);
+  sc.uy.resize(nz);
+  sc.ch.resize(nz);
+  sc.slope.resize(nz);
+  sc.cross.resize(K * nz);
+  sc.n_cross.assign(nz, 0);
+  sc.boat_r.assign(nz, kNoHit);
+
+  // the beams: a fan in the deck plane, mapped to the world by the attitude
+  thread_local BeamTable table;
+  table.build(p);
+  const SeaConsts sea = seaConsts(waves, f.o);
+  for (int i = 0; i < n; ++i) {
+    const double bx = table.bx[static_cast<std::size_t>(i)], by = table.by[static_cast<std::size_t>(i)];
+    double* d = &sc.d[3 * static_cast<std::size_t>(i)];
+    d[0] = f.r[0][0] * bx + f.r[0][1] * by;
+    d[1] = f.r[1][0] * bx + f.r[1][1] * by;
+    d[2] = -(f.r[2][0] * bx + f.r[2][1] * by);
+    const double ch = std::sqrt(d[0] * d[0] + d[1] * d[1]);
+    sc.ch[i] = ch;
+    sc.ux[i] = ch > 1e-9 ? d[0] / ch : 0.0;
+    sc.uy[i] = ch > 1e-9 ? d[1] / ch : 0.0;
+    sc.slope[i] = ch > 1e-9 ? d[2] / ch : 0.0;
+  }
+  // a world point P lies on beam i's vertical plane when the deck direction
+  // (cos a, -sin a) is parallel to M^-1 (P - o), M the horizontal 2x2 of R
+  const double m00 = f.r[0][0], m01 = f.r[0][1], m10 = f.r[1][0], m11 = f.r[1][1];
+  const double det = m00 * m11 - m01 * m10;
+  const bool fan_ok = std::abs(det) > 1e-6;
+  const Vec2 o2{f.o[0], f.o[1]};
+  auto sensorAngle = [&](Vec2 pt) {
+    const double qx = pt.x - o2.x, qy = pt.y - o2.y;
+    const double bx = (m11 * qx - m01 * qy) / det, by = (-m10 * qx + m00 * qy) / det;
+    return -std::atan2(by, bx);
+  };
+  const double r_max = p.max_range_m;  // horizontal reach of any beam
+  Box2 reach;
+  reach.add({o2.x - r_max, o2.y - r_max});
+  reach.add({o2.x + r_max, o2.y + r_max});
+
+  if (fan_ok) {
+    // coast edges around the sensor, each tested only against the beams it spans
+    world.map().coast.edgesInBox(reach, sc.edges);
+    const auto& edges = world.map().coast.edges();
+    for (const std::uint32_t e : sc.edges) {
+      const Segment& seg = edges[e];
+      const Vec2 ab = seg.b - seg.a;
+      const double l2 = dot(ab, ab);
+      const double tc = l2 > 0.0 ? std::clamp(dot(o2 - seg.a, ab) / l2, 0.0, 1.0) : 0.0;
+      const double dist = norm(seg.a + tc * ab - o2);
+      if (dist > r_max || dist < 1e-9) continue;
+      const double aa = sensorAngle(seg.a);
+      const double delta = wrapPi(sensorAngle(seg.b) - aa);
+      const double lo = wrapPi(delta >= 0.0 ? aa : aa + delta);
+      forBeamsInInterval(p, n, lo, lo + std::abs(delta), [&](int i) {
+        if (sc.ch[i] <= 1e-9) return;
+        const double t = raySegment(o2, {sc.ux[i], sc.uy[i]}, seg);
+        if (t > r_max * sc.ch[i]) return;
+        int& cnt = sc.n_cross[i];
+        double* c = &sc.cross[K * static_cast<std::size_t>(i)];
+        // insert into the sorted K nearest
+        int j = std::min(cnt, K);
+        if (j == K && t >= c[K - 1]) {
+          ++cnt;
+          return;
+        }
+        if (j == K) --j;
+        while (j > 0 && c[j - 1] > t) {
+          c[j] = c[j - 1];
+          --j;
+        }
+        c[j] = t;
+        ++cnt;
+      });
+    }
+    // boats around the sensor, likewise
+    world.forEachBoatInBox(reach, [&](const Boat& b, BoatId) {
+      if (insideConvexPolygon(o2, b.hull)) return;  // the laser is inside it: ignored
+      const double a0 = sensorAngle(b.hull[0]);
+      double lo_d = 0.0, hi_d = 0.0;
+      for (std::size_t j = 1; j < b.hull.size(); ++j) {
+        const double dl = wrapPi(sensorAngle(b.hull[j]) - a0);
+        lo_d = std::min(lo_d, dl);
+        hi_d = std::max(hi_d, dl);
+      }
+      const double top = b.topElevation();
+      const double lo = wrapPi(a0 + lo_d);
+      forBeamsInInterval(p, n, lo, lo + (hi_d - lo_d), [&](int i) {
+        if (sc.ch[i] <= 1e-9) return;
+        double t_in, t_out;
+        if (!lineConvexPolygon(o2, {sc.ux[i], sc.uy[i]}, b.hull, t_in, t_out)) return;
+        if (t_in < 0.0 || t_in > r_max * sc.ch[i]) return;
+        const double slope = sc.slope[i];
+        double r_hit = kNoHit;
+        if (f.o[2] + slope * t_in <= top) {
+          r_hit = t_in;
+        } else if (slope < 0.0) {
+          const double r_top = (top - f.o[2]) / slope;
+          if (r_top <= t_out) r_hit = r_top;
+        }
+        sc.boat_r[i] = std::min(sc.boat_r[i], r_hit);
+      });
+    });
+  }
+
+  const double hc = world.map().coast_height_m;
+  for (int i = 0; i < n; ++i) {
+    LaserReturn r{p.max_range_m, LaserHit::kNone};
+    const double* d = &sc.d[3 * static_cast<std::size_t>(i)];
+    const double ch = sc.ch[i];
+    bool fallback = !fan_ok;
+    if (!fallback && ch > 1e-9) {
+      const double slope = sc.slope[i], z0 = f.o[2];
+      const double r_reach = p.max_range_m * ch;
+      // walk the crossings: a wall below the coast height stops the beam; over
+      // land the beam may come down onto the flat top
+      bool on_land = f.origin_on_land;
+      double r_land = 0.0, r_coast = kNoHit;
+      auto topHit = [&](double from, double to) {
+        if (slope >= 0.0) return kNoHit;
+        const double t = (hc - z0) / slope;
+        return t >= from && t <= to ? t : kNoHit;
+      };
+      const int cnt = sc.n_cross[i];
+      const double* c = &sc.cross[K * static_cast<std::size_t>(i)];
+      bool resolved = false;
+      for (int j = 0; j < std::min(cnt, K) && !resolved; ++j) {
+        if (!on_land) {
+          if (z0 + slope * c[j] <= hc) {
+            r_coast = c[j];
+            resolved = true;
+          } else {
+            on_land = true;
+            r_land = c[j];
+          }
+        } else {
+          const double t = topHit(r_land, c[j]);
+          if (t != kNoHit) {
+            r_coast = t;
+            resolved = true;
+          } else {
+            on_land = false;
+          }
+        }
+      }
+      if (!resolved && cnt > K) {
+        fallback = true;  // more crossings than kept: walk this beam through the index
+      } else {
+        if (!resolved && on_land) r_coast = topHit(r_land, r_reach);
+        double r_best = r_reach;
+        if (r_coast < r_best) {
+          r_best = r_coast;
+          r.hit = LaserHit::kCoast;
+        }
+        if (sc.boat_r[i] < r_best) {
+          r_best = sc.boat_r[i];
+          r.hit = LaserHit::kBoat;
+        }
+        if (r.hit != LaserHit::kNone) r.range_m = r_best / ch;
+      }
+    }
+    if (fallback) {
+      r = beam(p, world, waves, f, laserBeamAngle(p, i));
+    } else {
+      const double s_sea = seaRange(sea, d, r.range_m);
+      if (s_sea < r.range_m) {
+        r.range_m = s_sea;
+        r.hit = LaserHit::kSea;
+      }
+    }
     if (r.hit != LaserHit::kNone && p.range_noise_std_m > 0.0) r.range_m += noise->normal(0.0, p.range_noise_std_m);
-    out.ranges_mm[i] = toMm(r.range_m, p.max_range_m);
-    out.hits[i] = r.hit;
+    out.ranges_mm[static_cast<std::size_t>(i)] = toMm(r.range_m, p.max_range_m);
+    out.hits[static_cast<std::size_t>(i)] = r.hit;
   }
 }
 
