@@ -14,6 +14,8 @@
 #include "asvsim/environment/environment.hpp"
 #include "asvsim/geo/georef.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
+#include "asvsim/sensors/suite.hpp"
+#include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
 
 namespace asvsim {
@@ -41,11 +43,23 @@ struct VesselConfig {
   VesselParams params;
   InitialPose initial;
   ControlConfig control;
+  SensorSuiteParams sensors;  ///< the sensors the vessel carries (none by default)
+};
+
+/// The world: the map (land), traffic and shallows.
+struct WorldConfig {
+  std::string map_source = "livorno";       ///< "livorno", "none" (open sea) or the map file as given
+  std::shared_ptr<const LandMap> map;       ///< loaded by the scenario loader (never null after loading)
+  std::vector<BoatDef> boats;
+  std::vector<ShallowDef> shallows;
 };
 
 struct OutputsConfig {
   bool timeseries = true;   ///< write timeseries.csv
   bool summary = true;      ///< write summary.json
+  bool record_laser = false;  ///< write laser.jsonl (every scan)
+  bool record_sonar = false;  ///< write sonar.jsonl (every ping and completed sweep)
+  bool track_plot = true;     ///< write track.png (the track over the map, boats and shallows)
   double steady_fraction = 0.25;  ///< the `steady` block averages over this last fraction of the run
 };
 
@@ -59,6 +73,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   LatLon origin{43.5500, 10.2800};    ///< georeference: world-frame origin (off Livorno harbour)
   EnvironmentParams environment;
+  WorldConfig world;
   std::vector<VesselConfig> vessels;  ///< at least one
   OutputsConfig outputs;
 };

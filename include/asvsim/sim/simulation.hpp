@@ -4,7 +4,7 @@
 /// (SimState); `step(model, state)` advances one physics step (the MuJoCo
 /// mjModel/mjData split). Step order each tick (DESIGN.md section 2):
 /// environment -> actuators -> vessel dynamics (RK4) -> wave response ->
-/// flowmeter. Everything is a deterministic function of (scenario, seed,
+/// flowmeter -> traffic -> contacts (grounding, collision) -> sensors. Everything is a deterministic function of (scenario, seed,
 /// commands).
 
 #include <cstdint>
@@ -13,6 +13,8 @@
 #include "asvsim/core/time.hpp"
 #include "asvsim/environment/environment.hpp"
 #include "asvsim/geo/georef.hpp"
+#include "asvsim/sensors/suite.hpp"
+#include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
 
 namespace asvsim {
@@ -25,17 +27,40 @@ struct SimModel {
   SimTimeNs control_period_ns = 50'000'000; ///< 50 ms (20 Hz)
   Georef georef;
   EnvironmentParams environment;
+  std::shared_ptr<const LandMap> map;       ///< land, depth and georeference of the world (never null)
   std::vector<VesselParams> vessels;
+  std::vector<SensorSuiteParams> sensors;   ///< one per vessel
+  bool record_laser = false;                ///< queue every laser scan for a recorder
+  bool record_sonar = false;                ///< queue every sonar ping and sweep for a recorder
+};
+
+/// Something that happened during the run (a grounding, a collision, ...).
+struct SimEvent {
+  double t_s = 0.0;           ///< simulated time [s]
+  std::string kind;           ///< "grounding" (land or a shallow), "collision" (a boat)
+  std::size_t vessel = 0;     ///< index of the vessel
+  double x_m = 0.0, y_m = 0.0;  ///< where (a point of the contact) [m]
+  std::string other;          ///< what was hit: "land", "boat 3", "shallow 0"
 };
 
 /// Everything that changes during the run.
 struct SimState {
+  SimState();
   SimTimeNs t_ns = 0;                     ///< simulated time, written by step
   EnvironmentState environment;           ///< written by the environment stage
   std::vector<VesselState> vessels;       ///< one per model vessel, written by dynamics
   std::vector<ActuatorCommand> commands;  ///< held commands, written by controllers between steps
+  World world;                            ///< boats and shallows (and the shared map), written by the traffic stage
+  std::vector<SensorSuiteState> sensors;  ///< one per vessel, written by the sensor stage
+  std::vector<SimEvent> events;           ///< event log, appended by the contact stage
   std::uint64_t steps = 0;                ///< physics steps taken
 };
+
+/// A map with no land: open sea over a square of the given half size around the origin.
+std::shared_ptr<const LandMap> openSeaMap(const Georef& georef, double half_size_m = 20000.0);
+
+/// The vessel's pose for the sensors (position, attitude, heave, velocity over ground).
+VesselPose vesselPose(const VesselState& s);
 
 SimModel makeModel(const Scenario& scenario);
 SimState makeInitialState(const SimModel& model, const Scenario& scenario);

@@ -9,6 +9,7 @@
 #include <span>
 #include <string_view>
 
+#include "asvsim/core/data_dir.hpp"
 #include "asvsim/core/units.hpp"
 #include "scenario/yaml_reader.hpp"
 
@@ -142,6 +143,167 @@ std::vector<YAML::Node> readList(const MapView& m, std::string_view key, bool no
   std::vector<YAML::Node> items;
   for (const auto& item : node) items.push_back(item);
   return items;
+}
+
+// ---------------------------------------------------------------------------
+// world: map, boats, shallows
+
+/// A position {x_m, y_m} or {lat_deg, lon_deg} in the map `m` (not both), in the world frame.
+PointNed readPosition(const MapView& m, const Georef& georef, const std::string& what) {
+  const bool geo = m.has("lat_deg") || m.has("lon_deg");
+  if (geo && (m.has("x_m") || m.has("y_m"))) {
+    m.fail(m.has("lat_deg") ? "lat_deg" : "lon_deg", "expected either x_m/y_m or lat_deg/lon_deg, found both");
+  }
+  if (geo) {
+    return georef.toNed({m.requiredNumber("lat_deg", Range::closed(-90.0, 90.0), "with lon_deg"),
+                         m.requiredNumber("lon_deg", Range::closed(-180.0, 180.0), "with lat_deg")});
+  }
+  return {m.requiredNumber("x_m", Range::closed(-1e7, 1e7), "(the " + what + "'s position, or lat_deg/lon_deg)"),
+          m.requiredNumber("y_m", Range::closed(-1e7, 1e7), "(the " + what + "'s position, or lat_deg/lon_deg)")};
+}
+
+std::filesystem::path resolveMapFile(const Context& ctx, const std::string& given) {
+  const std::filesystem::path p(given);
+  if (p.is_absolute()) return p;
+  // relative to the scenario file first, then to the working directory
+  const std::filesystem::path beside = std::filesystem::path(ctx.source()).parent_path() / p;
+  std::error_code ec;
+  if (std::filesystem::exists(beside, ec)) return beside;
+  return p;
+}
+
+void rejectLand(const MapView& m, const LandMap& map, const PointNed& p, const std::string& key, const std::string& what) {
+  if (map.isLand({p.x_m, p.y_m})) {
+    m.fail(key, "expected " + what + " on water, found a point on land of the map (x " + formatNumber(p.x_m) +
+                    " m, y " + formatNumber(p.y_m) + " m)");
+  }
+}
+
+WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin) {
+  m.allow({"map", "coast_height_m", "depth_m", "boats", "shallows"});
+  WorldConfig w;
+  MapOptions opt;
+  opt.origin = origin;
+  opt.coast_height_m = m.number("coast_height_m", opt.coast_height_m, Range::closed(0.0, 1000.0));
+  opt.uniform_depth_m = m.number("depth_m", opt.uniform_depth_m, Range::openClosed(0.0, 11000.0));
+  w.map_source = m.string("map", w.map_source);
+  const Georef georef(origin);
+  if (w.map_source == "none") {
+    LandMap open = makeMapFromRings({}, Box2{-20000.0, -20000.0, 20000.0, 20000.0}, opt, georef);
+    open.source = "none (open sea)";
+    w.map = std::make_shared<const LandMap>(std::move(open));
+  } else {
+    const std::filesystem::path file = w.map_source == "livorno" ? livornoMapPath() : resolveMapFile(ctx, w.map_source);
+    try {
+      w.map = std::make_shared<const LandMap>(loadMap(file, opt));
+    } catch (const std::exception& e) {
+      if (m.has("map")) m.fail("map", std::string("expected livorno, none or a readable map file, found an error: ") + e.what());
+      m.failHere(std::string("the default map (livorno) could not be loaded: ") + e.what());
+    }
+  }
+
+  const std::vector<YAML::Node> boats = readList(m, "boats", false);
+  for (std::size_t i = 0; i < boats.size(); ++i) {
+    const MapView b(ctx, boats[i], scenario_detail::joinPath(m.path("boats"), i));
+    b.allow({"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps", "length_m", "width_m", "height_m",
+             "draft_m"});
+    BoatDef d;
+    const PointNed p = readPosition(b, georef, "boat");
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+    d.heading_rad = optionalAngle(b, "heading_deg").value_or(0.0);
+    d.speed_mps = b.number("speed_mps", 0.0, Range::closed(0.0, 30.0));
+    d.length_m = b.number("length_m", d.length_m, Range::openClosed(0.0, 400.0));
+    d.width_m = b.number("width_m", d.width_m, Range::openClosed(0.0, 100.0));
+    d.height_m = b.number("height_m", d.height_m, Range::closed(0.0, 100.0));
+    d.draft_m = b.number("draft_m", d.draft_m, Range::closed(0.0, 30.0));
+    rejectLand(b, *w.map, p, b.has("x_m") ? "x_m" : "lat_deg", "the boat");
+    w.boats.push_back(d);
+  }
+
+  const std::vector<YAML::Node> shallows = readList(m, "shallows", false);
+  for (std::size_t i = 0; i < shallows.size(); ++i) {
+    const MapView sh(ctx, shallows[i], scenario_detail::joinPath(m.path("shallows"), i));
+    sh.allow({"x_m", "y_m", "lat_deg", "lon_deg", "axis_deg", "length_m", "width_m", "depth_m"});
+    ShallowDef d;
+    const PointNed p = readPosition(sh, georef, "shallow");
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+    d.axis_rad = optionalAngle(sh, "axis_deg").value_or(0.0);
+    d.length_m = sh.number("length_m", d.length_m, Range::openClosed(0.0, 1e4));
+    d.width_m = sh.number("width_m", d.width_m, Range::openClosed(0.0, 1e4));
+    if (d.width_m > d.length_m) {
+      sh.fail("width_m", "expected width_m <= length_m (the length is the long axis), found " + formatNumber(d.width_m) +
+                             " > " + formatNumber(d.length_m));
+    }
+    d.depth_m = sh.number("depth_m", d.depth_m, Range::closed(0.0, 11000.0));
+    w.shallows.push_back(d);
+  }
+  return w;
+}
+
+// ---------------------------------------------------------------------------
+// sensors
+
+SensorSuiteParams readSensors(const MapView& m) {
+  m.allow({"laser", "sonar", "gps", "compass", "depth"});
+  SensorSuiteParams s;
+  if (m.has("laser")) {
+    const MapView l = m.map("laser");
+    l.allow({"preset", "max_range_m", "rate_hz", "mount_x_m", "mount_y_m", "mount_height_m", "range_noise_std_m"});
+    LaserParams p = l.choice("preset", std::string("utm30lx"), {{"utm30lx", std::string("utm30lx")}, {"seed", std::string("seed")}}) == "seed"
+                        ? seedLaser()
+                        : hokuyoUtm30lx();
+    p.max_range_m = l.number("max_range_m", p.max_range_m, Range::openClosed(0.0, 1000.0));
+    p.rate_hz = l.number("rate_hz", p.rate_hz, Range::openClosed(0.0, 1000.0));
+    p.mount_x_m = l.number("mount_x_m", p.mount_x_m, Range::closed(-100.0, 100.0));
+    p.mount_y_m = l.number("mount_y_m", p.mount_y_m, Range::closed(-100.0, 100.0));
+    p.mount_height_m = l.number("mount_height_m", p.mount_height_m, Range::closed(0.0, 100.0));
+    p.range_noise_std_m = l.number("range_noise_std_m", p.range_noise_std_m, Range::closed(0.0, 10.0));
+    s.laser = p;
+  }
+  if (m.has("sonar")) {
+    const MapView so = m.map("sonar");
+    so.allow({"sector_deg", "scanlines", "bins", "range_slow_m", "range_fast_m", "speed_threshold_mps", "sound_speed_mps"});
+    SonarParams p;
+    if (const auto deg = so.optionalNumber("sector_deg", Range::openClosed(0.0, 360.0))) p.sector_rad = degToRad(*deg);
+    p.scanlines = so.integer("scanlines", p.scanlines, 1, 10000);
+    p.bins = so.integer("bins", p.bins, 1, 10000);
+    p.range_slow_m = so.number("range_slow_m", p.range_slow_m, Range::openClosed(0.0, 1000.0));
+    p.range_fast_m = so.number("range_fast_m", p.range_fast_m, Range::openClosed(0.0, 1000.0));
+    p.speed_threshold_mps = so.number("speed_threshold_mps", p.speed_threshold_mps, Range::nonNegative());
+    p.sound_speed_mps = so.number("sound_speed_mps", p.sound_speed_mps, Range::closed(1000.0, 2000.0));
+    s.sonar = p;
+  }
+  if (m.has("gps")) {
+    const MapView g = m.map("gps");
+    g.allow({"rate_hz", "position_std_m", "sog_std_mps", "cog_std_deg"});
+    GpsParams p;
+    p.rate_hz = g.number("rate_hz", p.rate_hz, Range::openClosed(0.0, 1000.0));
+    p.position_std_m = g.number("position_std_m", p.position_std_m, Range::closed(0.0, 1000.0));
+    p.sog_std_mps = g.number("sog_std_mps", p.sog_std_mps, Range::closed(0.0, 100.0));
+    if (const auto d = g.optionalNumber("cog_std_deg", Range::closed(0.0, 180.0))) p.cog_std_rad = degToRad(*d);
+    s.gps = p;
+  }
+  if (m.has("compass")) {
+    const MapView c = m.map("compass");
+    c.allow({"rate_hz", "heading_std_deg"});
+    CompassParams p;
+    p.rate_hz = c.number("rate_hz", p.rate_hz, Range::openClosed(0.0, 1000.0));
+    if (const auto d = c.optionalNumber("heading_std_deg", Range::closed(0.0, 180.0))) p.heading_std_rad = degToRad(*d);
+    s.compass = p;
+  }
+  if (m.has("depth")) {
+    const MapView d = m.map("depth");
+    d.allow({"rate_hz", "transducer_depth_m", "std_m", "max_depth_m"});
+    DepthSounderParams p;
+    p.rate_hz = d.number("rate_hz", p.rate_hz, Range::openClosed(0.0, 1000.0));
+    p.transducer_depth_m = d.number("transducer_depth_m", p.transducer_depth_m, Range::closed(0.0, 100.0));
+    p.std_m = d.number("std_m", p.std_m, Range::closed(0.0, 100.0));
+    p.max_depth_m = d.number("max_depth_m", p.max_depth_m, Range::openClosed(0.0, 11000.0));
+    s.depth = p;
+  }
+  return s;
 }
 
 // ---------------------------------------------------------------------------
@@ -357,7 +519,7 @@ NavigationParams readNavigation(const MapView& m) {
 
 /// One moveTo of a mission. Parameters given in the entry are the user's
 /// values (the popup's "user defined"); none given means the navigation's defaults.
-MoveTo readMoveTo(const MapView& m, const NavigationParams& nav) {
+MoveTo readMoveTo(const MapView& m, const NavigationParams& nav, const LandMap& map, const Georef& georef) {
   m.allow(withKeys({"mode", "flag", "wp1", "wp2"}, kMoveToParamKeys));
   MoveTo mv;
   mv.mode = m.choice("mode", MoveToMode::kWaypoint,
@@ -374,11 +536,15 @@ MoveTo readMoveTo(const MapView& m, const NavigationParams& nav) {
   bool user = false;
   for (std::string_view k : kMoveToParamKeys) user = user || m.has(k);
   if (user) mv.params = readMoveToParams(m, nav.defaults);
-  if (const std::string err = validateMoveTo(mv); !err.empty()) m.failHere("expected a valid moveTo: " + err);
+  const IsWater is_water = [&map](double x_m, double y_m) { return !map.isLand({x_m, y_m}); };
+  if (const std::string err = validateMoveTo(mv, is_water, &georef); !err.empty()) {
+    m.failHere("expected a valid moveTo: " + err);
+  }
   return mv;
 }
 
-ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a) {
+ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a, const LandMap& map,
+                          const Georef& georef) {
   ControlConfig c;
   c.mode = m.choice("mode", ControlConfig::Mode::kDirect,
                     {{"direct", ControlConfig::Mode::kDirect},
@@ -390,8 +556,8 @@ ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a
     c.navigation = readNavigation(m.map("navigation"));
     const std::vector<YAML::Node> mission = readList(m, "mission", false);
     for (std::size_t i = 0; i < mission.size(); ++i) {
-      c.mission.push_back(
-          readMoveTo(MapView(m.context(), mission[i], scenario_detail::joinPath(m.path("mission"), i)), c.navigation));
+      c.mission.push_back(readMoveTo(MapView(m.context(), mission[i], scenario_detail::joinPath(m.path("mission"), i)),
+                                     c.navigation, map, georef));
     }
     return c;
   }
@@ -429,8 +595,8 @@ ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a
   return c;
 }
 
-VesselConfig readVessel(const MapView& m, const std::string& default_name, const Georef& georef) {
-  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "initial", "control"});
+VesselConfig readVessel(const MapView& m, const std::string& default_name, const Georef& georef, const LandMap& map) {
+  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "initial", "control", "sensors"});
   VesselConfig v;
   v.params.name = m.string("name", default_name);
   if (v.params.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
@@ -459,7 +625,13 @@ VesselConfig readVessel(const MapView& m, const std::string& default_name, const
   v.params.flowmeter = readFlowmeter(m.map("flowmeter"));
   v.params.hull = readHull(m.map("hull"), model);
   v.initial = readInitial(m.map("initial"), georef);
-  v.control = readControl(m.map("control"), model, v.params.actuators);
+  {
+    const MapView init = m.map("initial");
+    rejectLand(init, map, {v.initial.x_m, v.initial.y_m}, init.has("lat_deg") ? "lat_deg" : "x_m",
+               "the vessel's initial position");
+  }
+  v.control = readControl(m.map("control"), model, v.params.actuators, map, georef);
+  v.sensors = readSensors(m.map("sensors"));
   return v;
 }
 
@@ -549,8 +721,8 @@ Scenario readScenario(const Context& ctx, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) ctx.fail(root, "", "expected a map of scenario keys, found an empty document");
   if (!root.IsMap()) ctx.fail(root, "", "expected a map of scenario keys, found " + describe(root));
   const MapView m(ctx, root, "");
-  m.allow({"name", "description", "duration_s", "seed", "physics_step_s", "control_period_s", "origin", "vessel",
-           "vessels", "environment", "outputs"});
+  m.allow({"name", "description", "duration_s", "seed", "physics_step_s", "control_period_s", "origin", "world",
+           "vessel", "vessels", "environment", "outputs"});
 
   Scenario s;
   s.source = ctx.source();
@@ -580,15 +752,17 @@ Scenario readScenario(const Context& ctx, const YAML::Node& root) {
     }
   }
   const Georef georef(s.origin);
+  s.world = readWorld(m.map("world"), ctx, s.origin);
+  const LandMap& map = *s.world.map;
 
   if (m.has("vessel") && m.has("vessels")) m.fail("vessels", "expected either vessel or vessels, found both");
   if (m.has("vessel")) {
-    s.vessels.push_back(readVessel(m.map("vessel"), VesselParams{}.name, georef));
+    s.vessels.push_back(readVessel(m.map("vessel"), VesselParams{}.name, georef, map));
   } else if (m.has("vessels")) {
     const std::vector<YAML::Node> items = readList(m, "vessels", true);
     for (std::size_t i = 0; i < items.size(); ++i) {
       const MapView v(ctx, items[i], scenario_detail::joinPath("vessels", i));
-      s.vessels.push_back(readVessel(v, VesselParams{}.name + std::to_string(i), georef));
+      s.vessels.push_back(readVessel(v, VesselParams{}.name + std::to_string(i), georef, map));
       // vessels are told apart by name in outputs and messages
       for (std::size_t j = 0; j < i; ++j) {
         if (s.vessels[j].params.name == s.vessels[i].params.name) {
@@ -605,9 +779,22 @@ Scenario readScenario(const Context& ctx, const YAML::Node& root) {
   s.environment.seed = s.seed;
 
   const MapView out = m.map("outputs");
-  out.allow({"timeseries", "summary", "steady_fraction"});
+  out.allow({"timeseries", "summary", "steady_fraction", "record", "track_plot"});
   s.outputs.timeseries = out.boolean("timeseries", s.outputs.timeseries);
   s.outputs.summary = out.boolean("summary", s.outputs.summary);
+  s.outputs.track_plot = out.boolean("track_plot", s.outputs.track_plot);
+  const std::vector<YAML::Node> record = readList(out, "record", false);
+  for (std::size_t i = 0; i < record.size(); ++i) {
+    const std::string what = record[i].IsScalar() ? record[i].Scalar() : "";
+    if (what == "laser") {
+      s.outputs.record_laser = true;
+    } else if (what == "sonar") {
+      s.outputs.record_sonar = true;
+    } else {
+      ctx.fail(record[i], scenario_detail::joinPath(out.path("record"), i),
+               "expected laser or sonar, found " + describe(record[i]));
+    }
+  }
   s.outputs.steady_fraction = out.number("steady_fraction", s.outputs.steady_fraction, Range::openClosed(0.0, 1.0));
   return s;
 }

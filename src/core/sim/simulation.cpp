@@ -7,8 +7,27 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/scenario/scenario.hpp"
+#include "asvsim/world/collision.hpp"
 
 namespace asvsim {
+
+std::shared_ptr<const LandMap> openSeaMap(const Georef& georef, double half_size_m) {
+  return std::make_shared<const LandMap>(
+      makeMapFromRings({}, Box2{-half_size_m, -half_size_m, half_size_m, half_size_m}, MapOptions{}, georef));
+}
+
+namespace {
+const std::shared_ptr<const LandMap>& placeholderMap() {
+  static const std::shared_ptr<const LandMap> map = openSeaMap(Georef{}, 100.0);
+  return map;
+}
+}  // namespace
+
+SimState::SimState() : world(placeholderMap()) {}
+
+VesselPose vesselPose(const VesselState& s) {
+  return {s.x_m, s.y_m, s.psi_rad, s.roll_rad, s.pitch_rad, s.heave_m, s.vn_mps, s.ve_mps};
+}
 
 SimModel makeModel(const Scenario& scenario) {
   SimModel m;
@@ -20,13 +39,26 @@ SimModel makeModel(const Scenario& scenario) {
   m.georef = Georef(scenario.origin);
   m.environment = scenario.environment;
   m.environment.seed = scenario.seed;
-  for (const VesselConfig& v : scenario.vessels) m.vessels.push_back(v.params);
+  m.map = scenario.world.map ? scenario.world.map : openSeaMap(m.georef);
+  for (const VesselConfig& v : scenario.vessels) {
+    m.vessels.push_back(v.params);
+    m.sensors.push_back(v.sensors);
+  }
+  m.record_laser = scenario.outputs.record_laser;
+  m.record_sonar = scenario.outputs.record_sonar;
   return m;
 }
+
+namespace {
+void waveResponse(const WaveState& waves, VesselState& s);
+}  // namespace
 
 SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
   SimState s;
   s.environment = makeEnvironmentState(model.environment);
+  s.world = World(model.map);
+  for (const BoatDef& b : scenario.world.boats) s.world.addBoat(b);
+  for (const ShallowDef& sh : scenario.world.shallows) s.world.addShallow(sh);
   for (const VesselConfig& v : scenario.vessels) {
     VesselState vs;
     vs.x_m = v.initial.x_m;
@@ -47,7 +79,12 @@ SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
     const VesselDerivative d = vesselDerivative(model.vessels[i], vs, c);
     vs.vn_mps = d.dx;
     vs.ve_mps = d.dy;
+    waveResponse(s.environment.waves, vs);
+    s.sensors.push_back(makeSensorSuiteState(model.sensors[i], model.environment.seed, i));
+    stepSensors(model.sensors[i], s.sensors.back(), s.world, s.environment.waves, vesselPose(vs), 0,
+                model.record_laser || model.record_sonar);
   }
+  s.world.stepTraffic(s.environment.waves, 0.0);
   return s;
 }
 
@@ -92,6 +129,39 @@ void flowmeter(const FlowmeterParams& p, double t_s, VesselState& s) {
   s.flow_next_s = t_s + std::clamp(interval, p.min_interval_s, p.max_interval_s);
 }
 
+// a hull that touches land, a boat or a shallow stops there; the first contact is logged
+void checkContacts(const VesselParams& p, std::size_t vessel, double t_s, const World& world, VesselState& s,
+                   std::vector<SimEvent>& events) {
+  const HullFootprint hull{p.hull.length_m, p.hull.beam_m, p.hull.draft_m};
+  const std::vector<Contact> contacts = hullContacts(world, hull, s.x_m, s.y_m, s.psi_rad);
+  if (contacts.empty()) return;
+  const Contact& c = contacts.front();
+  SimEvent e;
+  e.t_s = t_s;
+  e.vessel = vessel;
+  e.x_m = c.point.x;
+  e.y_m = c.point.y;
+  switch (c.kind) {
+    case ContactKind::kLand:
+      e.kind = "grounding";
+      e.other = "land";
+      break;
+    case ContactKind::kShallow:
+      e.kind = "grounding";
+      e.other = "shallow " + std::to_string(c.shallow.index);
+      break;
+    case ContactKind::kBoat:
+      e.kind = "collision";
+      e.other = "boat " + std::to_string(c.boat.index);
+      break;
+  }
+  events.push_back(std::move(e));
+  s.stopped = true;
+  s.nu_r = {};
+  s.nu_r_dot = {};
+  s.vn_mps = s.ve_mps = 0.0;
+}
+
 }  // namespace
 
 void step(const SimModel& model, SimState& state) {
@@ -123,6 +193,15 @@ void step(const SimModel& model, SimState& state) {
     }
     waveResponse(state.environment.waves, s);
     flowmeter(p.flowmeter, t_next_s, s);
+  }
+
+  // traffic, then what the vessels touch and see
+  state.world.stepTraffic(state.environment.waves, dt);
+  for (std::size_t i = 0; i < state.vessels.size(); ++i) {
+    VesselState& s = state.vessels[i];
+    if (!s.stopped) checkContacts(model.vessels[i], i, t_next_s, state.world, s, state.events);
+    stepSensors(model.sensors[i], state.sensors[i], state.world, state.environment.waves, vesselPose(s), t_next,
+                model.record_laser || model.record_sonar);
   }
   state.t_ns = t_next;
   ++state.steps;

@@ -1,0 +1,61 @@
+#pragma once
+/// \file
+/// The sensors carried by one vessel, scheduled at their own rates in
+/// simulated time: laser scanner, scanning sonar, GPS, compass and depth
+/// sounder (the flowmeter is part of the vessel model). Parameters are fixed
+/// for a run; SensorSuiteState holds the latest readings, the schedule and
+/// the noise streams.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "asvsim/core/random.hpp"
+#include "asvsim/core/time.hpp"
+#include "asvsim/sensors/laser.hpp"
+#include "asvsim/sensors/nav_sensors.hpp"
+#include "asvsim/sensors/sonar.hpp"
+
+namespace asvsim {
+
+/// Which sensors a vessel carries; an empty optional means "not fitted".
+struct SensorSuiteParams {
+  std::optional<LaserParams> laser;
+  std::optional<SonarParams> sonar;
+  std::optional<GpsParams> gps;
+  std::optional<CompassParams> compass;
+  std::optional<DepthSounderParams> depth;
+};
+
+/// Latest readings and the schedule of one vessel's sensors.
+struct SensorSuiteState {
+  LaserScan laser;                  ///< the latest scan, written at the laser's rate
+  SimTimeNs laser_next_ns = 0;      ///< when the next scan is due
+  std::uint64_t laser_scans = 0;    ///< scans taken
+  SonarState sonar;                 ///< sweep matrix and head position, written at each ping
+  SonarPing sonar_ping;             ///< the latest ping
+  SimTimeNs sonar_next_ns = 0;      ///< when the next ping starts (the previous one's echo time later)
+  std::uint64_t sonar_pings = 0;    ///< pings taken
+  GpsFix gps;                       ///< the latest fix
+  SimTimeNs gps_next_ns = 0;
+  double compass_rad = 0.0;         ///< the latest heading reading [rad]
+  SimTimeNs compass_next_ns = 0;
+  double depth_m = 0.0;             ///< the latest depth under the transducer [m]
+  SimTimeNs depth_next_ns = 0;
+  Rng laser_rng, gps_rng, compass_rng, depth_rng;  ///< noise streams, one per sensor
+  /// Readings taken since the last drain, kept only when recording is on
+  /// (a laser at 40 Hz scans twice per 50 ms control period).
+  std::vector<LaserScan> laser_pending;
+  std::vector<SonarPing> sonar_pending;
+  std::vector<std::vector<std::uint8_t>> sweeps_pending;  ///< sweep matrices completed
+};
+
+/// Fresh state: noise streams from the seed (one stream per vessel and sensor).
+SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t seed, std::size_t vessel_index);
+
+/// Takes every reading that is due at `now_ns`. With `record`, readings are
+/// also queued in the *_pending vectors for a recorder to drain.
+void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
+                 const VesselPose& pose, SimTimeNs now_ns, bool record);
+
+}  // namespace asvsim

@@ -1,0 +1,64 @@
+#include "asvsim/sensors/suite.hpp"
+
+#include <cmath>
+
+namespace asvsim {
+namespace {
+
+// stream ids of the sensor noise, distinct from the environment's (1, 2)
+constexpr std::uint64_t kSensorStreamBase = 100;
+
+Rng sensorRng(std::uint64_t seed, std::size_t vessel, std::uint64_t sensor) {
+  return Rng(mixSeed(seed, kSensorStreamBase + 8 * static_cast<std::uint64_t>(vessel) + sensor));
+}
+
+SimTimeNs periodNs(double rate_hz) { return secondsToNs(1.0 / rate_hz); }
+
+}  // namespace
+
+SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t seed, std::size_t vessel_index) {
+  SensorSuiteState s;
+  s.laser_rng = sensorRng(seed, vessel_index, 0);
+  s.gps_rng = sensorRng(seed, vessel_index, 1);
+  s.compass_rng = sensorRng(seed, vessel_index, 2);
+  s.depth_rng = sensorRng(seed, vessel_index, 3);
+  if (p.sonar) s.sonar = makeSonarState(*p.sonar);
+  return s;
+}
+
+void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
+                 const VesselPose& pose, SimTimeNs now_ns, bool record) {
+  if (p.laser && now_ns >= s.laser_next_ns) {
+    scanLaser(*p.laser, world, waves, pose, s.laser, p.laser->range_noise_std_m > 0.0 ? &s.laser_rng : nullptr);
+    s.laser.stamp_ns = now_ns;
+    ++s.laser_scans;
+    s.laser_next_ns += laserPeriodNs(*p.laser) * ((now_ns - s.laser_next_ns) / laserPeriodNs(*p.laser) + 1);
+    if (record) s.laser_pending.push_back(s.laser);
+  }
+  if (p.sonar && now_ns >= s.sonar_next_ns) {
+    // a ping listens for its two-way travel time; the next one starts after it (seed chapter 4.5)
+    s.sonar_ping = pingSonar(*p.sonar, world, pose, s.sonar);
+    ++s.sonar_pings;
+    s.sonar_next_ns = now_ns + s.sonar_ping.duration_ns;
+    if (record) {
+      s.sonar_pending.push_back(s.sonar_ping);
+      // the head reverses at either end of the sector: the matrix is then a complete sweep
+      const bool sweep_done = s.sonar_ping.line == 0 || s.sonar_ping.line == p.sonar->scanlines - 1;
+      if (sweep_done && s.sonar_pings > 1) s.sweeps_pending.push_back(s.sonar.matrix);
+    }
+  }
+  if (p.gps && now_ns >= s.gps_next_ns) {
+    s.gps = readGps(*p.gps, world.map().georef, pose, p.gps->position_std_m > 0 || p.gps->sog_std_mps > 0 || p.gps->cog_std_rad > 0 ? &s.gps_rng : nullptr);
+    s.gps_next_ns = now_ns + periodNs(p.gps->rate_hz);
+  }
+  if (p.compass && now_ns >= s.compass_next_ns) {
+    s.compass_rad = readCompass(*p.compass, pose, p.compass->heading_std_rad > 0 ? &s.compass_rng : nullptr);
+    s.compass_next_ns = now_ns + periodNs(p.compass->rate_hz);
+  }
+  if (p.depth && now_ns >= s.depth_next_ns) {
+    s.depth_m = readDepth(*p.depth, world, pose, p.depth->std_m > 0 ? &s.depth_rng : nullptr);
+    s.depth_next_ns = now_ns + periodNs(p.depth->rate_hz);
+  }
+}
+
+}  // namespace asvsim
