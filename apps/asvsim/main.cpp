@@ -14,6 +14,8 @@
 #include <CLI/CLI.hpp>
 
 #include "asvsim/io/recorder.hpp"
+#include "asvsim/io/sensor_recorder.hpp"
+#include "asvsim/io/track_plot.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
@@ -27,6 +29,7 @@ struct RunArgs {
   std::string scenario;
   std::string out = "out";
   std::vector<std::string> overrides;
+  std::vector<std::string> record;  ///< laser, sonar
   bool quiet = false;
 };
 
@@ -42,6 +45,16 @@ int runCommand(const RunArgs& args) {
   } catch (const asvsim::ScenarioError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;
+  }
+  for (const std::string& r : args.record) {
+    if (r == "laser") {
+      scenario.outputs.record_laser = true;
+    } else if (r == "sonar") {
+      scenario.outputs.record_sonar = true;
+    } else {
+      std::fprintf(stderr, "asvsim: error: --record %s: expected laser or sonar\n", r.c_str());
+      return kExitBadInput;
+    }
   }
 
   namespace fs = std::filesystem;
@@ -61,12 +74,40 @@ int runCommand(const RunArgs& args) {
       }
     }
 
+    std::unique_ptr<asvsim::JsonLinesWriter> laser_out, sonar_out;
+    if (scenario.outputs.record_laser) laser_out = std::make_unique<asvsim::JsonLinesWriter>((fs::path(args.out) / "laser.jsonl").string());
+    if (scenario.outputs.record_sonar) sonar_out = std::make_unique<asvsim::JsonLinesWriter>((fs::path(args.out) / "sonar.jsonl").string());
+
+    // the track for the plot: one point a second
+    std::vector<std::vector<asvsim::Vec2>> tracks(scenario.vessels.size());
+
     // a progress line on stderr once the run has lasted a second, refreshed twice a second
+    double last_track_t = 0.0;
     const auto start = std::chrono::steady_clock::now();
     auto last_print = start;
     bool printed = false;
     asvsim::RunCallbacks callbacks;
-    if (!writers.empty()) callbacks.on_sample = [&](std::size_t i, const asvsim::Sample& s) { writers[i]->write(s); };
+    callbacks.on_sample = [&](std::size_t i, const asvsim::Sample& s) {
+      if (!writers.empty()) writers[i]->write(s);
+      if (tracks[i].empty() || s.t_s - last_track_t >= 1.0 - 1e-9 || i != 0) {
+        if (i == 0) last_track_t = s.t_s;
+        if (tracks[i].empty() || tracks[i].back().x != s.x_m || tracks[i].back().y != s.y_m) tracks[i].push_back({s.x_m, s.y_m});
+      }
+    };
+    auto vesselName = [&](std::size_t i) { return scenario.vessels[i].params.name; };
+    if (laser_out) {
+      callbacks.on_laser = [&](std::size_t i, const asvsim::LaserScan& scan) {
+        laser_out->writeLine(asvsim::laserScanJson(vesselName(i), scan));
+      };
+    }
+    if (sonar_out) {
+      callbacks.on_sonar_ping = [&](std::size_t i, double t_s, const asvsim::SonarPing& ping) {
+        sonar_out->writeLine(asvsim::sonarPingJson(vesselName(i), t_s, ping));
+      };
+      callbacks.on_sonar_sweep = [&](std::size_t i, double t_s, const std::vector<std::uint8_t>& m) {
+        if (scenario.vessels[i].sensors.sonar) sonar_out->writeLine(asvsim::sonarSweepJson(vesselName(i), t_s, *scenario.vessels[i].sensors.sonar, m));
+      };
+    }
     if (!args.quiet) {
       callbacks.on_progress = [&](double t_s, double duration_s) {
         const auto now = std::chrono::steady_clock::now();
@@ -82,8 +123,28 @@ int runCommand(const RunArgs& args) {
       };
     }
 
+    if (scenario.outputs.track_plot) {
+      callbacks.on_finish = [&](const asvsim::ScenarioRun& run) {
+        asvsim::TrackPlotInput plot;
+        plot.model = &run.model();
+        plot.state = &run.state();
+        plot.tracks = tracks;
+        for (const asvsim::VesselConfig& v : scenario.vessels) {
+          std::vector<asvsim::Vec2> goals;
+          for (const asvsim::MoveTo& m : v.control.mission) {
+            const asvsim::PointNed p = asvsim::resolveWaypoint(m.wp2, &run.model().georef);
+            goals.push_back({p.x_m, p.y_m});
+          }
+          plot.waypoints.push_back(std::move(goals));
+        }
+        asvsim::writeTrackPlot((fs::path(args.out) / "track.png").string(), plot);
+      };
+    }
+
     const asvsim::RunSummary summary = asvsim::runScenario(scenario, callbacks);
     for (auto& w : writers) w->flush();
+    if (laser_out) laser_out->flush();
+    if (sonar_out) sonar_out->flush();
     if (printed) std::fprintf(stderr, "\n");
     if (scenario.outputs.summary) {
       asvsim::writeFileAtomically((fs::path(args.out) / "summary.json").string(), asvsim::summaryToJson(summary));
@@ -113,6 +174,9 @@ int main(int argc, char** argv) {
   run->add_option("--set", run_args.overrides, "Override a scenario key: key.path=value (repeatable)")
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
+  run->add_option("--record", run_args.record, "Record range sensors: laser, sonar (comma-separated or repeated)")
+      ->delimiter(',')
+      ->type_name("laser,sonar");
   run->add_flag("--quiet,-q", run_args.quiet, "No progress or closing line on stderr");
 
   try {

@@ -138,9 +138,20 @@ std::string summaryToJson(const RunSummary& s) {
   for (const VesselSummary& v : s.vessels) {
     nlohmann::json vj = {{"name", v.name}, {"model", v.model}, {"final", sampleJson(v.final)}, {"steady", steadyJson(v.steady)}};
     if (v.navigation) vj["navigation"] = navigationJson(*v.navigation);
+    vj["sensors"] = {{"laser_scans", v.laser_scans}, {"sonar_pings", v.sonar_pings}};
     vessels.push_back(std::move(vj));
   }
   j["vessels"] = vessels;
+  nlohmann::json events = nlohmann::json::array();
+  for (const SimEvent& e : s.events) {
+    events.push_back({{"t_s", e.t_s},
+                      {"kind", e.kind},
+                      {"vessel", e.vessel < s.vessels.size() ? s.vessels[e.vessel].name : std::to_string(e.vessel)},
+                      {"x_m", e.x_m},
+                      {"y_m", e.y_m},
+                      {"other", e.other}});
+  }
+  j["events"] = events;
   return j.dump(2) + "\n";
 }
 

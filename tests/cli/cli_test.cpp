@@ -31,8 +31,12 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
+fs::path freshDirPath(const std::string& name) {
+  return fs::temp_directory_path() / ("asvsim_cli_test_" + std::to_string(::getpid())) / name;
+}
+
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("asvsim_cli_test_" + std::to_string(::getpid())) / name;
+  const fs::path d = freshDirPath(name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -231,6 +235,132 @@ TEST(BadInput, MinSpeedAboveCruiseSpeed) {
       "      - {mode: waypoint, wp2: {x_m: 100, y_m: 0}, cruise_speed_mps: 1.0, min_speed_mps: 1.5}\n",
       "minspeed");
   expectOneErrorLine(r, "vessel.control.mission.0.min_speed_mps: expected min_speed_mps <= cruise_speed_mps");
+}
+
+}  // namespace
+
+namespace {
+
+std::vector<nlohmann::json> readJsonLines(const fs::path& p) {
+  std::vector<nlohmann::json> out;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+// seed chapter 4.5/4.6: the range sensors near the Livorno coast, through the CLI and its recordings
+TEST(Sensors, Seed45LaserAndSonarSeeTheCoastTheBoatsAndTheShallow) {
+  const fs::path out = freshDir("45");
+  const CliResult r = runCli("run " + scenarioPath("validation/4.5-sensors.yaml") + " --quiet --out " + out.string(), out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto scans = readJsonLines(out / "laser.jsonl");
+  ASSERT_EQ(scans.size(), 801u);  // 40 Hz for 20 s, and the scan at t = 0
+  const auto& last = scans.back();
+  ASSERT_EQ(last["ranges_mm"].size(), 1081u);
+  // index 540 ahead: the broadside boat 15 m north, 2.5 m wide -> its near side at 13.75 m
+  EXPECT_NEAR(last["ranges_mm"][540].get<int>(), 13750, 2);
+  EXPECT_EQ(last["hits"][540].get<int>(), 2);
+  // index 180 to starboard (east): the coast, about 24 m away (0.0003 deg of longitude)
+  EXPECT_NEAR(last["ranges_mm"][180].get<int>(), 24000, 800);
+  EXPECT_EQ(last["hits"][180].get<int>(), 1);
+  // no sea returns in a calm sea
+  for (const auto& scan : scans)
+    for (const auto& h : scan["hits"]) ASSERT_NE(h.get<int>(), 3);
+
+  const auto sonar = readJsonLines(out / "sonar.jsonl");
+  int pings = 0, sweeps = 0;
+  for (const auto& m : sonar) {
+    if (m["kind"] == "ping") {
+      ++pings;
+      if (m["line"] == 0) {
+        // the shallow 10 m to port, 4 m wide: its near edge at 8 m = bin 32 of 100 over 25 m
+        EXPECT_EQ(m["bearing_deg"].get<double>(), -90.0);
+        int first = -1;
+        for (int b = 0; b < 100 && first < 0; ++b)
+          if (m["bins"][b].get<int>() == 100) first = b;
+        EXPECT_EQ(first, 32);
+      }
+    } else {
+      ++sweeps;
+      EXPECT_EQ(m["matrix"].size(), 100u);
+    }
+  }
+  // one ping every 2 * 25 m / 1500 m/s = 33.3 ms: 20 s hold 601 pings (t = 0 .. 20 s in steps of 10 ms)
+  EXPECT_NEAR(pings, 20.0 / (2 * 25.0 / 1500.0), 101);
+  EXPECT_GE(sweeps, 5);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_TRUE(j["events"].empty());
+  EXPECT_TRUE(fs::exists(out / "track.png"));
+}
+
+TEST(Sensors, Seed46LaserSeesTheSeaSurface) {
+  const fs::path out = freshDir("46s");
+  const CliResult r =
+      runCli("run " + scenarioPath("validation/4.6-sensors-waves.yaml") + " --quiet --out " + out.string(), out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::size_t sea = 0, beams = 0;
+  for (const auto& scan : readJsonLines(out / "laser.jsonl")) {
+    for (std::size_t i = 0; i < scan["hits"].size(); ++i) {
+      ++beams;
+      if (scan["hits"][i].get<int>() == 3) {
+        ++sea;
+        ASSERT_LE(scan["ranges_mm"][i].get<int>(), 30000);  // a return just short of 30 m rounds to 30000 mm
+      }
+    }
+  }
+  EXPECT_GT(sea, beams / 10);
+  const auto j = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_NEAR(j["final"]["wave_amplitude_m"].get<double>(), 0.92, 0.01);
+}
+
+TEST(Events, GroundingOnAShallowStopsTheVesselAndIsReported) {
+  const CliResult r = runBad(
+      "duration_s: 60\nworld: {map: none, shallows: [{x_m: 40, y_m: 0, length_m: 20, width_m: 10, depth_m: 0.1}]}\n"
+      "vessel: {control: {mode: direct, nL_rpm: 700, nR_rpm: 700}}\n"
+      "environment: {current: {mode: manual}, wind: {mode: manual}}\n",
+      "grounding", "");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(freshDirPath("grounding") / "out" / "summary.json"));
+  ASSERT_EQ(j["events"].size(), 1u);
+  EXPECT_EQ(j["events"][0]["kind"], "grounding");
+  EXPECT_EQ(j["events"][0]["other"], "shallow 0");
+  // the bow reaches the ellipse's south end (x = 30 m) at about 30 - 1 m (half the hull)
+  EXPECT_NEAR(j["final"]["x_m"].get<double>(), 29.0, 0.5);
+  EXPECT_EQ(j["final"]["sog_mps"].get<double>(), 0.0);
+}
+
+TEST(Events, CollisionWithABoat) {
+  const CliResult r = runBad(
+      "duration_s: 60\nworld: {map: none, boats: [{x_m: 50, y_m: 0, heading_deg: 90, length_m: 8, width_m: 2.5}]}\n"
+      "vessel: {control: {mode: direct, nL_rpm: 700, nR_rpm: 700}}\n"
+      "environment: {current: {mode: manual}, wind: {mode: manual}}\n",
+      "collision", "");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(slurp(freshDirPath("collision") / "out" / "summary.json"));
+  ASSERT_EQ(j["events"].size(), 1u);
+  EXPECT_EQ(j["events"][0]["kind"], "collision");
+  EXPECT_EQ(j["events"][0]["other"], "boat 0");
+}
+
+TEST(BadInput, WaypointOnLandIsRejected) {
+  // 43.56 N 10.32 E is inland of Livorno
+  const CliResult r = runBad(
+      "vessel:\n  control:\n    mode: navigation\n    mission:\n"
+      "      - {mode: waypoint, wp2: {lat_deg: 43.56, lon_deg: 10.32}}\n",
+      "wpland");
+  expectOneErrorLine(r, "bad.yaml:5:9: vessel.control.mission.0: expected a valid moveTo: ");
+  EXPECT_NE(r.err.find("land"), std::string::npos) << r.err;
+}
+
+TEST(BadInput, StartOnLandIsRejected) {
+  const CliResult r = runBad("vessel: {initial: {lat_deg: 43.56, lon_deg: 10.32}}\n", "startland");
+  expectOneErrorLine(r, "vessel.initial.lat_deg: expected the vessel's initial position on water");
+}
+
+TEST(BadInput, UnknownRecordedSensor) {
+  const CliResult r = runBad(kGood, "record", " --record laser,radar");
+  expectOneErrorLine(r, "--record radar");
 }
 
 }  // namespace

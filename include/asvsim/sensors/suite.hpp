@@ -46,8 +46,16 @@ struct SensorSuiteState {
   /// Readings taken since the last drain, kept only when recording is on
   /// (a laser at 40 Hz scans twice per 50 ms control period).
   std::vector<LaserScan> laser_pending;
-  std::vector<SonarPing> sonar_pending;
-  std::vector<std::vector<std::uint8_t>> sweeps_pending;  ///< sweep matrices completed
+  struct TimedPing {
+    SimTimeNs t_ns = 0;  ///< when the ping was sent
+    SonarPing ping;
+  };
+  std::vector<TimedPing> sonar_pending;
+  struct TimedSweep {
+    SimTimeNs t_ns = 0;  ///< when the sweep's last ping was sent
+    std::vector<std::uint8_t> matrix;  ///< scanlines x bins
+  };
+  std::vector<TimedSweep> sweeps_pending;  ///< sweeps completed
 };
 
 /// Fresh state: noise streams from the seed (one stream per vessel and sensor).

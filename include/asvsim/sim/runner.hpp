@@ -66,6 +66,8 @@ struct VesselSummary {
   Sample final;
   SteadyStats steady;
   std::optional<NavigationSummary> navigation;  ///< set when the vessel ran a NavigationController
+  std::uint64_t laser_scans = 0;  ///< laser scans taken
+  std::uint64_t sonar_pings = 0;  ///< sonar pings taken
 };
 
 struct RunSummary {
@@ -80,6 +82,7 @@ struct RunSummary {
   double wall_s = 0.0;              ///< wall-clock time of the run
   double realtime_factor = 0.0;     ///< simulated seconds per wall second
   std::vector<VesselSummary> vessels;
+  std::vector<SimEvent> events;     ///< groundings and collisions, in time order
 };
 
 /// A running simulation with its controllers.
@@ -133,6 +136,13 @@ class SteadyAccumulator {
 struct RunCallbacks {
   /// Called for every vessel at t = 0 and after every control period.
   std::function<void(std::size_t vessel, const Sample&)> on_sample;
+  /// Called for every laser scan, sonar ping and completed sonar sweep (the
+  /// matrix, scanlines x bins) when the scenario records them.
+  std::function<void(std::size_t vessel, const LaserScan&)> on_laser;
+  std::function<void(std::size_t vessel, double t_s, const SonarPing&)> on_sonar_ping;
+  std::function<void(std::size_t vessel, double t_s, const std::vector<std::uint8_t>&)> on_sonar_sweep;
+  /// Called once at the end with the finished run (final world, events).
+  std::function<void(const ScenarioRun&)> on_finish;
   /// Called now and then with the simulated time (for progress displays).
   std::function<void(double t_s, double duration_s)> on_progress;
 };

@@ -41,10 +41,10 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     ++s.sonar_pings;
     s.sonar_next_ns = now_ns + s.sonar_ping.duration_ns;
     if (record) {
-      s.sonar_pending.push_back(s.sonar_ping);
+      s.sonar_pending.push_back({now_ns, s.sonar_ping});
       // the head reverses at either end of the sector: the matrix is then a complete sweep
       const bool sweep_done = s.sonar_ping.line == 0 || s.sonar_ping.line == p.sonar->scanlines - 1;
-      if (sweep_done && s.sonar_pings > 1) s.sweeps_pending.push_back(s.sonar.matrix);
+      if (sweep_done && s.sonar_pings > 1) s.sweeps_pending.push_back({now_ns, s.sonar.matrix});
     }
   }
   if (p.gps && now_ns >= s.gps_next_ns) {

@@ -144,10 +144,28 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
       if (s.t_s >= steady_from_s - 1e-9) steady[i].add(s);
     }
   };
+  // recorded sensor readings are queued in the state during the steps; hand them on and clear
+  auto drain = [&] {
+    for (std::size_t i = 0; i < run.state().sensors.size(); ++i) {
+      SensorSuiteState& ss = run.mutableState().sensors[i];
+      if (callbacks.on_laser) for (const LaserScan& scan : ss.laser_pending) callbacks.on_laser(i, scan);
+      if (callbacks.on_sonar_ping) {
+        for (const auto& p : ss.sonar_pending) callbacks.on_sonar_ping(i, nsToSeconds(p.t_ns), p.ping);
+      }
+      if (callbacks.on_sonar_sweep) {
+        for (const auto& w : ss.sweeps_pending) callbacks.on_sonar_sweep(i, nsToSeconds(w.t_ns), w.matrix);
+      }
+      ss.laser_pending.clear();
+      ss.sonar_pending.clear();
+      ss.sweeps_pending.clear();
+    }
+  };
   emit();
+  drain();
   while (!run.done()) {
     run.stepControlPeriod();
     emit();
+    drain();
     if (callbacks.on_progress && run.controlPeriods() % 2000 == 0) callbacks.on_progress(run.timeSeconds(), scenario.duration_s);
   }
 
@@ -160,15 +178,19 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
   summary.physics_steps = run.state().steps;
   summary.control_periods = run.controlPeriods();
   summary.state_hash = stateHash(run.state());
+  summary.events = run.state().events;
   for (std::size_t i = 0; i < run.state().vessels.size(); ++i) {
     VesselSummary v;
     v.name = run.model().vessels[i].name;
     v.model = modelName(run.model().vessels[i].dynamics);
     v.final = run.sample(i);
     v.steady = steady[i].result();
+    v.laser_scans = run.state().sensors[i].laser_scans;
+    v.sonar_pings = run.state().sensors[i].sonar_pings;
     if (const auto* nav = dynamic_cast<const NavigationController*>(run.controller(i))) v.navigation = NavigationSummary{nav->legResults()};
     summary.vessels.push_back(std::move(v));
   }
+  if (callbacks.on_finish) callbacks.on_finish(run);
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.realtime_factor = summary.wall_s > 0.0 ? summary.duration_s / summary.wall_s : 0.0;
   return summary;

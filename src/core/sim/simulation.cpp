@@ -242,6 +242,22 @@ std::uint64_t stateHash(const SimState& state) {
                      s.flow_next_s, s.pitch_rad, s.roll_rad, s.heave_m}) {
       f.num(d);
     }
+    f.num(static_cast<std::int64_t>(s.stopped));
+  }
+  state.world.forEachBoat([&](const Boat& b, BoatId) {
+    for (double d : {b.state.x_m, b.state.y_m, b.state.heading_rad, b.state.heave_m}) f.num(d);
+  });
+  for (const SensorSuiteState& ss : state.sensors) {
+    f.num(static_cast<std::int64_t>(ss.laser_scans));
+    for (std::uint32_t r : ss.laser.ranges_mm) f.num(static_cast<std::int64_t>(r));
+    f.num(static_cast<std::int64_t>(ss.sonar_pings));
+    for (std::uint8_t b : ss.sonar.matrix) f.num(static_cast<std::int64_t>(b));
+    for (double d : {ss.gps.position.lat_deg, ss.gps.position.lon_deg, ss.compass_rad, ss.depth_m}) f.num(d);
+  }
+  for (const SimEvent& e : state.events) {
+    f.num(e.t_s);
+    f.num(e.x_m);
+    f.num(e.y_m);
   }
   return f.h;
 }
