@@ -31,6 +31,9 @@ class CoastIndex {
 
   /// True when p is on land (even-odd rule over all rings).
   bool isLand(Vec2 p) const;
+  /// True when some coast edge may lie in the box: a used block of the grid
+  /// overlaps it. False means the box holds no coast edge (a cheap broad phase).
+  bool mayHaveEdgesIn(const Box2& b) const;
 
   /// Calls f(t, edge_index) for each crossing of the ray o + t d (d a unit
   /// vector) with an edge, for t in [0, t_max], in increasing t. f returns

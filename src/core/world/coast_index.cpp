@@ -119,6 +119,17 @@ CoastIndex::CoastIndex(std::vector<Segment> edges, const Box2& bounds, double ce
   }
 }
 
+bool CoastIndex::mayHaveEdgesIn(const Box2& b) const {
+  if (edges_.empty() || b.empty()) return false;
+  const GridGeometry& g = grid_.cells;
+  const int bx0 = g.cellX(b.min_x) / grid_.block, bx1 = g.cellX(b.max_x) / grid_.block;
+  const int by0 = g.cellY(b.min_y) / grid_.block, by1 = g.cellY(b.max_y) / grid_.block;
+  for (int bx = bx0; bx <= bx1; ++bx)
+    for (int by = by0; by <= by1; ++by)
+      if (block_slot_[static_cast<std::size_t>(grid_.blockIndex(bx, by))] >= 0) return true;
+  return false;
+}
+
 bool CoastIndex::isLand(Vec2 p) const {
   if (grid_.cells.nx == 0) return false;
   const GridGeometry& g = grid_.cells;

@@ -54,7 +54,8 @@ std::vector<Contact> hullContacts(const World& world, const HullFootprint& hull,
 
   // land: a hull edge crossing a coast edge, or the whole hull on land
   bool land = false;
-  for (std::size_t i = 0; i < 4 && !land; ++i) {
+  const bool near_coast = world.map().coast.mayHaveEdgesIn(box);
+  for (std::size_t i = 0; i < 4 && !land && near_coast; ++i) {
     const Vec2 a = rect[i], b = rect[(i + 1) % 4];
     const double len = norm(b - a);
     if (len == 0.0) continue;
