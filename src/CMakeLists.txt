@@ -9,10 +9,20 @@ target_link_libraries(asvsim_core PUBLIC Eigen3::Eigen
                                   PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)
 target_compile_definitions(asvsim_core PRIVATE ASVSIM_SOURCE_DATA_DIR="${ASVSIM_SOURCE_DATA_DIR}")
 
-# io: recorders and (later) protocol adapters; every .cpp below src/io.
+# io: recorders and Qt-free protocol codecs; every .cpp below src/io except the
+# Qt transports in src/io/service (their own library below).
 file(GLOB_RECURSE ASVSIM_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp")
+list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "/io/service/")
 list(REMOVE_ITEM ASVSIM_IO_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim_io STATIC ${ASVSIM_IO_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim::io ALIAS asvsim_io)
 target_include_directories(asvsim_io PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(asvsim_io PUBLIC asvsim_core PRIVATE nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)
+
+# service: the simulator as a service over Unix-domain and TCP sockets (Qt Network).
+file(GLOB_RECURSE ASVSIM_SERVICE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/service/*.cpp")
+add_library(asvsim_service STATIC ${ASVSIM_SERVICE_SOURCES})
+add_library(asvsim::service ALIAS asvsim_service)
+target_include_directories(asvsim_service PUBLIC "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(asvsim_service PUBLIC asvsim_io Qt6::Core Qt6::Network
+                                     PRIVATE nlohmann_json::nlohmann_json Threads::Threads asvsim_warnings)

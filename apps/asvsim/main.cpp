@@ -17,6 +17,7 @@
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
+#include "serve.hpp"
 
 namespace {
 
@@ -115,6 +116,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_flag("--quiet,-q", run_args.quiet, "No progress or closing line on stderr");
 
+  CLI::App* serve = asvsim::cli::addServeCommand(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -122,5 +125,6 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitBadInput;
   }
   if (run->parsed()) return runCommand(run_args);
+  if (serve->parsed()) return asvsim::cli::runServeCommand(argc, argv);
   return kExitBadInput;
 }

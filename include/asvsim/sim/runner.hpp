@@ -7,12 +7,14 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "asvsim/control/autopilot.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/simulation.hpp"
+#include "asvsim/sim/world_edit.hpp"
 
 namespace asvsim {
 
@@ -93,12 +95,24 @@ class ScenarioRun {
   /// The current sample of a vessel.
   Sample sample(std::size_t vessel) const;
 
+  /// An external controller (a service client) takes a vessel over: from the
+  /// next control period its scenario controller is skipped and `command` is
+  /// held; std::nullopt hands the vessel back to the scenario's controller.
+  void setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command);
+  const std::optional<ActuatorCommand>& commandOverride(std::size_t vessel) const { return overrides_[vessel]; }
+
+  /// World edits at run time (sim/world_edit.hpp); on error nothing changes.
+  std::optional<WorldEditError> applyCurrentEdit(const FieldEdit& e) { return asvsim::applyCurrentEdit(model_, state_, e); }
+  std::optional<WorldEditError> applyWindEdit(const FieldEdit& e) { return asvsim::applyWindEdit(model_, state_, e); }
+  std::optional<WorldEditError> applyWaveEdit(const WaveEdit& e) { return asvsim::applyWaveEdit(model_, state_, e); }
+
  private:
   SimModel model_;
   SimState state_;
   std::vector<std::unique_ptr<Controller>> controllers_;
   SimTimeNs end_ns_ = 0;
   std::uint64_t control_periods_ = 0;
+  std::vector<std::optional<ActuatorCommand>> overrides_;  ///< per vessel, written by setCommandOverride
 };
 
 /// Incremental window statistics over samples (for `steady`).

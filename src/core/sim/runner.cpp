@@ -43,22 +43,32 @@ ScenarioRun::ScenarioRun(const Scenario& scenario)
       state_(makeInitialState(model_, scenario)),
       end_ns_(secondsToNs(scenario.duration_s)) {
   for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control));
+  overrides_.resize(controllers_.size());
 }
 
 ScenarioRun::ScenarioRun(const ScenarioRun& other)
-    : model_(other.model_), state_(other.state_), end_ns_(other.end_ns_), control_periods_(other.control_periods_) {
+    : model_(other.model_), state_(other.state_), end_ns_(other.end_ns_), control_periods_(other.control_periods_),
+      overrides_(other.overrides_) {
   for (const auto& c : other.controllers_) controllers_.push_back(c->clone());
 }
 
 void ScenarioRun::stepControlPeriod() {
   const double dt = nsToSeconds(model_.control_period_ns);
   for (std::size_t i = 0; i < controllers_.size(); ++i) {
+    if (overrides_[i]) {
+      state_.commands[i] = *overrides_[i];
+      continue;
+    }
     ControllerInput in{nsToSeconds(state_.t_ns), dt, &model_.vessels[i], &state_.vessels[i]};
     state_.commands[i] = controllers_[i]->update(in);
   }
   const SimTimeNs period_end = state_.t_ns + model_.control_period_ns;
   while (state_.t_ns < period_end) step(model_, state_);
   ++control_periods_;
+}
+
+void ScenarioRun::setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command) {
+  overrides_.at(vessel) = command;
 }
 
 Sample ScenarioRun::sample(std::size_t vessel) const {

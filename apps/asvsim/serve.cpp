@@ -1,0 +1,122 @@
+// `asvsim serve SCENARIO.yaml`: owns the ScenarioRun and exposes it over
+// sockets with the native protocol (docs/protocol.md). Exit codes as `run`:
+// 0 success, 1 run-time failure, 2 bad input.
+
+#include "serve.hpp"
+
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QCoreApplication>
+
+#include "asvsim/io/service/service.hpp"
+#include "asvsim/scenario/scenario.hpp"
+
+namespace asvsim::cli {
+namespace {
+
+constexpr int kExitRuntime = 1;
+constexpr int kExitBadInput = 2;
+
+struct ServeArgs {
+  std::string scenario;
+  std::vector<std::string> listen;
+  std::string clock = "realtime";
+  std::string pacer = "thread";
+  double speed = 1.0;
+  std::string run_dir;
+  double duration_s = -1.0;
+  double max_wall_s = 0.0;
+  bool bind_any = false;
+  bool quiet = false;
+  std::vector<std::string> overrides;
+};
+
+ServeArgs g_args;
+
+}  // namespace
+
+CLI::App* addServeCommand(CLI::App& app) {
+  CLI::App* serve = app.add_subcommand("serve", "Serve a scenario over sockets (native protocol, docs/protocol.md)");
+  ServeArgs& a = g_args;
+  serve->add_option("scenario", a.scenario, "Scenario file (YAML)")->required();
+  serve->add_option("--listen", a.listen,
+                    "Endpoint: unix:PATH or tcp:HOST:PORT (repeatable; default unix:RUN_DIR/asvsim.sock)")
+      ->type_name("ENDPOINT")
+      ->allow_extra_args(false);
+  serve->add_option("--clock", a.clock, "realtime | fast | lockstep")
+      ->check(CLI::IsMember({"realtime", "fast", "lockstep"}))
+      ->capture_default_str();
+  serve->add_option("--speed", a.speed, "Realtime: simulated seconds per wall second")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  serve->add_option("--run-dir", a.run_dir, "Private directory for sockets and results (default: a fresh one, 0700)");
+  serve->add_option("--duration", a.duration_s, "Stop after this many simulated seconds (default: the scenario's)")
+      ->check(CLI::NonNegativeNumber);
+  serve->add_option("--max-wall", a.max_wall_s, "Stop after this many wall seconds (0: no limit)")
+      ->check(CLI::NonNegativeNumber);
+  serve->add_flag("--bind-any", a.bind_any, "Allow TCP on a non-loopback address");
+  serve->add_option("--pacer", a.pacer, "Realtime tick timing: thread (clock_nanosleep) | qtimer")
+      ->check(CLI::IsMember({"thread", "qtimer"}))
+      ->capture_default_str();
+  serve->add_option("--set", a.overrides, "Override a scenario key: key.path=value (repeatable)")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  serve->add_flag("--quiet,-q", a.quiet, "No start line or event lines on stderr");
+  return serve;
+}
+
+int runServeCommand(int argc, char** argv) {
+  const ServeArgs& a = g_args;
+  service::ServiceOptions opt;
+  try {
+    for (const std::string& l : a.listen) {
+      service::ListenAddress addr = service::parseListenAddress(l);
+      if (addr.kind == service::ListenAddress::Kind::kTcp && !a.bind_any && !service::isLoopbackHost(addr.host)) {
+        std::fprintf(stderr,
+                     "asvsim: error: --listen %s: %s is not a loopback address; pass --bind-any to listen on it\n",
+                     l.c_str(), addr.host.c_str());
+        return kExitBadInput;
+      }
+      opt.listen.push_back(addr);
+    }
+  } catch (const service::ServiceError& e) {
+    std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+  opt.clock = a.clock == "fast"       ? service::ClockMode::kFast
+              : a.clock == "lockstep" ? service::ClockMode::kLockstep
+                                      : service::ClockMode::kRealtime;
+  opt.pacer = a.pacer == "qtimer" ? service::Pacer::kQtTimer : service::Pacer::kThread;
+  opt.speed = a.speed;
+  opt.run_dir = a.run_dir;
+  if (a.duration_s >= 0.0) opt.duration_s = a.duration_s;
+  opt.max_wall_s = a.max_wall_s;
+  opt.bind_any = a.bind_any;
+  opt.quiet = a.quiet;
+
+  Scenario scenario;
+  try {
+    scenario = loadScenario(a.scenario, a.overrides);
+  } catch (const ScenarioError& e) {
+    std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitBadInput;
+  }
+
+  QCoreApplication qapp(argc, argv);
+  try {
+    const service::ServiceReport r = service::runService(scenario, opt);
+    std::fprintf(stderr, "%s\n", service::reportLine(r).c_str());
+  } catch (const service::ServiceError& e) {
+    std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitRuntime;
+  }
+  return 0;
+}
+
+}  // namespace asvsim::cli

@@ -1,0 +1,121 @@
+#pragma once
+/// \file
+/// The simulator as a service (issue 5): one ScenarioRun exposed over
+/// Unix-domain and TCP stream sockets with the native protocol
+/// (docs/protocol.md, codec in io/protocol). The service owns the run and
+/// steps it one control period per tick; the clock decides when a tick
+/// happens: paced to the wall clock (realtime, absolute deadlines), as fast as
+/// the CPU allows (fast), or when the controlling client asks (lockstep).
+///
+/// Shape for what comes next: listeners are a list of endpoints, each with the
+/// protocol it speaks (only `native` so far; the seed's laser protocol gets its
+/// own kind); topics come from a registry (available / planned), so laser,
+/// sonar and gps subscriptions slot in when the sensors land.
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "asvsim/scenario/scenario.hpp"
+
+namespace asvsim::service {
+
+/// A setup failure (cannot listen, unsafe run directory, bad address): the
+/// message is ready to print.
+class ServiceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Where to listen: "unix:PATH" or "tcp:HOST:PORT" (HOST an IPv4 address,
+/// "localhost" or "[::1]"; PORT 0 picks a free port).
+struct ListenAddress {
+  enum class Kind { kUnix, kTcp };
+  enum class Protocol { kNative };  ///< what the endpoint speaks (the seed laser protocol comes next)
+  Kind kind = Kind::kUnix;
+  Protocol protocol = Protocol::kNative;
+  std::string path;        ///< kUnix
+  std::string host;        ///< kTcp
+  std::uint16_t port = 0;  ///< kTcp
+  std::string text() const;
+};
+
+/// Parses a --listen value; throws ServiceError naming what is wrong.
+ListenAddress parseListenAddress(std::string_view text);
+/// True for 127.0.0.0/8, ::1 and "localhost".
+bool isLoopbackHost(const std::string& host);
+
+enum class ClockMode { kRealtime, kFast, kLockstep };
+/// How realtime ticks are timed: a thread sleeping to absolute deadlines
+/// (clock_nanosleep TIMER_ABSTIME) posting to the event loop, or a precise
+/// QTimer that wakes early and sleeps the rest of the way.
+enum class Pacer { kThread, kQtTimer };
+
+const char* clockName(ClockMode c);
+
+struct ServiceOptions {
+  std::vector<ListenAddress> listen;  ///< empty: unix:RUN_DIR/asvsim.sock
+  ClockMode clock = ClockMode::kRealtime;
+  Pacer pacer = Pacer::kThread;
+  double speed = 1.0;                 ///< realtime: simulated seconds per wall second
+  std::string run_dir;                ///< empty: a fresh private directory (mkdtemp)
+  std::optional<double> duration_s;   ///< simulated seconds; unset: the scenario's duration_s
+  bool bind_any = false;              ///< allow TCP on a non-loopback address
+  double max_wall_s = 0.0;            ///< stop after this much wall time (0: no limit)
+  bool quiet = false;                 ///< no start line on stderr (the closing line is always printed)
+  std::size_t skip_state_bytes = 256 * 1024;   ///< a client with more unsent bytes skips `state` messages
+  std::size_t drop_client_bytes = 4 * 1024 * 1024;  ///< ... and is dropped beyond this
+};
+
+/// Running mean, standard deviation, min and max (Welford).
+class RunningStats {
+ public:
+  void add(double x);
+  std::uint64_t count() const { return n_; }
+  double mean() const { return mean_; }
+  double sd() const;  ///< population standard deviation
+  double min() const { return min_; }
+  double max() const { return max_; }
+
+ private:
+  std::uint64_t n_ = 0;
+  double mean_ = 0.0, m2_ = 0.0, min_ = 0.0, max_ = 0.0;
+};
+
+/// Control-period timing as the seed's chapter 4 reports it.
+struct TimingReport {
+  RunningStats period_ms;    ///< wall time between consecutive tick starts [ms]
+  RunningStats lateness_ms;  ///< tick start minus its deadline [ms] (realtime)
+  RunningStats step_ms;      ///< wall time of one tick's work (step + publish) [ms]
+  std::uint64_t late_ticks = 0;          ///< ticks starting more than late_threshold_ms after their deadline
+  double late_threshold_ms = 2.0;
+  double wall_s = 0.0;                   ///< from the first to the last step
+  double periods_per_wall_s = 0.0;       ///< throughput
+};
+
+struct ServiceReport {
+  std::string run_dir;
+  std::vector<std::string> endpoints;
+  std::string reason;           ///< why it stopped: duration, signal, max_wall
+  double t_s = 0.0;
+  std::uint64_t control_periods = 0;
+  std::uint64_t state_hash = 0;
+  TimingReport timing;
+  std::uint64_t clients_accepted = 0, clients_dropped_slow = 0, protocol_errors = 0;
+  std::uint64_t states_sent = 0, states_skipped = 0;
+  std::string summary_path;     ///< RUN_DIR/summary.json
+};
+
+/// Runs the service in the calling thread until the duration is reached, a
+/// SIGINT/SIGTERM arrives or max_wall_s passes; writes RUN_DIR/endpoints.json
+/// once listening and RUN_DIR/summary.json at the end. A QCoreApplication must
+/// exist. Throws ServiceError on setup failures.
+ServiceReport runService(const Scenario& scenario, const ServiceOptions& options);
+
+/// The closing line printed on stderr.
+std::string reportLine(const ServiceReport& r);
+
+}  // namespace asvsim::service

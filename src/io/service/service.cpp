@@ -1,0 +1,919 @@
+// The service: Qt transport (QLocalServer / QTcpServer) over the pure codec in
+// io/protocol, the clocks, controller arbitration and the run's timing report.
+// Everything runs in the calling thread's event loop except the realtime
+// pacer thread, which only sleeps to deadlines and posts ticks.
+
+#include "asvsim/io/service/service.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <thread>
+
+#include <QCoreApplication>
+#include <QEventLoop>
+#include <QHostAddress>
+#include <QLocalServer>
+#include <QLocalSocket>
+#include <QSocketNotifier>
+#include <QTcpServer>
+#include <QTcpSocket>
+#include <QTimer>
+#include <nlohmann/json.hpp>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/recorder.hpp"
+#include "asvsim/sim/runner.hpp"
+#include "asvsim/version.hpp"
+
+namespace asvsim::service {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using SteadyClock = std::chrono::steady_clock;
+namespace proto = asvsim::protocol;
+
+std::int64_t monotonicNs() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void sleepUntilNs(std::int64_t t_ns) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(t_ns / 1'000'000'000);
+  ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+// ---- topics -----------------------------------------------------------------
+
+// the topic registry: what a client can subscribe to now and what is planned
+struct TopicInfo {
+  const char* name;
+  bool available;
+};
+constexpr TopicInfo kTopics[] = {
+    {"state", true},  {"environment", true}, {"events", true},
+    {"laser", false}, {"sonar_ping", false}, {"sonar_sweep", false}, {"gps", false},
+};
+
+const TopicInfo* findTopic(const std::string& name) {
+  for (const TopicInfo& t : kTopics)
+    if (name == t.name) return &t;
+  return nullptr;
+}
+
+// ---- SIGINT/SIGTERM through a self-pipe ------------------------------------
+
+int g_signal_pipe[2] = {-1, -1};
+
+extern "C" void onStopSignal(int) {
+  const char c = 's';
+  [[maybe_unused]] const ssize_t n = ::write(g_signal_pipe[1], &c, 1);
+}
+
+// ---- run directory ------------------------------------------------------------
+
+std::string prepareRunDir(const std::string& requested) {
+  if (requested.empty()) {
+    const char* xdg = std::getenv("XDG_RUNTIME_DIR");
+    std::string base = (xdg && *xdg && fs::is_directory(xdg)) ? xdg : "/tmp";
+    std::string templ = base + "/asvsim-XXXXXX";
+    if (!::mkdtemp(templ.data())) throw ServiceError("cannot create a run directory under " + base);
+    return templ;  // mkdtemp creates it 0700
+  }
+  struct stat st {};
+  if (::stat(requested.c_str(), &st) != 0) {
+    std::error_code ec;
+    fs::create_directories(fs::path(requested).parent_path().empty() ? fs::path(".") : fs::path(requested).parent_path(),
+                           ec);
+    if (::mkdir(requested.c_str(), 0700) != 0)
+      throw ServiceError("--run-dir " + requested + ": cannot create the directory");
+    return requested;
+  }
+  if (!S_ISDIR(st.st_mode)) throw ServiceError("--run-dir " + requested + ": exists and is not a directory");
+  if (st.st_uid != ::geteuid() || (st.st_mode & 022) != 0)
+    throw ServiceError("--run-dir " + requested +
+                       ": must be owned by you and not writable by group or others (the sockets live there)");
+  return requested;
+}
+
+// ---- clients --------------------------------------------------------------------
+
+struct Client {
+  std::uint64_t id = 0;
+  QIODevice* dev = nullptr;          ///< QLocalSocket or QTcpSocket, deleted with deleteLater
+  std::function<void()> disconnect;  ///< graceful close: pending bytes are written first
+  std::function<void()> abort;       ///< immediate close
+  std::string name;
+  std::string endpoint;
+  bool greeted = false;
+  proto::Role role = proto::Role::kObserver;
+  std::set<std::string> topics;
+  std::string inbuf;
+  bool closing = false;  ///< no more reading (a fatal error was sent)
+  bool gone = false;     ///< disconnected, waiting to be reaped
+};
+
+struct Driver {
+  std::uint64_t client_id = 0;
+  std::string client;
+  std::string source;
+  int priority = 0;
+};
+
+class Server {
+ public:
+  Server(const Scenario& scenario, const ServiceOptions& options)
+      : scenario_(scenario), opt_(options), run_(withDuration(scenario, options)) {
+    drivers_.resize(run_.state().vessels.size());
+    const double period_s = nsToSeconds(run_.model().control_period_ns);
+    env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
+  }
+
+  ServiceReport run();
+
+ private:
+  static Scenario withDuration(Scenario s, const ServiceOptions& o) {
+    if (o.duration_s) s.duration_s = *o.duration_s;
+    return s;
+  }
+
+  void listenAll();
+  void adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint);
+  void markGone(std::uint64_t id);
+  void reap();
+  void onReadable(Client& c);
+  void handleLine(Client& c, std::string_view line);
+  void handle(Client& c, const proto::Hello& m);
+  void handle(Client& c, const proto::Actuators& m);
+  void handle(Client& c, const proto::Subscribe& m);
+  void handle(Client& c, const proto::Unsubscribe& m);
+  void handle(Client& c, const proto::SetCurrent& m);
+  void handle(Client& c, const proto::SetWind& m);
+  void handle(Client& c, const proto::SetWaves& m);
+  void handle(Client& c, const proto::Step& m);
+  void handle(Client& c, const proto::Ping& m);
+  void worldEditDone(Client& c, const std::optional<WorldEditError>& err, const char* type);
+
+  bool send(Client& c, const std::string& line, bool droppable = false);
+  void sendError(Client& c, std::string_view field, std::string_view message, std::string_view in_reply_to,
+                 bool fatal = false);
+  void publishStates();
+  void publishEnvironment();
+  void publishEvent(const proto::Event& e);
+  void sendState(Client& c);
+  void sendEnvironment(Client& c);
+  proto::EnvironmentReport environmentReport(std::size_t vessel) const;
+  void flushAll();
+
+  // the clock
+  void startClock();
+  void onRealtimeTick(std::uint64_t k);
+  void scheduleQtTimerTick();
+  void onFastTimer();
+  void stepOnce();
+  void stop(const std::string& reason);
+
+  void writeEndpoints();
+  void writeSummary();
+
+  Scenario scenario_;
+  ServiceOptions opt_;
+  ScenarioRun run_;
+  ServiceReport report_;
+  std::vector<std::optional<Driver>> drivers_;
+  std::uint64_t env_every_ = 20;
+
+  QEventLoop loop_;
+  QObject context_;  ///< receiver of posted ticks
+  std::vector<std::unique_ptr<QLocalServer>> local_servers_;
+  std::vector<std::unique_ptr<QTcpServer>> tcp_servers_;
+  std::vector<std::string> socket_files_;
+  std::map<std::uint64_t, std::unique_ptr<Client>> clients_;
+  std::uint64_t next_client_id_ = 1;
+  bool reap_pending_ = false;
+  std::uint64_t max_concurrent_ = 0;
+
+  bool stopping_ = false;
+  std::vector<std::unique_ptr<CsvTimeseriesWriter>> csv_;
+
+  // realtime pacing
+  std::int64_t t0_ns_ = 0;
+  double wall_period_ns_ = 50e6;
+  std::int64_t last_tick_ns_ = 0;
+  std::uint64_t qt_k_ = 0;
+  QTimer qt_timer_;
+  QTimer fast_timer_;
+  std::thread pacer_;
+  std::atomic<bool> pacer_stop_{false};
+  std::int64_t first_step_ns_ = -1, last_step_ns_ = 0;
+};
+
+// ---- setup --------------------------------------------------------------------
+
+void Server::listenAll() {
+  std::vector<ListenAddress> addrs = opt_.listen;
+  if (addrs.empty()) {
+    ListenAddress a;
+    a.kind = ListenAddress::Kind::kUnix;
+    a.path = (fs::path(report_.run_dir) / "asvsim.sock").string();
+    if (a.path.size() > 107) throw ServiceError("socket path " + a.path + " is longer than 107 bytes; use --listen");
+    addrs.push_back(a);
+  }
+  for (const ListenAddress& a : addrs) {
+    if (a.kind == ListenAddress::Kind::kUnix) {
+      auto server = std::make_unique<QLocalServer>();
+      server->setSocketOptions(QLocalServer::UserAccessOption);
+      QLocalServer::removeServer(QString::fromStdString(a.path));
+      if (!server->listen(QString::fromStdString(a.path)))
+        throw ServiceError("cannot listen on unix:" + a.path + ": " + server->errorString().toStdString());
+      ::chmod(a.path.c_str(), 0600);
+      socket_files_.push_back(a.path);
+      const std::string endpoint = a.text();
+      QLocalServer* raw = server.get();
+      QObject::connect(raw, &QLocalServer::newConnection, &context_, [this, raw, endpoint] {
+        while (raw->hasPendingConnections()) {
+          QLocalSocket* s = raw->nextPendingConnection();
+          adopt(s, [s] { s->disconnectFromServer(); }, [s] { s->abort(); }, endpoint);
+        }
+      });
+      report_.endpoints.push_back(endpoint);
+      local_servers_.push_back(std::move(server));
+    } else {
+      if (!isLoopbackHost(a.host) && !opt_.bind_any)
+        throw ServiceError("--listen " + a.text() + ": " + a.host +
+                           " is not a loopback address; pass --bind-any to listen on it (anyone who can reach it can "
+                           "drive the vessel)");
+      QHostAddress host;
+      if (a.host == "localhost") host = QHostAddress(QHostAddress::LocalHost);
+      else if (!host.setAddress(QString::fromStdString(a.host)))
+        throw ServiceError("--listen " + a.text() + ": \"" + a.host + "\" is not an IP address");
+      auto server = std::make_unique<QTcpServer>();
+      if (!server->listen(host, a.port))
+        throw ServiceError("cannot listen on " + a.text() + ": " + server->errorString().toStdString());
+      ListenAddress bound = a;
+      bound.host = server->serverAddress().toString().toStdString();
+      bound.port = server->serverPort();
+      const std::string endpoint = bound.text();
+      QTcpServer* raw = server.get();
+      QObject::connect(raw, &QTcpServer::newConnection, &context_, [this, raw, endpoint] {
+        while (raw->hasPendingConnections()) {
+          QTcpSocket* s = raw->nextPendingConnection();
+          s->setSocketOption(QAbstractSocket::LowDelayOption, 1);
+          adopt(s, [s] { s->disconnectFromHost(); }, [s] { s->abort(); }, endpoint);
+        }
+      });
+      report_.endpoints.push_back(endpoint);
+      tcp_servers_.push_back(std::move(server));
+    }
+  }
+}
+
+void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint) {
+  auto c = std::make_unique<Client>();
+  c->id = next_client_id_++;
+  c->dev = dev;
+  c->disconnect = std::move(disconnect);
+  c->abort = std::move(abort);
+  c->name = "client-" + std::to_string(c->id);
+  c->endpoint = std::move(endpoint);
+  const std::uint64_t id = c->id;
+  // the server objects may outlive a client; the device goes with deleteLater in reap()
+  dev->setParent(nullptr);
+  QObject::connect(dev, &QIODevice::readyRead, &context_, [this, id] {
+    auto it = clients_.find(id);
+    if (it != clients_.end()) onReadable(*it->second);
+  });
+  if (auto* l = qobject_cast<QLocalSocket*>(dev)) {
+    QObject::connect(l, &QLocalSocket::disconnected, &context_, [this, id] { markGone(id); });
+    QObject::connect(l, &QLocalSocket::errorOccurred, &context_, [this, id, l](QLocalSocket::LocalSocketError) {
+      if (l->state() != QLocalSocket::ConnectedState) markGone(id);
+    });
+  } else if (auto* t = qobject_cast<QTcpSocket*>(dev)) {
+    QObject::connect(t, &QTcpSocket::disconnected, &context_, [this, id] { markGone(id); });
+    QObject::connect(t, &QTcpSocket::errorOccurred, &context_, [this, id, t](QAbstractSocket::SocketError) {
+      if (t->state() != QAbstractSocket::ConnectedState) markGone(id);
+    });
+  }
+  clients_.emplace(id, std::move(c));
+  ++report_.clients_accepted;
+  max_concurrent_ = std::max<std::uint64_t>(max_concurrent_, clients_.size());
+  // bytes may already be waiting
+  QMetaObject::invokeMethod(&context_, [this, id] {
+    auto it = clients_.find(id);
+    if (it != clients_.end() && it->second->dev->bytesAvailable() > 0) onReadable(*it->second);
+  }, Qt::QueuedConnection);
+}
+
+// removal is always deferred to the event loop, so no handler holds a dangling Client&
+void Server::markGone(std::uint64_t id) {
+  auto it = clients_.find(id);
+  if (it == clients_.end() || it->second->gone) return;
+  it->second->gone = true;
+  if (!reap_pending_) {
+    reap_pending_ = true;
+    QMetaObject::invokeMethod(&context_, [this] { reap(); }, Qt::QueuedConnection);
+  }
+}
+
+void Server::reap() {
+  reap_pending_ = false;
+  std::vector<std::uint64_t> gone;
+  for (auto& [id, c] : clients_)
+    if (c->gone) gone.push_back(id);
+  for (std::uint64_t id : gone) {
+    std::unique_ptr<Client> c = std::move(clients_[id]);
+    clients_.erase(id);
+    QObject::disconnect(c->dev, nullptr, &context_, nullptr);
+    c->dev->deleteLater();
+    // the vessels it drove stop: motors and rudder to 0, and everyone hears of it
+    for (std::size_t v = 0; v < drivers_.size(); ++v) {
+      if (!drivers_[v] || drivers_[v]->client_id != id) continue;
+      const Driver d = *drivers_[v];
+      drivers_[v].reset();
+      run_.setCommandOverride(v, ActuatorCommand{});
+      proto::Event e;
+      e.kind = "controller_lost";
+      e.t_s = run_.timeSeconds();
+      e.vessel = v;
+      e.client = d.client;
+      e.source = d.source;
+      e.detail = "the controlling client disconnected; motors and rudder set to 0";
+      publishEvent(e);
+    }
+  }
+}
+
+// ---- input ----------------------------------------------------------------------
+
+void Server::onReadable(Client& c) {
+  const std::uint64_t id = c.id;
+  // a client that has gone may still have sent its last lines: read them (replies are not sent)
+  while (!c.closing && c.dev->bytesAvailable() > 0) {
+    const QByteArray chunk = c.dev->read(64 * 1024);
+    if (chunk.isEmpty()) break;
+    c.inbuf.append(chunk.constData(), static_cast<std::size_t>(chunk.size()));
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t nl = c.inbuf.find('\n', start);
+      if (nl == std::string::npos) break;
+      std::size_t len = nl - start;
+      if (len > 0 && c.inbuf[start + len - 1] == '\r') --len;
+      if (len > proto::kMaxLineBytes) {
+        sendError(c, "", "line too long: " + std::to_string(len) + " bytes, the limit is " +
+                             std::to_string(proto::kMaxLineBytes), "", true);
+        return;
+      }
+      if (len > 0) handleLine(c, std::string_view(c.inbuf).substr(start, len));
+      // a handler may have stopped the service or closed this client; the Client itself lives until reap()
+      if (clients_.find(id) == clients_.end() || c.closing) return;
+      start = nl + 1;
+    }
+    c.inbuf.erase(0, start);
+    if (c.inbuf.size() > proto::kMaxLineBytes) {
+      sendError(c, "", "line too long: more than " + std::to_string(proto::kMaxLineBytes) + " bytes without a newline",
+                "", true);
+      return;
+    }
+  }
+}
+
+void Server::handleLine(Client& c, std::string_view line) {
+  auto decoded = proto::decodeClientMessage(line);
+  if (auto* err = std::get_if<proto::DecodeError>(&decoded)) {
+    sendError(c, err->field, err->message, err->type);
+    return;
+  }
+  const proto::ClientMessage& m = std::get<proto::ClientMessage>(decoded);
+  if (!c.greeted && !std::holds_alternative<proto::Hello>(m)) {
+    sendError(c, "type", std::string("expected hello first, found ") + proto::typeName(m), proto::typeName(m));
+    return;
+  }
+  std::visit([&](const auto& msg) { handle(c, msg); }, m);
+}
+
+void Server::handle(Client& c, const proto::Hello& m) {
+  if (c.greeted) {
+    sendError(c, "type", "hello already received on this connection", "hello");
+    return;
+  }
+  if (m.version < proto::kMinVersion) {
+    sendError(c, "version",
+              "expected a protocol version >= " + std::to_string(proto::kMinVersion) + ", found " +
+                  std::to_string(m.version),
+              "hello", true);
+    return;
+  }
+  c.greeted = true;
+  c.role = m.role;
+  if (!m.client.empty()) c.name = m.client;
+  proto::Welcome w;
+  w.version = std::min(m.version, proto::kVersion);
+  w.server = std::string("asvsim ") + versionString();
+  w.client_id = c.id;
+  w.control_period_s = nsToSeconds(run_.model().control_period_ns);
+  w.physics_step_s = nsToSeconds(run_.model().physics_step_ns);
+  w.clock = clockName(opt_.clock);
+  w.speed = opt_.clock == ClockMode::kRealtime ? opt_.speed : 0.0;
+  w.t_s = run_.timeSeconds();
+  w.duration_s = scenario_.duration_s;
+  if (opt_.duration_s) w.duration_s = *opt_.duration_s;
+  for (std::size_t i = 0; i < run_.model().vessels.size(); ++i)
+    w.vessels.push_back({i, run_.model().vessels[i].name, modelName(run_.model().vessels[i].dynamics)});
+  for (const TopicInfo& t : kTopics) (t.available ? w.topics : w.planned_topics).push_back(t.name);
+  send(c, proto::encodeWelcome(w));
+}
+
+void Server::handle(Client& c, const proto::Actuators& m) {
+  if (c.role != proto::Role::kController) {
+    sendError(c, "type", "actuators need role \"controller\" in hello; this client is an observer", "actuators");
+    return;
+  }
+  if (m.vessel >= drivers_.size()) {
+    sendError(c, "vessel",
+              "expected a vessel index in [0, " + std::to_string(drivers_.size() - 1) + "], found " +
+                  std::to_string(m.vessel),
+              "actuators");
+    return;
+  }
+  const std::string source = m.source.empty() ? c.name : m.source;
+  std::optional<Driver>& d = drivers_[m.vessel];
+  const bool same = d && d->client_id == c.id && d->source == source;
+  if (!same) {
+    if (d && m.priority <= d->priority) {
+      sendError(c, "priority",
+                "vessel " + std::to_string(m.vessel) + " is driven by client \"" + d->client + "\" (source \"" +
+                    d->source + "\", priority " + std::to_string(d->priority) + "); send a priority above " +
+                    std::to_string(d->priority) + " to take over",
+                "actuators");
+      return;
+    }
+    proto::Event e;
+    e.kind = d ? "controller_changed" : "controller_claimed";
+    e.t_s = run_.timeSeconds();
+    e.vessel = m.vessel;
+    e.client = c.name;
+    e.source = source;
+    e.detail = d ? "took over from \"" + d->client + "\" (source \"" + d->source + "\", priority " +
+                       std::to_string(d->priority) + ") with priority " + std::to_string(m.priority)
+                 : "priority " + std::to_string(m.priority);
+    d = Driver{c.id, c.name, source, m.priority};
+    publishEvent(e);
+  } else {
+    d->priority = m.priority;
+  }
+  run_.setCommandOverride(m.vessel, ActuatorCommand{degToRad(m.rudder_deg), m.nl_rpm, m.nr_rpm});
+  if (opt_.clock == ClockMode::kLockstep && m.step) stepOnce();
+}
+
+void Server::handle(Client& c, const proto::Subscribe& m) {
+  std::vector<std::string> added;
+  for (std::size_t i = 0; i < m.topics.size(); ++i) {
+    const std::string field = "topics[" + std::to_string(i) + "]";
+    const TopicInfo* t = findTopic(m.topics[i]);
+    if (!t) {
+      sendError(c, field, "unknown topic \"" + m.topics[i] + "\"; expected state, environment or events", "subscribe");
+    } else if (!t->available) {
+      sendError(c, field, "topic not available yet: \"" + m.topics[i] + "\" needs the world/sensors", "subscribe");
+    } else if (c.topics.insert(t->name).second) {
+      added.push_back(t->name);
+    }
+  }
+  send(c, proto::encodeAck("subscribe", run_.timeSeconds()));
+  // a new subscriber gets the present value at once (a lockstep client needs the state at t before stepping)
+  for (const std::string& t : added) {
+    if (t == "state") sendState(c);
+    if (t == "environment") sendEnvironment(c);
+  }
+}
+
+void Server::handle(Client& c, const proto::Unsubscribe& m) {
+  for (const std::string& t : m.topics) c.topics.erase(t);
+  send(c, proto::encodeAck("unsubscribe", run_.timeSeconds()));
+}
+
+void Server::worldEditDone(Client& c, const std::optional<WorldEditError>& err, const char* type) {
+  if (err) {
+    sendError(c, err->field, err->message, type);
+    return;
+  }
+  send(c, proto::encodeAck(type, run_.timeSeconds()));
+  proto::Event e;
+  e.kind = "world_edit";
+  e.t_s = run_.timeSeconds();
+  e.client = c.name;
+  e.detail = type;
+  publishEvent(e);
+  publishEnvironment();
+}
+
+void Server::handle(Client& c, const proto::SetCurrent& m) { worldEditDone(c, run_.applyCurrentEdit(m.edit), "set_current"); }
+void Server::handle(Client& c, const proto::SetWind& m) { worldEditDone(c, run_.applyWindEdit(m.edit), "set_wind"); }
+void Server::handle(Client& c, const proto::SetWaves& m) { worldEditDone(c, run_.applyWaveEdit(m.edit), "set_waves"); }
+
+void Server::handle(Client& c, const proto::Step& m) {
+  if (opt_.clock != ClockMode::kLockstep) {
+    sendError(c, "type", std::string("step is accepted only with --clock lockstep; this service runs ") +
+                             clockName(opt_.clock), "step");
+    return;
+  }
+  if (c.role != proto::Role::kController) {
+    sendError(c, "type", "step needs role \"controller\" in hello; this client is an observer", "step");
+    return;
+  }
+  for (std::uint32_t i = 0; i < m.count && !stopping_; ++i) stepOnce();
+}
+
+void Server::handle(Client& c, const proto::Ping& m) { send(c, proto::encodePong(m.id, run_.timeSeconds())); }
+
+// ---- output ---------------------------------------------------------------------
+
+bool Server::send(Client& c, const std::string& line, bool droppable) {
+  if (c.gone) return false;
+  const auto queued = static_cast<std::size_t>(c.dev->bytesToWrite());
+  if (queued > opt_.drop_client_bytes) {
+    // a client that does not read never stalls the simulation: it goes
+    ++report_.clients_dropped_slow;
+    c.closing = true;
+    c.abort();
+    markGone(c.id);
+    return false;
+  }
+  if (droppable && queued > opt_.skip_state_bytes) {
+    ++report_.states_skipped;
+    return false;
+  }
+  c.dev->write(line.data(), static_cast<qint64>(line.size()));
+  return true;
+}
+
+void Server::sendError(Client& c, std::string_view field, std::string_view message, std::string_view in_reply_to,
+                       bool fatal) {
+  ++report_.protocol_errors;
+  send(c, proto::encodeError(field, message, in_reply_to, fatal));
+  if (fatal) {
+    c.closing = true;
+    c.disconnect();
+  }
+}
+
+void Server::sendState(Client& c) {
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
+    if (send(c, proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v)), true)) ++report_.states_sent;
+  }
+}
+
+void Server::publishStates() {
+  std::vector<std::string> lines;
+  for (auto& [id, c] : clients_) {
+    if (c->gone || !c->topics.count("state")) continue;
+    if (lines.empty())
+      for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v)));
+    for (const std::string& l : lines)
+      if (send(*c, l, true)) ++report_.states_sent;
+  }
+}
+
+proto::EnvironmentReport Server::environmentReport(std::size_t vessel) const {
+  const Sample s = run_.sample(vessel);
+  const EnvironmentParams& p = run_.model().environment;
+  proto::EnvironmentReport e;
+  e.vessel = vessel;
+  e.t_s = s.t_s;
+  e.current_manual = p.current.manual;
+  e.wind_manual = p.wind.manual;
+  e.waves_mode = p.waves.mode == WaveParams::Mode::kOff ? "off" : p.waves.mode == WaveParams::Mode::kManual ? "manual"
+                                                                                                           : "from_wind";
+  e.current_speed_kn = mpsToKnots(s.current_speed_mps);
+  e.current_toward_deg = s.current_toward_deg;
+  e.wind_speed_kn = mpsToKnots(s.wind_speed_mps);
+  e.wind_from_deg = s.wind_from_deg;
+  e.wave_amplitude_m = s.wave_amplitude_m;
+  e.wave_period_s = s.wave_period_s;
+  e.wave_length_m = s.wave_length_m;
+  e.wave_toward_deg = wrap360(radToDeg(run_.state().environment.waves.toward_rad));
+  return e;
+}
+
+void Server::sendEnvironment(Client& c) {
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) send(c, proto::encodeEnvironment(environmentReport(v)), true);
+}
+
+void Server::publishEnvironment() {
+  std::vector<std::string> lines;
+  for (auto& [id, c] : clients_) {
+    if (c->gone || !c->topics.count("environment")) continue;
+    if (lines.empty())
+      for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
+        lines.push_back(proto::encodeEnvironment(environmentReport(v)));
+    for (const std::string& l : lines) send(*c, l, true);
+  }
+}
+
+void Server::publishEvent(const proto::Event& e) {
+  const std::string line = proto::encodeEvent(e);
+  for (auto& [id, c] : clients_)
+    if (!c->gone && c->topics.count("events")) send(*c, line);
+  if (!opt_.quiet)
+    std::fprintf(stderr, "asvsim: serve: t=%.2f s: %s%s%s\n", e.t_s, e.kind.c_str(), e.client.empty() ? "" : " by ",
+                 e.client.c_str());
+}
+
+void Server::flushAll() {
+  // push what the sockets accept now without blocking; Qt writes the rest from the event loop
+  for (auto& [id, c] : clients_) {
+    if (c->gone) continue;
+    if (auto* l = qobject_cast<QLocalSocket*>(c->dev)) l->flush();
+    else if (auto* t = qobject_cast<QTcpSocket*>(c->dev)) t->flush();
+  }
+}
+
+// ---- the clock --------------------------------------------------------------------
+
+void Server::stepOnce() {
+  if (stopping_) return;
+  if (run_.done()) {
+    stop("duration");
+    return;
+  }
+  const std::int64_t t_start = monotonicNs();
+  if (first_step_ns_ < 0) first_step_ns_ = t_start;
+  run_.stepControlPeriod();
+  for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
+  publishStates();
+  if (run_.controlPeriods() % env_every_ == 0) publishEnvironment();
+  flushAll();
+  last_step_ns_ = monotonicNs();
+  report_.timing.step_ms.add(static_cast<double>(last_step_ns_ - t_start) * 1e-6);
+  if (run_.done()) stop("duration");
+}
+
+void Server::onRealtimeTick(std::uint64_t k) {
+  if (stopping_) return;
+  const std::int64_t now = monotonicNs();
+  const std::int64_t deadline = t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * wall_period_ns_));
+  const double lateness_ms = static_cast<double>(now - deadline) * 1e-6;
+  report_.timing.lateness_ms.add(lateness_ms);
+  if (lateness_ms > report_.timing.late_threshold_ms) ++report_.timing.late_ticks;
+  if (last_tick_ns_ > 0) report_.timing.period_ms.add(static_cast<double>(now - last_tick_ns_) * 1e-6);
+  last_tick_ns_ = now;
+  stepOnce();
+}
+
+void Server::scheduleQtTimerTick() {
+  if (stopping_) return;
+  ++qt_k_;
+  const std::int64_t deadline =
+      t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(qt_k_) * wall_period_ns_));
+  // wake 2 ms early with the precise timer, sleep the rest to the absolute deadline
+  const std::int64_t early_ns = deadline - monotonicNs() - 2'000'000;
+  qt_timer_.start(static_cast<int>(std::max<std::int64_t>(0, early_ns / 1'000'000)));
+}
+
+void Server::onFastTimer() {
+  // run free for about a millisecond, then let the event loop service the sockets
+  const std::int64_t until = monotonicNs() + 1'000'000;
+  while (!stopping_ && monotonicNs() < until) {
+    const std::int64_t now = monotonicNs();
+    if (last_tick_ns_ > 0) report_.timing.period_ms.add(static_cast<double>(now - last_tick_ns_) * 1e-6);
+    last_tick_ns_ = now;
+    stepOnce();
+  }
+}
+
+void Server::startClock() {
+  t0_ns_ = monotonicNs();
+  wall_period_ns_ = static_cast<double>(run_.model().control_period_ns) / opt_.speed;
+  switch (opt_.clock) {
+    case ClockMode::kRealtime:
+      if (opt_.pacer == Pacer::kThread) {
+        pacer_ = std::thread([this] {
+          for (std::uint64_t k = 1; !pacer_stop_.load(); ++k) {
+            sleepUntilNs(t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * wall_period_ns_)));
+            if (pacer_stop_.load()) break;
+            QMetaObject::invokeMethod(&context_, [this, k] { onRealtimeTick(k); }, Qt::QueuedConnection);
+          }
+        });
+      } else {
+        qt_timer_.setSingleShot(true);
+        qt_timer_.setTimerType(Qt::PreciseTimer);
+        QObject::connect(&qt_timer_, &QTimer::timeout, &context_, [this] {
+          sleepUntilNs(t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(qt_k_) * wall_period_ns_)));
+          onRealtimeTick(qt_k_);
+          scheduleQtTimerTick();
+        });
+        scheduleQtTimerTick();
+      }
+      break;
+    case ClockMode::kFast:
+      fast_timer_.setInterval(0);
+      QObject::connect(&fast_timer_, &QTimer::timeout, &context_, [this] { onFastTimer(); });
+      fast_timer_.start();
+      break;
+    case ClockMode::kLockstep:
+      break;  // steps come from the controlling client's messages
+  }
+}
+
+void Server::stop(const std::string& reason) {
+  if (stopping_) return;
+  stopping_ = true;
+  report_.reason = reason;
+  proto::Event e;
+  e.kind = "stopped";
+  e.t_s = run_.timeSeconds();
+  e.detail = reason;
+  publishEvent(e);
+  flushAll();
+  loop_.quit();
+}
+
+// ---- files ------------------------------------------------------------------------
+
+void Server::writeEndpoints() {
+  json j;
+  j["pid"] = ::getpid();
+  j["endpoints"] = report_.endpoints;
+  j["clock"] = clockName(opt_.clock);
+  j["scenario"] = scenario_.name;
+  writeFileAtomically((fs::path(report_.run_dir) / "endpoints.json").string(), j.dump(2) + "\n");
+}
+
+json statsJson(const RunningStats& s) {
+  return {{"count", s.count()}, {"mean", s.mean()}, {"sd", s.sd()}, {"min", s.min()}, {"max", s.max()}};
+}
+
+void Server::writeSummary() {
+  const TimingReport& t = report_.timing;
+  json j;
+  j["scenario"] = scenario_.name;
+  j["clock"] = clockName(opt_.clock);
+  j["speed"] = opt_.speed;
+  j["reason"] = report_.reason;
+  j["t_s"] = report_.t_s;
+  j["control_period_s"] = nsToSeconds(run_.model().control_period_ns);
+  j["control_periods"] = report_.control_periods;
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(report_.state_hash));
+  j["state_hash"] = hash;
+  j["endpoints"] = report_.endpoints;
+  j["timing"] = {{"period_ms", statsJson(t.period_ms)},
+                 {"lateness_ms", statsJson(t.lateness_ms)},
+                 {"step_ms", statsJson(t.step_ms)},
+                 {"late_ticks", t.late_ticks},
+                 {"late_threshold_ms", t.late_threshold_ms},
+                 {"wall_s", t.wall_s},
+                 {"periods_per_wall_s", t.periods_per_wall_s}};
+  j["clients"] = {{"accepted", report_.clients_accepted},
+                  {"max_concurrent", max_concurrent_},
+                  {"dropped_slow", report_.clients_dropped_slow},
+                  {"protocol_errors", report_.protocol_errors},
+                  {"states_sent", report_.states_sent},
+                  {"states_skipped", report_.states_skipped}};
+  json vessels = json::array();
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
+    json final_state;
+    const auto& cols = sampleColumns();
+    const auto vals = sampleValues(run_.sample(v));
+    for (std::size_t i = 0; i < cols.size(); ++i) final_state[cols[i]] = vals[i];
+    vessels.push_back({{"name", run_.model().vessels[v].name}, {"final", final_state}});
+  }
+  j["vessels"] = vessels;
+  report_.summary_path = (fs::path(report_.run_dir) / "summary.json").string();
+  writeFileAtomically(report_.summary_path, j.dump(2) + "\n");
+}
+
+// ---- the run ------------------------------------------------------------------------
+
+ServiceReport Server::run() {
+  if (!QCoreApplication::instance()) throw ServiceError("runService needs a QCoreApplication");
+  if (!(opt_.speed > 0.0) || !std::isfinite(opt_.speed))
+    throw ServiceError("--speed: expected a positive number, found " + std::to_string(opt_.speed));
+  report_.run_dir = prepareRunDir(opt_.run_dir);
+  listenAll();
+
+  if (scenario_.outputs.timeseries) {
+    for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
+      const std::string name = v == 0 ? "timeseries.csv"
+                                      : "timeseries_" + std::to_string(v) + "_" + run_.model().vessels[v].name + ".csv";
+      csv_.push_back(std::make_unique<CsvTimeseriesWriter>((fs::path(report_.run_dir) / name).string()));
+      csv_.back()->write(run_.sample(v));
+    }
+  }
+
+  // SIGINT/SIGTERM end the run cleanly through the event loop
+  if (::pipe2(g_signal_pipe, O_CLOEXEC | O_NONBLOCK) != 0) throw ServiceError("cannot create the signal pipe");
+  struct sigaction sa {}, old_int {}, old_term {}, old_pipe {};
+  sa.sa_handler = onStopSignal;
+  sigemptyset(&sa.sa_mask);
+  ::sigaction(SIGINT, &sa, &old_int);
+  ::sigaction(SIGTERM, &sa, &old_term);
+  struct sigaction ign {};
+  ign.sa_handler = SIG_IGN;
+  ::sigaction(SIGPIPE, &ign, &old_pipe);
+  QSocketNotifier notifier(g_signal_pipe[0], QSocketNotifier::Read);
+  QObject::connect(&notifier, &QSocketNotifier::activated, &context_, [this] {
+    char buf[16];
+    while (::read(g_signal_pipe[0], buf, sizeof buf) > 0) {
+    }
+    stop("signal");
+  });
+  QTimer wall_limit;
+  if (opt_.max_wall_s > 0.0) {
+    wall_limit.setSingleShot(true);
+    QObject::connect(&wall_limit, &QTimer::timeout, &context_, [this] { stop("max_wall"); });
+    wall_limit.start(static_cast<int>(std::min(opt_.max_wall_s * 1000.0, 2e9)));
+  }
+
+  writeEndpoints();
+  if (!opt_.quiet) {
+    std::string eps;
+    for (const auto& e : report_.endpoints) eps += " " + e;
+    std::fprintf(stderr, "asvsim: serve: %s on%s (clock %s), run dir %s\n", scenario_.name.c_str(), eps.c_str(),
+                 clockName(opt_.clock), report_.run_dir.c_str());
+  }
+
+  // a run with nothing to do ends at once
+  if (run_.done()) stop("duration");
+  else startClock();
+  if (!stopping_) loop_.exec();
+
+  pacer_stop_ = true;
+  if (pacer_.joinable()) pacer_.join();
+  qt_timer_.stop();
+  fast_timer_.stop();
+  // give the clients a moment to receive the `stopped` event, then close
+  for (auto& [id, c] : clients_) {
+    if (c->gone) continue;
+    c->dev->waitForBytesWritten(100);
+    c->abort();
+  }
+  for (auto& s : local_servers_) s->close();
+  for (auto& s : tcp_servers_) s->close();
+  for (const std::string& f : socket_files_) ::unlink(f.c_str());
+  for (auto& [id, c] : clients_) {
+    QObject::disconnect(c->dev, nullptr, &context_, nullptr);
+    delete c->dev;
+  }
+  clients_.clear();
+  QCoreApplication::processEvents();  // run the deleteLater of reaped sockets
+
+  ::sigaction(SIGINT, &old_int, nullptr);
+  ::sigaction(SIGTERM, &old_term, nullptr);
+  ::sigaction(SIGPIPE, &old_pipe, nullptr);
+  ::close(g_signal_pipe[0]);
+  ::close(g_signal_pipe[1]);
+  g_signal_pipe[0] = g_signal_pipe[1] = -1;
+
+  for (auto& w : csv_) w->flush();
+  report_.t_s = run_.timeSeconds();
+  report_.control_periods = run_.controlPeriods();
+  report_.state_hash = stateHash(run_.state());
+  if (first_step_ns_ >= 0) {
+    report_.timing.wall_s = static_cast<double>(last_step_ns_ - first_step_ns_) * 1e-9;
+    if (report_.timing.wall_s > 0.0)
+      report_.timing.periods_per_wall_s = static_cast<double>(report_.timing.step_ms.count() - 1) / report_.timing.wall_s;
+  }
+  writeSummary();
+  return report_;
+}
+
+}  // namespace
+
+ServiceReport runService(const Scenario& scenario, const ServiceOptions& options) {
+  Server server(scenario, options);
+  return server.run();
+}
+
+std::string reportLine(const ServiceReport& r) {
+  const TimingReport& t = r.timing;
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "asvsim: serve: stopped (%s) at t=%.2f s after %llu control periods; period mean %.3f ms, sd %.3f ms, "
+                "max %.3f ms, late ticks %llu (> %.1f ms); %.0f periods/s; results in %s",
+                r.reason.c_str(), r.t_s, static_cast<unsigned long long>(r.control_periods), t.period_ms.mean(),
+                t.period_ms.sd(), t.period_ms.max(), static_cast<unsigned long long>(t.late_ticks), t.late_threshold_ms,
+                t.periods_per_wall_s, r.summary_path.c_str());
+  return buf;
+}
+
+}  // namespace asvsim::service
