@@ -9,5 +9,9 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
     ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ASVSIM_CLI="$<TARGET_FILE:asvsim>")
   add_dependencies(${name} asvsim)
+  # tests/service/* talk to the service (Qt transport) as a client would
+  if(src MATCHES "/service/")
+    target_link_libraries(${name} PRIVATE asvsim::service)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
