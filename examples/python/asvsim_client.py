@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""Drive an asvsim vessel in a square over the native protocol (docs/protocol.md).
+
+Standard library only. Connects to `asvsim serve` (Unix-domain or TCP),
+says hello as a controller, subscribes to state and events, and steers four
+legs on headings 0, 90, 180, 270 deg with a P(D) heading controller on the
+rudder at a fixed propeller speed. Works with every clock: it answers each
+state with an actuators message, which in lockstep also steps the simulation.
+
+Prints the track as CSV on stdout (one row per simulated second):
+    t_s,x_m,y_m,heading_deg,leg
+
+    asvsim serve scenarios/default.yaml --clock lockstep --run-dir /tmp/asv &
+    python3 examples/python/asvsim_client.py --connect unix:/tmp/asv/asvsim.sock
+"""
+
+import argparse
+import json
+import os
+import socket
+import sys
+import time
+
+
+class Connection:
+    """One newline-delimited JSON connection."""
+
+    def __init__(self, endpoint):
+        if endpoint.startswith("unix:"):
+            self.sock = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            self.sock.connect(endpoint[len("unix:"):])
+        elif endpoint.startswith("tcp:"):
+            host, _, port = endpoint[len("tcp:"):].rpartition(":")
+            host = host.strip("[]")
+            self.sock = socket.create_connection((host, int(port)))
+            self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        else:
+            raise ValueError("endpoint must be unix:PATH or tcp:HOST:PORT, not " + endpoint)
+        self.buf = b""
+
+    def send(self, msg):
+        self.sock.sendall((json.dumps(msg, separators=(",", ":")) + "\n").encode())
+
+    def messages(self):
+        """Yields the messages as they arrive, until the server closes."""
+        while True:
+            nl = self.buf.find(b"\n")
+            while nl >= 0:
+                line, self.buf = self.buf[:nl], self.buf[nl + 1:]
+                if line.strip():
+                    yield json.loads(line)
+                nl = self.buf.find(b"\n")
+            chunk = self.sock.recv(65536)
+            if not chunk:
+                return
+            self.buf += chunk
+
+
+def wrap180(deg):
+    """An angle in degrees wrapped to [-180, 180)."""
+    return (deg + 180.0) % 360.0 - 180.0
+
+
+def endpoint_from_run_dir(run_dir, timeout_s=10.0):
+    path = os.path.join(run_dir, "endpoints.json")
+    deadline = time.monotonic() + timeout_s
+    while not os.path.exists(path):
+        if time.monotonic() > deadline:
+            sys.exit("asvsim_client: no %s after %.0f s" % (path, timeout_s))
+        time.sleep(0.05)
+    with open(path) as f:
+        return json.load(f)["endpoints"][0]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--connect", help="unix:PATH or tcp:HOST:PORT")
+    ap.add_argument("--run-dir", help="read the endpoint from RUN_DIR/endpoints.json instead")
+    ap.add_argument("--vessel", type=int, default=0)
+    ap.add_argument("--leg-s", type=float, default=30.0, help="duration of each leg [s]")
+    ap.add_argument("--rpm", type=float, default=600.0, help="propeller speed, both sides [rpm]")
+    ap.add_argument("--kp", type=float, default=1.5, help="rudder per degree of heading error [-]")
+    ap.add_argument("--kd", type=float, default=3.0, help="rudder per deg/s of yaw rate [s]")
+    ap.add_argument("--rudder-max", type=float, default=30.0, help="rudder limit [deg]")
+    ap.add_argument("--priority", type=int, default=0)
+    args = ap.parse_args()
+    if not args.connect and not args.run_dir:
+        ap.error("give --connect or --run-dir")
+    endpoint = args.connect or endpoint_from_run_dir(args.run_dir)
+
+    conn = Connection(endpoint)
+    conn.send({"type": "hello", "version": 1, "client": "python-square", "role": "controller"})
+    conn.send({"type": "subscribe", "topics": ["state", "events"]})
+
+    headings = [0.0, 90.0, 180.0, 270.0]
+    t_start = None
+    next_print = 0.0
+    periods = 0
+    wall_start = time.monotonic()
+    print("t_s,x_m,y_m,heading_deg,leg")
+    for msg in conn.messages():
+        kind = msg.get("type")
+        if kind == "welcome":
+            if msg["version"] != 1:
+                sys.exit("asvsim_client: server speaks protocol version %s, this client 1" % msg["version"])
+            print("# connected to %s, clock %s, control period %.3f s, vessels %s" % (
+                msg["server"], msg["clock"], msg["control_period_s"], [v["name"] for v in msg["vessels"]]),
+                file=sys.stderr)
+        elif kind == "error":
+            print("# server error: %s: %s" % (msg.get("field"), msg.get("message")), file=sys.stderr)
+            if msg.get("fatal"):
+                sys.exit(1)
+        elif kind == "events":
+            print("# event %s at t=%.2f s %s" % (msg["kind"], msg["t_s"], msg.get("detail", "")), file=sys.stderr)
+            if msg["kind"] == "stopped":
+                break
+        elif kind == "state" and msg["vessel"] == args.vessel:
+            t = msg["t_s"]
+            if t_start is None:
+                t_start = t
+            leg = int((t - t_start) // args.leg_s)
+            if t >= next_print:
+                print("%.2f,%.3f,%.3f,%.2f,%d" % (t, msg["x_m"], msg["y_m"], msg["heading_deg"], min(leg, 3)))
+                next_print = t + 1.0
+            if leg >= len(headings):
+                break
+            # P on the heading error, D on the yaw rate, saturated
+            error = wrap180(headings[leg] - msg["heading_deg"])
+            rudder = args.kp * error - args.kd * msg["r_dps"]
+            rudder = max(-args.rudder_max, min(args.rudder_max, rudder))
+            conn.send({"type": "actuators", "vessel": args.vessel, "rudder_deg": rudder,
+                       "nl_rpm": args.rpm, "nr_rpm": args.rpm, "priority": args.priority})
+            periods += 1
+    wall = time.monotonic() - wall_start
+    print("# %d control periods in %.3f s wall (%.0f per second)" % (periods, wall, periods / wall if wall > 0 else 0),
+          file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
