@@ -80,7 +80,8 @@ TEST(Codec, ErrorsNameTheField) {
   EXPECT_EQ(decodeError(R"({"type":"hello","version":"1"})").field, "version");
   EXPECT_EQ(decodeError(R"({"type":"hello","version":1,"role":"boss"})").field, "role");
   EXPECT_EQ(decodeError(R"({"type":"subscribe","topics":["state",3]})").field, "topics[1]");
-  EXPECT_EQ(decodeError(R"({"type":"set_current","mode":"manual","from_deg":3})").field, "from_deg");
+  EXPECT_EQ(decodeError(R"({"type":"set_current","mode":"manual","from_deg":3,"toward_deg":4})").field, "from_deg");
+  EXPECT_EQ(decodeAs<SetWind>(R"({"type":"set_wind","mode":"manual","from_deg":270})").edit.toward_deg.value(), 450.0);
   EXPECT_EQ(decodeError(R"({"type":"set_wind","mode":"sometimes"})").field, "mode");
   EXPECT_EQ(decodeError(R"({"type":"step","count":0})").field, "count");
   EXPECT_NE(decodeError(std::string(kMaxLineBytes + 1, ' ')).message.find("too long"), std::string::npos);
@@ -145,7 +146,7 @@ TEST(WorldEdit, ManualCurrentCarriesADriftingHull) {
 
 TEST(WorldEdit, WindFromIsStoredAsTowardAndRangesAreChecked) {
   ScenarioRun run(calmScenario());
-  ASSERT_FALSE(run.applyWindEdit(FieldEdit{true, 10.0, 270.0}).has_value());
+  ASSERT_FALSE(run.applyWindEdit(FieldEdit{true, 10.0, 90.0}).has_value());  // toward east: from the west
   run.stepControlPeriod();
   EXPECT_NEAR(run.sample(0).wind_from_deg, 270.0, 1e-9);
   EXPECT_NEAR(run.sample(0).wind_speed_mps, knotsToMps(10.0), 1e-12);
@@ -154,9 +155,12 @@ TEST(WorldEdit, WindFromIsStoredAsTowardAndRangesAreChecked) {
   ASSERT_TRUE(too_fast.has_value());
   EXPECT_EQ(too_fast->field, "speed_kn");
   EXPECT_NEAR(run.model().environment.wind.manual_speed_mps, knotsToMps(10.0), 1e-12);  // unchanged
-  const auto bad_dir = run.applyCurrentEdit(FieldEdit{true, 1.0, 400.0});
-  ASSERT_TRUE(bad_dir.has_value());
-  EXPECT_EQ(bad_dir->field, "toward_deg");
+  const auto too_strong = run.applyCurrentEdit(FieldEdit{true, kMaxCurrentSpeedKn + 0.5, 400.0});
+  ASSERT_TRUE(too_strong.has_value());
+  EXPECT_EQ(too_strong->field, "speed_kn");
+  ASSERT_FALSE(run.applyCurrentEdit(FieldEdit{true, 1.0, 400.0}).has_value());  // any angle, wrapped
+  run.stepControlPeriod();
+  EXPECT_NEAR(run.sample(0).current_toward_deg, 40.0, 1e-9);
   WaveEdit w;
   w.period_s = -1.0;
   EXPECT_EQ(run.applyWaveEdit(w)->field, "period_s");

@@ -6,10 +6,10 @@
 /// documented exception to "parameters are fixed for a run") and, where the
 /// automatic field has no arrows yet, seeds them in the state.
 ///
-/// The limits below are the scenario's ranges (DESIGN.md section 10, the
-/// seed's Simulink integrator limits: wind 0..30 kn); the scenario loader and
-/// every wire codec check against the same constants, so a value that loads
-/// from a file is accepted as an edit and the reverse.
+/// The limits below are the scenario file's ranges (docs/scenarios.md); the
+/// scenario loader reads its limits from these same constants, so a value that
+/// loads from a file is accepted as an edit and the reverse. Directions are any
+/// finite number of degrees, wrapped to [0, 360).
 
 #include <optional>
 #include <string>
@@ -18,18 +18,18 @@
 
 namespace asvsim {
 
-inline constexpr double kMaxCurrentSpeedKn = 10.0;  ///< manual current speed limit [kn]
-inline constexpr double kMaxWindSpeedKn = 30.0;     ///< manual wind speed limit [kn] (seed 3.2.2)
-inline constexpr double kMaxWaveAmplitudeM = 10.0;  ///< manual wave amplitude limit [m]
-inline constexpr double kMaxWavePeriodS = 30.0;     ///< manual wave period limit [s]
-inline constexpr double kMaxWaveLengthM = 1000.0;   ///< manual wave length limit [m]
+inline constexpr double kMaxCurrentSpeedKn = 4.0;   ///< current speed limit [kn]
+inline constexpr double kMaxWindSpeedKn = 30.0;     ///< wind speed limit [kn] (the seed's integrator limit, 3.2.2)
+inline constexpr double kMaxWaveAmplitudeM = 20.0;  ///< wave amplitude limit [m]
+inline constexpr double kMaxWavePeriodS = 60.0;     ///< wave period limit [s]
+inline constexpr double kMaxWaveLengthM = 5000.0;   ///< wave length limit [m]
 
 /// Edit of a current or wind field. Unset values keep the field's present
-/// manual value. Directions are the scenario's: currents toward, winds from.
+/// manual value.
 struct FieldEdit {
   bool manual = true;                    ///< false: back to the automatic (random-walk) field
   std::optional<double> speed_kn;        ///< manual speed [kn]
-  std::optional<double> direction_deg;   ///< current: toward [deg]; wind: from [deg]
+  std::optional<double> toward_deg;      ///< direction the flow goes toward [deg] (wire: toward_deg, or from_deg + 180)
 };
 
 /// Edit of the wave system.
@@ -38,7 +38,7 @@ struct WaveEdit {
   std::optional<double> amplitude_m;
   std::optional<double> period_s;
   std::optional<double> length_m;       ///< unset with a period: from the dispersion relation (Hunt)
-  std::optional<double> toward_deg;
+  std::optional<double> toward_deg;     ///< direction of travel [deg]
 };
 
 /// What is wrong with an edit: the field (as spelled in scenario files and on

@@ -24,9 +24,14 @@ std::optional<WorldEditError> checkRange(const char* field, const std::optional<
                                    "], found " + fmt(x)};
 }
 
-std::optional<WorldEditError> validateField(const FieldEdit& e, double max_kn, const char* direction_field) {
+std::optional<WorldEditError> checkAngle(const char* field, const std::optional<double>& v) {
+  if (!v || std::isfinite(*v)) return std::nullopt;
+  return WorldEditError{field, "expected a finite angle in degrees"};
+}
+
+std::optional<WorldEditError> validateField(const FieldEdit& e, double max_kn) {
   if (auto err = checkRange("speed_kn", e.speed_kn, 0.0, max_kn)) return err;
-  return checkRange(direction_field, e.direction_deg, 0.0, 360.0);
+  return checkAngle("toward_deg", e.toward_deg);
 }
 
 // an automatic field that started manual has no arrows: seed them as the scenario would have
@@ -43,17 +48,17 @@ void ensureArrows(const VectorFieldParams& p, std::vector<Arrow>& arrows, Rng& r
 }  // namespace
 
 std::optional<WorldEditError> validateCurrentEdit(const FieldEdit& e) {
-  return validateField(e, kMaxCurrentSpeedKn, "toward_deg");
+  return validateField(e, kMaxCurrentSpeedKn);
 }
 std::optional<WorldEditError> validateWindEdit(const FieldEdit& e) {
-  return validateField(e, kMaxWindSpeedKn, "from_deg");
+  return validateField(e, kMaxWindSpeedKn);
 }
 
 std::optional<WorldEditError> validateWaveEdit(const WaveEdit& e) {
   if (auto err = checkRange("amplitude_m", e.amplitude_m, 0.0, kMaxWaveAmplitudeM)) return err;
   if (auto err = checkRange("period_s", e.period_s, 0.0, kMaxWavePeriodS, true)) return err;
   if (auto err = checkRange("length_m", e.length_m, 0.0, kMaxWaveLengthM, true)) return err;
-  if (auto err = checkRange("toward_deg", e.toward_deg, 0.0, 360.0)) return err;
+  if (auto err = checkAngle("toward_deg", e.toward_deg)) return err;
   if (e.length_m && !e.period_s) return WorldEditError{"period_s", "expected period_s with length_m, found none"};
   return std::nullopt;
 }
@@ -63,7 +68,7 @@ std::optional<WorldEditError> applyCurrentEdit(SimModel& model, SimState& state,
   VectorFieldParams& p = model.environment.current;
   p.manual = e.manual;
   if (e.speed_kn) p.manual_speed_mps = knotsToMps(*e.speed_kn);
-  if (e.direction_deg) p.manual_toward_rad = wrapTwoPi(degToRad(*e.direction_deg));
+  if (e.toward_deg) p.manual_toward_rad = degToRad(wrap360(*e.toward_deg));
   ensureArrows(p, state.environment.current_arrows, state.environment.current_rng,
                state.environment.next_current_update_s, true, model.environment, nsToSeconds(state.t_ns));
   return std::nullopt;
@@ -74,8 +79,7 @@ std::optional<WorldEditError> applyWindEdit(SimModel& model, SimState& state, co
   VectorFieldParams& p = model.environment.wind;
   p.manual = e.manual;
   if (e.speed_kn) p.manual_speed_mps = knotsToMps(*e.speed_kn);
-  // stored as the direction the wind blows toward
-  if (e.direction_deg) p.manual_toward_rad = wrapTwoPi(degToRad(*e.direction_deg + 180.0));
+  if (e.toward_deg) p.manual_toward_rad = degToRad(wrap360(*e.toward_deg));
   ensureArrows(p, state.environment.wind_arrows, state.environment.wind_rng, state.environment.next_wind_update_s,
                false, model.environment, nsToSeconds(state.t_ns));
   return std::nullopt;
@@ -90,7 +94,7 @@ std::optional<WorldEditError> applyWaveEdit(SimModel& model, SimState&, const Wa
     w.period_s = *e.period_s;
     w.length_m = e.length_m ? *e.length_m : huntWaveLength(*e.period_s, w.depth_m);
   }
-  if (e.toward_deg) w.toward_rad = wrapTwoPi(degToRad(*e.toward_deg));
+  if (e.toward_deg) w.toward_rad = degToRad(wrap360(*e.toward_deg));
   return std::nullopt;
 }
 

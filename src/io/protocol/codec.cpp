@@ -96,6 +96,13 @@ class Fields {
     return out;
   }
 
+  // toward_deg or from_deg (not both), as in scenario files
+  std::optional<double> toward() const {
+    if (find("toward_deg") && find("from_deg")) fail("from_deg", "expected either toward_deg or from_deg, found both");
+    if (const auto from = number("from_deg")) return *from + 180.0;
+    return number("toward_deg");
+  }
+
   bool manualMode() const {
     const auto mode = string("mode");
     if (!mode) fail("mode", "required field missing: expected \"auto\" or \"manual\"");
@@ -140,10 +147,7 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     FieldEdit e;
     e.manual = f.manualMode();
     e.speed_kn = f.number("speed_kn");
-    const char* dir = type == "set_current" ? "toward_deg" : "from_deg";
-    const char* wrong = type == "set_current" ? "from_deg" : "toward_deg";
-    if (f.find(wrong)) f.fail(wrong, std::string("not accepted here: ") + type + " takes " + dir);
-    e.direction_deg = f.number(dir);
+    e.toward_deg = f.toward();
     if (type == "set_current") return SetCurrent{e};
     return SetWind{e};
   }
@@ -158,7 +162,7 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     e.amplitude_m = f.number("amplitude_m");
     e.period_s = f.number("period_s");
     e.length_m = f.number("length_m");
-    e.toward_deg = f.number("toward_deg");
+    e.toward_deg = f.toward();
     return SetWaves{e};
   }
   if (type == "step") return Step{static_cast<std::uint32_t>(f.integer("count", 1, 1'000'000).value_or(1))};
@@ -227,7 +231,7 @@ std::string encodeClientMessage(const ClientMessage& m) {
         } else if constexpr (std::is_same_v<T, SetCurrent> || std::is_same_v<T, SetWind>) {
           j["mode"] = msg.edit.manual ? "manual" : "auto";
           if (msg.edit.speed_kn) j["speed_kn"] = *msg.edit.speed_kn;
-          if (msg.edit.direction_deg) j[std::is_same_v<T, SetCurrent> ? "toward_deg" : "from_deg"] = *msg.edit.direction_deg;
+          if (msg.edit.toward_deg) j["toward_deg"] = *msg.edit.toward_deg;
         } else if constexpr (std::is_same_v<T, SetWaves>) {
           j["mode"] = msg.edit.mode == WaveParams::Mode::kOff        ? "off"
                       : msg.edit.mode == WaveParams::Mode::kFromWind ? "from_wind"

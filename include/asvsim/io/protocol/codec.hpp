@@ -56,12 +56,13 @@ struct Unsubscribe {
   std::vector<std::string> topics;
 };
 
+/// Directions arrive as toward_deg or from_deg (not both); decoded to toward.
 struct SetCurrent {
-  FieldEdit edit;  ///< direction_deg is toward_deg
+  FieldEdit edit;
 };
 
 struct SetWind {
-  FieldEdit edit;  ///< direction_deg is from_deg
+  FieldEdit edit;
 };
 
 struct SetWaves {
