@@ -128,8 +128,12 @@ def main():
             error = wrap180(headings[leg] - msg["heading_deg"])
             rudder = args.kp * error - args.kd * msg["r_dps"]
             rudder = max(-args.rudder_max, min(args.rudder_max, rudder))
-            conn.send({"type": "actuators", "vessel": args.vessel, "rudder_deg": rudder,
-                       "nl_rpm": args.rpm, "nr_rpm": args.rpm, "priority": args.priority})
+            try:
+                conn.send({"type": "actuators", "vessel": args.vessel, "rudder_deg": rudder,
+                           "nl_rpm": args.rpm, "nr_rpm": args.rpm, "priority": args.priority})
+            except (BrokenPipeError, ConnectionResetError):
+                print("# the server closed the connection", file=sys.stderr)
+                break
             periods += 1
     wall = time.monotonic() - wall_start
     print("# %d control periods in %.3f s wall (%.0f per second)" % (periods, wall, periods / wall if wall > 0 else 0),

@@ -907,11 +907,15 @@ ServiceReport runService(const Scenario& scenario, const ServiceOptions& options
 std::string reportLine(const ServiceReport& r) {
   const TimingReport& t = r.timing;
   char buf[512];
-  std::snprintf(buf, sizeof buf,
-                "asvsim: serve: stopped (%s) at t=%.2f s after %llu control periods; period mean %.3f ms, sd %.3f ms, "
-                "max %.3f ms, late ticks %llu (> %.1f ms); %.0f periods/s; results in %s",
-                r.reason.c_str(), r.t_s, static_cast<unsigned long long>(r.control_periods), t.period_ms.mean(),
-                t.period_ms.sd(), t.period_ms.max(), static_cast<unsigned long long>(t.late_ticks), t.late_threshold_ms,
+  int n = std::snprintf(buf, sizeof buf, "asvsim: serve: stopped (%s) at t=%.2f s after %llu control periods; ",
+                        r.reason.c_str(), r.t_s, static_cast<unsigned long long>(r.control_periods));
+  if (t.period_ms.count() > 0 && t.lateness_ms.count() > 0) {
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n),
+                       "period mean %.3f ms, sd %.3f ms, max %.3f ms, late ticks %llu (> %.1f ms); ", t.period_ms.mean(),
+                       t.period_ms.sd(), t.period_ms.max(), static_cast<unsigned long long>(t.late_ticks),
+                       t.late_threshold_ms);
+  }
+  std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), "%.0f periods/s; results in %s",
                 t.periods_per_wall_s, r.summary_path.c_str());
   return buf;
 }
