@@ -19,6 +19,7 @@
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
+#include "serve.hpp"
 
 namespace {
 
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
       ->type_name("laser,sonar");
   run->add_flag("--quiet,-q", run_args.quiet, "No progress or closing line on stderr");
 
+  CLI::App* serve = asvsim::cli::addServeCommand(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -186,5 +189,6 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitBadInput;
   }
   if (run->parsed()) return runCommand(run_args);
+  if (serve->parsed()) return asvsim::cli::runServeCommand(argc, argv);
   return kExitBadInput;
 }

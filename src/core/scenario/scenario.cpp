@@ -11,6 +11,7 @@
 
 #include "asvsim/core/data_dir.hpp"
 #include "asvsim/core/units.hpp"
+#include "asvsim/sim/world_edit.hpp"
 #include "scenario/yaml_reader.hpp"
 
 // The scenario schema (docs/scenarios.md documents every key). Units are in
@@ -52,8 +53,9 @@ using scenario_detail::Range;
 
 constexpr double kMaxDurationS = 1e7;
 constexpr double kMaxControlPeriodS = 10.0;
-constexpr double kMaxCurrentKn = 4.0;
-constexpr double kMaxWindKn = 30.0;
+// shared with the run-time world edits (sim/world_edit.hpp)
+constexpr double kMaxCurrentKn = kMaxCurrentSpeedKn;
+constexpr double kMaxWindKn = kMaxWindSpeedKn;
 constexpr double kMaxAutopilotSpeedMps = 10.0;
 constexpr int kMaxFieldArrows = 200;  // per side
 
@@ -689,9 +691,9 @@ WaveParams readWaves(const MapView& m) {
                      {"manual", WaveParams::Mode::kManual},
                      {"off", WaveParams::Mode::kOff}});
   w.depth_m = m.number("depth_m", w.depth_m, Range::openClosed(0.0, 11000.0));
-  const Range amplitude = Range::closed(0.0, 20.0);
-  const Range period = Range::openClosed(0.0, 60.0);
-  const Range length = Range::openClosed(0.0, 5000.0);
+  const Range amplitude = Range::closed(0.0, kMaxWaveAmplitudeM);
+  const Range period = Range::openClosed(0.0, kMaxWavePeriodS);
+  const Range length = Range::openClosed(0.0, kMaxWaveLengthM);
   if (w.mode == WaveParams::Mode::kManual) {
     w.amplitude_m = m.requiredNumber("amplitude_m", amplitude, "in mode manual");
     w.period_s = m.requiredNumber("period_s", period, "in mode manual");
