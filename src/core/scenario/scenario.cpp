@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <span>
 #include <string_view>
 
@@ -174,6 +177,29 @@ std::filesystem::path resolveMapFile(const Context& ctx, const std::string& give
   return p;
 }
 
+// maps are immutable once loaded: a process that loads many scenarios (a batch
+// campaign) shares each map instead of building its index again for every run
+std::shared_ptr<const LandMap> loadMapShared(const std::filesystem::path& file, const MapOptions& opt) {
+  static std::mutex mutex;
+  static std::map<std::string, std::weak_ptr<const LandMap>> cache;
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+  char key_opts[160];
+  std::snprintf(key_opts, sizeof key_opts, "|%.17g|%.17g|%.17g|%.17g|%.17g|%d|%d", opt.origin ? opt.origin->lat_deg : 1e9,
+                opt.origin ? opt.origin->lon_deg : 1e9, opt.coast_height_m, opt.uniform_depth_m, opt.cell_m,
+                opt.block_cells, opt.land_below);
+  const std::string key = (ec ? file : canonical).string() + key_opts;
+  const auto mtime = std::filesystem::last_write_time(file, ec);
+  const std::string full_key = key + "|" + std::to_string(ec ? 0 : mtime.time_since_epoch().count());
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto it = cache.find(full_key); it != cache.end()) {
+    if (auto map = it->second.lock()) return map;
+  }
+  auto map = std::make_shared<const LandMap>(loadMap(file, opt));
+  cache[full_key] = map;
+  return map;
+}
+
 void rejectLand(const MapView& m, const LandMap& map, const PointNed& p, const std::string& key, const std::string& what) {
   if (map.isLand({p.x_m, p.y_m})) {
     m.fail(key, "expected " + what + " on water, found a point on land of the map (x " + formatNumber(p.x_m) +
@@ -197,7 +223,7 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
   } else {
     const std::filesystem::path file = w.map_source == "livorno" ? livornoMapPath() : resolveMapFile(ctx, w.map_source);
     try {
-      w.map = std::make_shared<const LandMap>(loadMap(file, opt));
+      w.map = loadMapShared(file, opt);
     } catch (const std::exception& e) {
       if (m.has("map")) m.fail("map", std::string("expected livorno, none or a readable map file, found an error: ") + e.what());
       m.failHere(std::string("the default map (livorno) could not be loaded: ") + e.what());
@@ -719,7 +745,7 @@ EnvironmentParams readEnvironment(const MapView& m) {
 // ---------------------------------------------------------------------------
 // top level
 
-Scenario readScenario(const Context& ctx, const YAML::Node& root) {
+Scenario readScenario(Context& ctx, const YAML::Node& root) {
   if (!root.IsDefined() || root.IsNull()) ctx.fail(root, "", "expected a map of scenario keys, found an empty document");
   if (!root.IsMap()) ctx.fail(root, "", "expected a map of scenario keys, found " + describe(root));
   const MapView m(ctx, root, "");
@@ -728,11 +754,13 @@ Scenario readScenario(const Context& ctx, const YAML::Node& root) {
 
   Scenario s;
   s.source = ctx.source();
+  // the seed first: numbers given as distributions draw from it
+  s.seed = m.uint64("seed", s.seed);
+  ctx.setSeed(s.seed);
   s.name = m.string("name", std::filesystem::path(ctx.source()).stem().string());
   if (s.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
   s.description = m.string("description", "");
   s.duration_s = m.number("duration_s", s.duration_s, Range::openClosed(0.0, kMaxDurationS));
-  s.seed = m.uint64("seed", s.seed);
   s.physics_step_s = m.number("physics_step_s", s.physics_step_s, Range::openClosed(0.0, 1.0));
   s.control_period_s =
       m.number("control_period_s", s.control_period_s, Range::openClosed(0.0, kMaxControlPeriodS));
@@ -827,7 +855,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& source,
     parsed.push_back(scenario_detail::parseOverride(text));
     scenario_detail::applyOverride(root, parsed.back());
   }
-  const Context ctx(source, std::move(parsed));
+  Context ctx(source, std::move(parsed));
   try {
     return readScenario(ctx, root);
   } catch (const YAML::Exception& e) {

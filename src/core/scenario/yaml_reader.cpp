@@ -1,5 +1,7 @@
 #include "scenario/yaml_reader.hpp"
 
+#include "asvsim/core/random.hpp"
+
 #include <cassert>
 #include <charconv>
 #include <cmath>
@@ -235,9 +237,52 @@ void Context::fail(const YAML::Node& at, const std::string& path, const std::str
 // ---------------------------------------------------------------------------
 // typed readers
 
+namespace {
+
+// a number drawn from {uniform: [a, b]} or {normal: {mean: m, std: s}}: its own
+// stream from the scenario seed and the key path, so each key draws the same
+// value for the same seed whatever else the file holds
+double drawNumber(const Context& ctx, const YAML::Node& node, const std::string& path, const Range& range,
+                  const std::string& unit_text) {
+  (void)unit_text;
+  if (!ctx.seed()) ctx.fail(node, path, "expected a plain number (a distribution needs the seed, read after this key), found a map");
+  std::uint64_t h = 1469598103934665603ull;
+  for (char c : path) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  Rng rng(mixSeed(*ctx.seed(), h));
+  const auto key = node.begin()->first.Scalar();
+  const YAML::Node arg = node.begin()->second;
+  if (key == "uniform") {
+    if (!arg.IsSequence() || arg.size() != 2) ctx.fail(arg, path + ".uniform", "expected a list [low, high], found " + describe(arg));
+    const double lo = readNumber(ctx, arg[0], path + ".uniform.0", range);
+    const double hi = readNumber(ctx, arg[1], path + ".uniform.1", range);
+    if (hi < lo) ctx.fail(arg, path + ".uniform", "expected low <= high, found " + formatNumber(lo) + " > " + formatNumber(hi));
+    return rng.uniform(lo, hi);
+  }
+  if (!arg.IsMap()) ctx.fail(arg, path + ".normal", "expected a map {mean, std}, found " + describe(arg));
+  const MapView m(ctx, arg, path + ".normal");
+  m.allow({"mean", "std"});
+  const double mean = m.requiredNumber("mean", range);
+  const double sd = m.requiredNumber("std", Range::nonNegative());
+  // truncated to the key's range: drawn again until inside (then clamped, for a range far in the tail)
+  for (int i = 0; i < 1000; ++i) {
+    const double v = rng.normal(mean, sd);
+    if (range.contains(v)) return v;
+  }
+  return std::clamp(mean, range.lo, range.hi);
+}
+
+bool isDistribution(const YAML::Node& node) {
+  if (!node.IsMap() || node.size() != 1) return false;
+  const YAML::Node k = node.begin()->first;
+  return k.IsScalar() && (k.Scalar() == "uniform" || k.Scalar() == "normal");
+}
+
+}  // namespace
+
 double readNumber(const Context& ctx, const YAML::Node& node, const std::string& path, const Range& range,
                   std::string_view unit) {
   const std::string unit_text = unit.empty() ? "" : " (" + std::string(unit) + ")";
+  if (isDistribution(node)) return drawNumber(ctx, node, path, range, unit_text);
   std::optional<double> v;
   if (node.IsScalar() && !isQuoted(node)) v = parseDouble(node.Scalar());
   if (!v || !range.contains(*v)) ctx.fail(node, path, "expected " + range.text() + unit_text + ", found " + describe(node));

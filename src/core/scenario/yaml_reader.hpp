@@ -74,9 +74,14 @@ class Context {
 
   const std::string& source() const { return source_; }
 
+  /// The scenario seed, once read: numbers given as distributions draw from it.
+  void setSeed(std::uint64_t seed) { seed_ = seed; }
+  const std::optional<std::uint64_t>& seed() const { return seed_; }
+
  private:
   std::string source_;
   std::vector<Override> overrides_;
+  std::optional<std::uint64_t> seed_;
 };
 
 // typed readers of one node; `path` names it in messages
