@@ -154,6 +154,10 @@ struct RunCallbacks {
   std::function<void(std::size_t vessel, const LaserScan&)> on_laser;
   std::function<void(std::size_t vessel, double t_s, const SonarPing&)> on_sonar_ping;
   std::function<void(std::size_t vessel, double t_s, const std::vector<std::uint8_t>&)> on_sonar_sweep;
+  /// Called after every control period with the run (metrics that need the world).
+  std::function<void(const ScenarioRun&)> on_period;
+  /// Returning true stops the run early (the summary then covers the time run so far).
+  std::function<bool()> should_stop;
   /// Called once at the end with the finished run (final world, events).
   std::function<void(const ScenarioRun&)> on_finish;
   /// Called now and then with the simulated time (for progress displays).

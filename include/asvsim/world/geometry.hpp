@@ -27,6 +27,14 @@ inline constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
 
+/// The point of the segment a-b nearest to p.
+inline Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 e = b - a;
+  const double l2 = dot(e, e);
+  const double t = l2 > 0.0 ? std::clamp(dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
+  return a + t * e;
+}
+
 /// A straight edge between two points.
 struct Segment {
   Vec2 a;

@@ -173,9 +173,11 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
   emit();
   drain();
   while (!run.done()) {
+    if (callbacks.should_stop && callbacks.should_stop()) break;
     run.stepControlPeriod();
     emit();
     drain();
+    if (callbacks.on_period) callbacks.on_period(run);
     if (callbacks.on_progress && run.controlPeriods() % 2000 == 0) callbacks.on_progress(run.timeSeconds(), scenario.duration_s);
   }
 

@@ -28,13 +28,6 @@ bool convexOverlap(std::span<const Vec2> a, std::span<const Vec2> b) {
   return !separated(a, b) && !separated(b, a);
 }
 
-Vec2 closestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 e = b - a;
-  const double l2 = dot(e, e);
-  const double t = l2 > 0.0 ? std::clamp(dot(p - a, e) / l2, 0.0, 1.0) : 0.0;
-  return a + t * e;
-}
-
 }  // namespace
 
 std::array<Vec2, 4> hullCorners(const HullFootprint& hull, double x_m, double y_m, double psi_rad) {
