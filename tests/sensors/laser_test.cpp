@@ -177,6 +177,40 @@ TEST(Laser, SeaSurfaceSolverFindsTheFirstCrossing) {
   EXPECT_GT(hits, 500);
 }
 
+// and the crossing it returns is the root itself, to a micrometre: the march's
+// crossing refined by bisection (the search ends on a bracket of 1e-6 m)
+TEST(Laser, SeaSurfaceRootIsAccurate) {
+  Rng rng(8);
+  WaveState waves;
+  waves.period_s = 6.7;
+  int hits = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    waves.amplitude_m = rng.uniform(0.1, 1.5);
+    waves.length_m = rng.uniform(5, 120);
+    waves.toward_rad = rng.uniform(0, kTwoPi);
+    waves.phase_rad = rng.uniform(0, kTwoPi);
+    const double o[3] = {rng.uniform(-100, 100), rng.uniform(-100, 100), 0.0};
+    const double oz = waveElevation(waves, o[0], o[1]) + rng.uniform(0.05, 1.5);
+    const double el = degToRad(rng.uniform(-8, 3)), az = rng.uniform(0, kTwoPi);
+    const double d[3] = {std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)};
+    const double oo[3] = {o[0], o[1], oz};
+    auto h = [&](double t) { return oz + t * d[2] - waveElevation(waves, o[0] + t * d[0], o[1] + t * d[1]); };
+    double lo = 0.0, hi = kNoHit;
+    for (double t = 1e-3; t <= 30.0; t += 1e-3) {
+      if (h(t) <= 0.0) {
+        hi = t;
+        break;
+      }
+      lo = t;
+    }
+    if (hi == kNoHit) continue;
+    for (int k = 0; k < 60; ++k) (h(0.5 * (lo + hi)) <= 0.0 ? hi : lo) = 0.5 * (lo + hi);
+    ++hits;
+    EXPECT_NEAR(seaSurfaceRange(waves, oo, d, 30.0), hi, 1e-6) << trial;
+  }
+  EXPECT_GT(hits, 300);
+}
+
 // a boat lying broadside 15 m to starboard (centre 15 m east, beam 2.5 m):
 // the starboard beam (index 180) reads 15 - 1.25 = 13.75 m; a low boat
 // (0.3 m freeboard) is under the level beam at 0.5 m and is not seen

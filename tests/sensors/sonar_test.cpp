@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "asvsim/core/random.hpp"
+
 #include "../world/test_maps.hpp"
 
 using namespace asvsim;
@@ -125,4 +131,76 @@ TEST(Sonar, PingsSweepBackAndForth) {
   EXPECT_DOUBLE_EQ(ping.range_m, 50.0);
   EXPECT_EQ(ping.bins[40], kSonarEcho);
   EXPECT_EQ(ping.bins[39], 0);
+}
+
+// the sweep (coast edges, hulls and shallows gathered once, each crossed only
+// with the lines it spans) agrees with the per-scanline walk on every bin: the
+// Livorno mask with traffic and shallows, the vessel inside a hull or a
+// shallow, a full circle of lines, both ranges
+TEST(Sonar, SweepAgreesWithScanlines) {
+  const auto dir = std::filesystem::path(ASVSIM_SOURCE_DIR) / "data/maps/livorno";
+  auto mask = std::make_shared<const LandMap>(loadRasterMap(dir / "livorno_harbour_1m.png"));
+  // 100 m north of the benchmark's pose, so that every hull lies on the map
+  const PointNed p = mask->georef.toNed({43.5500, 10.3051});
+  const Vec2 c{p.x_m + 100.0, p.y_m};
+  Rng rng(11);
+  World w(mask);
+  while (w.boatCount() < 40) {
+    BoatDef d;
+    d.x_m = c.x + rng.uniform(-45, 45);
+    d.y_m = c.y + rng.uniform(-45, 45);
+    d.heading_rad = rng.uniform(0, kTwoPi);
+    d.length_m = rng.uniform(4, 12);
+    d.width_m = rng.uniform(1.5, 4);
+    if (std::hypot(d.x_m - c.x, d.y_m - c.y) < 1.0) continue;
+    w.addBoat(d);
+  }
+  for (int i = 0; i < 8; ++i) {
+    ShallowDef s;
+    s.x_m = c.x + rng.uniform(-30, 30);
+    s.y_m = c.y + rng.uniform(-30, 30);
+    s.length_m = rng.uniform(2, 25);
+    s.width_m = rng.uniform(1, 12);  // sometimes wider than long
+    s.axis_rad = rng.uniform(-4, 4);
+    w.addShallow(s);
+  }
+  w.forEachBoat([&](const Boat& b, BoatId) {
+    for (const Vec2 v : b.hull) ASSERT_TRUE(mask->inBounds(v));
+  });
+  int echoes = 0, land_echoes = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    SonarParams p_s;
+    if (trial % 3 == 1) {
+      p_s.scanlines = 37;
+      p_s.bins = 64;
+      p_s.sector_rad = kTwoPi;
+    }
+    VesselPose pose;
+    pose.x_m = c.x + rng.uniform(-25, 25);
+    pose.y_m = c.y + rng.uniform(-25, 25);
+    if (trial == 0) {
+      pose.x_m = w.boat(w.boatIds()[0]).state.x_m;  // inside a hull
+      pose.y_m = w.boat(w.boatIds()[0]).state.y_m;
+    }
+    pose.psi_rad = rng.uniform(-7, 7);
+    pose.vn_mps = trial % 2 == 0 ? 0.5 : 2.0;
+    SonarState s = makeSonarState(p_s);
+    sweepSonar(p_s, w, pose, s);
+    const double range = sonarRange(p_s, pose.vn_mps);
+    std::vector<std::uint8_t> bins(static_cast<std::size_t>(p_s.bins));
+    World land_only(mask);
+    SonarState sl = makeSonarState(p_s);
+    sweepSonar(p_s, land_only, pose, sl);
+    for (int i = 0; i < p_s.scanlines; ++i) {
+      sonarScanline(p_s, w, pose.x_m, pose.y_m, pose.psi_rad + sonarLineBearing(p_s, i), range, bins.data());
+      for (int j = 0; j < p_s.bins; ++j) {
+        const std::size_t k = static_cast<std::size_t>(i * p_s.bins + j);
+        ASSERT_EQ(s.matrix[k], bins[static_cast<std::size_t>(j)]) << "trial " << trial << " line " << i << " bin " << j;
+        echoes += s.matrix[k] != 0;
+        land_echoes += sl.matrix[k] != 0;
+      }
+    }
+  }
+  EXPECT_GT(echoes, 2000);
+  EXPECT_GT(land_echoes, 500);
 }

@@ -25,8 +25,9 @@
 ///    h(s) = z_beam(s) - eta(p(s)), found by safe steps that can never jump
 ///    over a root (h falls at most by L per metre, and its curvature is at
 ///    most M = A k^2 cos^2, so each step is the larger of h/L and the first
-///    root of the parabola h + h' s - M s^2/2), ending in Newton-like steps
-///    from the dry side; typically 3-8 evaluations per beam.
+///    root of the parabola h + h' s - M s^2/2), and it stops once the local
+///    quadratic h + h' s + h'' s^2/2 brackets the root to 1e-6 m (its error is
+///    at most A |kappa|^3 s^3 / 6); typically 1-3 evaluations per beam.
 /// With no return the range is max_range_m. Ranges are in millimetres.
 /// Optional Gaussian range noise from a seeded asvsim::Rng.
 

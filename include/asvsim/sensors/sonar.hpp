@@ -79,7 +79,9 @@ void sonarScanline(const SonarParams& p, const World& world, double x_m, double 
 SonarPing pingSonar(const SonarParams& p, const World& world, const VesselPose& pose, SonarState& state);
 
 /// A whole sweep (every scanline once, in order) into state.matrix; returns
-/// its duration [ns].
+/// its duration [ns]. It gathers the coast edges, hulls and shallows within
+/// range once and crosses each with the lines it spans; bin for bin it gives
+/// what sonarScanline gives for each line.
 SimTimeNs sweepSonar(const SonarParams& p, const World& world, const VesselPose& pose, SonarState& state);
 
 }  // namespace asvsim

@@ -121,33 +121,57 @@ struct Ellipse {
   double semi_short_m = 0.0;
 };
 
-/// Exact line-ellipse intersection: the interval [t0, t1] of o + t d inside
-/// the ellipse, or false. Works wherever o lies (inside or outside): the
-/// caller clips the interval to its beam, which handles beams that start or
-/// end inside the shape (seed 3.3.2.4).
-inline bool lineEllipse(Vec2 o, Vec2 d, const Ellipse& e, double& t0, double& t1) {
-  const double c = std::cos(e.axis_rad), s = std::sin(e.axis_rad);
+/// A line origin o seen from an ellipse: the part of the line-ellipse
+/// intersection that does not depend on the direction, for callers that cast
+/// many lines from one point (the sonar's sweep).
+struct EllipseView {
+  double c = 1.0, s = 0.0;   ///< cos and sin of the long axis' direction
+  double ou = 0.0, ov = 0.0; ///< o in the ellipse frame, scaled to the unit circle
+  double qc = 0.0;           ///< |(ou, ov)|^2 - 1
+  double semi_long_m = 1.0, semi_short_m = 1.0;
+};
+
+inline EllipseView ellipseView(Vec2 o, const Ellipse& e) {
+  EllipseView v;
+  v.c = std::cos(e.axis_rad);
+  v.s = std::sin(e.axis_rad);
+  v.semi_long_m = e.semi_long_m;
+  v.semi_short_m = e.semi_short_m;
   // into the ellipse frame: u along the long axis, v across, scaled to the unit circle
   const Vec2 w = o - e.centre;
-  const double ou = (w.x * c + w.y * s) / e.semi_long_m;
-  const double ov = (-w.x * s + w.y * c) / e.semi_short_m;
-  const double du = (d.x * c + d.y * s) / e.semi_long_m;
-  const double dv = (-d.x * s + d.y * c) / e.semi_short_m;
+  v.ou = (w.x * v.c + w.y * v.s) / e.semi_long_m;
+  v.ov = (-w.x * v.s + w.y * v.c) / e.semi_short_m;
+  v.qc = v.ou * v.ou + v.ov * v.ov - 1.0;
+  return v;
+}
+
+/// Exact line-ellipse intersection from the view of the line's origin: the
+/// interval [t0, t1] of o + t d inside the ellipse, or false.
+inline bool lineEllipse(const EllipseView& v, Vec2 d, double& t0, double& t1) {
+  const double du = (d.x * v.c + d.y * v.s) / v.semi_long_m;
+  const double dv = (-d.x * v.s + d.y * v.c) / v.semi_short_m;
   const double qa = du * du + dv * dv;
-  const double qb = ou * du + ov * dv;  // half of the linear coefficient
-  const double qc = ou * ou + ov * ov - 1.0;
+  const double qb = v.ou * du + v.ov * dv;  // half of the linear coefficient
   if (qa == 0.0) return false;
-  const double disc = qb * qb - qa * qc;
+  const double disc = qb * qb - qa * v.qc;
   if (disc < 0.0) return false;
   const double root = std::sqrt(disc);
   // numerically stable pair of roots
   const double q = qb >= 0.0 ? -(qb + root) : -(qb - root);
   double ta = q / qa;
-  double tb = q != 0.0 ? qc / q : -ta;
+  double tb = q != 0.0 ? v.qc / q : -ta;
   if (ta > tb) std::swap(ta, tb);
   t0 = ta;
   t1 = tb;
   return true;
+}
+
+/// Exact line-ellipse intersection: the interval [t0, t1] of o + t d inside
+/// the ellipse, or false. Works wherever o lies (inside or outside): the
+/// caller clips the interval to its beam, which handles beams that start or
+/// end inside the shape (seed 3.3.2.4).
+inline bool lineEllipse(Vec2 o, Vec2 d, const Ellipse& e, double& t0, double& t1) {
+  return lineEllipse(ellipseView(o, e), d, t0, t1);
 }
 
 /// True when p lies inside (or on) the ellipse.

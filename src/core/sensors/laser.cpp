@@ -71,29 +71,62 @@ double seaRange(const SeaConsts& c, const double d[3], double s_max) {
   }
   // a rising beam leaves the band for good
   if (d[2] > 0.0) s_max = std::min(s_max, (a - o[2]) / d[2]);
-  constexpr double kTolS = 1e-4;  // [m] range resolution of the root (the output is in mm)
+  if (s > s_max) return kNoHit;
+  // the steps divide by lip and curv: once per beam
+  const double inv_lip = lip > 0.0 ? 1.0 / lip : kNoHit;
+  const bool curved = curv > 1e-15;
+  const double inv_curv = curved ? 1.0 / curv : 0.0;
+  const double a_kappa = a * kappa;
+  const double e3 = curv * std::abs(kappa) / 6.0;  // bound of |h'''| / 6
+  constexpr double kTolS = 1e-4;      // [m] smallest safe step: the root is that close (the output is in mm)
+  constexpr double kBracketS = 1e-6;  // [m] width of a bracket that ends the search
   for (int iter = 0; iter < 200; ++iter) {
     if (s > s_max) return kNoHit;
     ++g_sea_iterations;
-    // cos and sin of th0 - kappa s by the angle difference (small argument)
+    // cos and sin of th0 - kappa s by the angle difference
     const double ks = kappa * s;
-    const double cks = std::cos(ks), sks = std::sin(ks);
+    double cks = 1.0, sks = 0.0;  // at the sensor (s = 0) the phase is th0 itself: no trigonometry
+    if (s != 0.0) {
+      cks = std::cos(ks);
+      sks = std::sin(ks);
+    }
     const double cph = c.c0 * cks + c.s0 * sks;
     const double sph = c.s0 * cks - c.c0 * sks;
     const double hs = o[2] + s * d[2] - a * cph;
     if (hs <= 0.0) return s;
-    const double dh = d[2] - a * kappa * sph;
-    double step = lip > 0.0 ? hs / lip : kNoHit;
-    double step_curv;
-    if (curv > 1e-15) {
-      step_curv = (dh + std::sqrt(dh * dh + 2.0 * curv * hs)) / curv;
+    const double dh = d[2] - a_kappa * sph;
+    // no root closer than lo: h falls by at most lip per metre, and it lies
+    // above the parabola h + h' t - curv t^2 / 2
+    double lo = hs * inv_lip;
+    if (curved) {
+      lo = std::max(lo, (dh + std::sqrt(dh * dh + 2.0 * curv * hs)) * inv_curv);
+      if (s + lo > s_max) return kNoHit;  // no root before the end of the beam
+      if (dh < 0.0) {
+        // near the root: the local quadratic q(t) = h + h' t + h'' t^2 / 2
+        // (h'' = curv cos(phase)) is within e3 t^3 of h, since |h'''| <= A |kappa|^3
+        const double hpp = curv * cph;
+        const double disc = dh * dh - 2.0 * hpp * hs;
+        if (disc > 0.0) {
+          const double root_disc = std::sqrt(disc);
+          const double tq = 2.0 * hs / (-dh + root_disc);  // first root of q, where q' = -root_disc
+          const double delta = 2.0 * e3 * tq * tq * tq / root_disc;
+          if (2.0 * delta < kBracketS) {
+            // the first root is in [tq - delta, tq + delta] when h > 0 before
+            // it (q falls on [0, tq] and exceeds e3 t^3 up to t_lo) and h <= 0 at its end
+            const double t_lo = tq - delta, t_hi = tq + delta;
+            const bool above = t_lo < lo || hs + t_lo * (dh + 0.5 * hpp * t_lo) - e3 * t_lo * t_lo * t_lo > 0.0;
+            const bool below = hs + t_hi * (dh + 0.5 * hpp * t_hi) + e3 * t_hi * t_hi * t_hi <= 0.0;
+            if (above && below) return s + tq <= s_max ? s + tq : kNoHit;
+          }
+        }
+      }
     } else {
-      step_curv = dh < 0.0 ? hs / -dh : kNoHit;
+      lo = std::max(lo, dh < 0.0 ? hs / -dh : kNoHit);  // h is a line: lo is its root
+      if (lo != kNoHit) return s + lo <= s_max ? s + lo : kNoHit;
     }
-    step = std::max(step, step_curv);
-    if (step == kNoHit) return kNoHit;
-    if (step < kTolS) return s + step <= s_max ? s + step : kNoHit;
-    s += step;
+    if (lo == kNoHit) return kNoHit;
+    if (lo < kTolS) return s + lo <= s_max ? s + lo : kNoHit;
+    s += lo;
   }
   return kNoHit;  // a grazing beam that never settles: treat as passing over the crest
 }
