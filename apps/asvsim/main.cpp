@@ -19,6 +19,7 @@
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
+#include "batch.hpp"
 #include "serve.hpp"
 
 namespace {
@@ -181,6 +182,8 @@ int main(int argc, char** argv) {
   run->add_flag("--quiet,-q", run_args.quiet, "No progress or closing line on stderr");
 
   CLI::App* serve = asvsim::cli::addServeCommand(app);
+  CLI::App* batch = asvsim::cli::addBatchCommand(app);
+  CLI::App* merge = asvsim::cli::addMergeCommand(app);
 
   try {
     app.parse(argc, argv);
@@ -190,5 +193,7 @@ int main(int argc, char** argv) {
   }
   if (run->parsed()) return runCommand(run_args);
   if (serve->parsed()) return asvsim::cli::runServeCommand(argc, argv);
+  if (batch->parsed()) return asvsim::cli::runBatchCommand();
+  if (merge->parsed()) return asvsim::cli::runMergeCommand();
   return kExitBadInput;
 }

@@ -18,6 +18,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -169,6 +170,11 @@ class World {
     std::uint32_t generation = 0;
     bool live = false;
     int cx0 = 0, cy0 = 0, cx1 = -1, cy1 = -1;  ///< cells the boat is listed in
+    // the hull rotated to the heading, kept until the heading changes (boats
+    // sail straight: no trigonometry per step)
+    std::array<Vec2, 7> rotated{};
+    double rotated_heading = std::numeric_limits<double>::quiet_NaN();
+    double cos_h = 1.0, sin_h = 0.0;
   };
   struct ShallowSlot {
     ShallowDef def;
@@ -182,7 +188,7 @@ class World {
 
   BoatSlot& liveSlot(BoatId id);
   const BoatSlot& liveSlot(BoatId id) const;
-  void updateHull(Boat& b) const;
+  void updateHull(BoatSlot& bs) const;
   void indexInsert(std::uint32_t slot);
   void indexRemove(std::uint32_t slot);
   void reindex(std::uint32_t slot);

@@ -56,12 +56,15 @@ double steadySurgeSpeed(const DynamicsParams& params, double rpm) {
 }
 
 double rpmForSurgeSpeed(const DynamicsParams& params, const ActuatorParams& limits, double u_mps) {
+  // at the steady state u is fixed and the surge acceleration rises with n:
+  // bisect on n at u (one model evaluation per step, not a nested search)
+  auto udot = [&](double n) { return accelerations(params, BodyVelocity{u_mps, 0.0, 0.0}, ActuatorState{0.0, n, n}).u; };
   double lo = limits.rpm_min, hi = limits.rpm_max;
-  if (steadySurgeSpeed(params, hi) <= u_mps) return hi;
-  if (steadySurgeSpeed(params, lo) >= u_mps) return lo;
-  for (int i = 0; i < 100 && hi - lo > 1e-9; ++i) {
+  if (udot(hi) <= 0.0) return hi;
+  if (udot(lo) >= 0.0) return lo;
+  for (int i = 0; i < 80 && hi - lo > 1e-9; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (steadySurgeSpeed(params, mid) < u_mps ? lo : hi) = mid;
+    (udot(mid) < 0.0 ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }

@@ -31,13 +31,21 @@ World::World(std::shared_ptr<const LandMap> map, WorldParams params) : map_(std:
 
 // ---------------------------------------------------------------- boats
 
-void World::updateHull(Boat& b) const {
-  const auto body = heptagonHull(b.def.length_m, b.def.width_m);
-  const double c = std::cos(b.state.heading_rad), s = std::sin(b.state.heading_rad);
-  b.box = Box2{};
-  for (std::size_t i = 0; i < body.size(); ++i) {
+void World::updateHull(BoatSlot& bs) const {
+  Boat& b = bs.boat;
+  if (!(bs.rotated_heading == b.state.heading_rad)) {
+    const auto body = heptagonHull(b.def.length_m, b.def.width_m);
+    bs.cos_h = std::cos(b.state.heading_rad);
+    bs.sin_h = std::sin(b.state.heading_rad);
     // body x forward, y starboard -> NED with heading psi
-    b.hull[i] = {b.state.x_m + c * body[i].x - s * body[i].y, b.state.y_m + s * body[i].x + c * body[i].y};
+    for (std::size_t i = 0; i < body.size(); ++i) {
+      bs.rotated[i] = {bs.cos_h * body[i].x - bs.sin_h * body[i].y, bs.sin_h * body[i].x + bs.cos_h * body[i].y};
+    }
+    bs.rotated_heading = b.state.heading_rad;
+  }
+  b.box = Box2{};
+  for (std::size_t i = 0; i < bs.rotated.size(); ++i) {
+    b.hull[i] = {b.state.x_m + bs.rotated[i].x, b.state.y_m + bs.rotated[i].y};
     b.box.add(b.hull[i]);
   }
 }
@@ -121,7 +129,7 @@ BoatId World::addBoat(const BoatDef& def) {
   bs.live = true;
   bs.boat.def = def;
   bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0};
-  updateHull(bs.boat);
+  updateHull(bs);
   indexInsert(slot);
   ++boat_count_;
   return BoatId{slot, bs.generation};
@@ -162,7 +170,7 @@ void World::moveBoat(BoatId id, double x_m, double y_m, double heading_rad) {
   bs.boat.state.x_m = x_m;
   bs.boat.state.y_m = y_m;
   bs.boat.state.heading_rad = wrapTwoPi(heading_rad);
-  updateHull(bs.boat);
+  updateHull(bs);
   reindex(id.index);
 }
 
@@ -181,16 +189,21 @@ void World::stepTraffic(const WaveState& waves, double dt_s) {
     BoatSlot& bs = boats_[slot];
     if (!bs.live) continue;
     BoatState& st = bs.boat.state;
-    const double c = std::cos(st.heading_rad), s = std::sin(st.heading_rad);
+    if (!(bs.rotated_heading == st.heading_rad)) updateHull(bs);
+    const double c = bs.cos_h, s = bs.sin_h;
     const double step = st.speed_mps * dt_s;
     const double nx = st.x_m + c * step, ny = st.y_m + s * step;
     // bow and shoulders at the new position, on the side the boat moves toward
-    const auto body = heptagonHull(bs.boat.def.length_m, bs.boat.def.width_m);
+    // (astern: the body's x mirrored, i.e. the rotated point reflected along the heading)
     const double dir = step >= 0.0 ? 1.0 : -1.0;
     bool blocked = false;
     for (int k : {0, 1, 6}) {
-      const Vec2 b{dir * body[static_cast<std::size_t>(k)].x, body[static_cast<std::size_t>(k)].y};
-      const Vec2 p{nx + c * b.x - s * b.y, ny + s * b.x + c * b.y};
+      Vec2 r = bs.rotated[static_cast<std::size_t>(k)];
+      if (dir < 0.0) {
+        const double along = c * r.x + s * r.y;
+        r = {r.x - 2.0 * along * c, r.y - 2.0 * along * s};
+      }
+      const Vec2 p{nx + r.x, ny + r.y};
       if (!map_->inBounds(p) || map_->isLand(p)) {
         blocked = true;
         break;
@@ -203,7 +216,7 @@ void World::stepTraffic(const WaveState& waves, double dt_s) {
       st.y_m = ny;
     }
     st.heave_m = wavy ? waveElevation(waves, st.x_m, st.y_m) : 0.0;
-    updateHull(bs.boat);
+    updateHull(bs);
     reindex(slot);
   }
 }
