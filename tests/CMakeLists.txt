@@ -1,6 +1,8 @@
 # each tests/<domain>/*_test.cpp is its own GoogleTest binary, registered with ctest
 include(GoogleTest)
 file(GLOB_RECURSE ASVSIM_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
+# tests/gui/* are QTest programs over the GUI's widgets (below)
+list(FILTER ASVSIM_TEST_SOURCES EXCLUDE REGEX "/gui/")
 foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   add_executable(${name} ${src})
@@ -15,4 +17,18 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
     target_link_libraries(${name} PRIVATE asvsim::service)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endforeach()
+
+# tests/gui/<name>_test.cpp: QTest programs that drive the GUI's real widgets
+# (asvsim_gui_lib) on the offscreen platform.
+find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
+file(GLOB ASVSIM_GUI_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp")
+foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
+  get_filename_component(name "${src}" NAME_WE)
+  add_executable(${name} ${src})
+  set_target_properties(${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(${name} PRIVATE asvsim_gui_lib Qt6::Widgets Qt6::Test asvsim_warnings)
+  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300)
 endforeach()

@@ -1,0 +1,243 @@
+#include "command_panel.hpp"
+
+#include <QApplication>
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QDrag>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QMimeData>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QVBoxLayout>
+
+#include "map_view.hpp"
+
+namespace asvsim::gui {
+namespace {
+
+QPixmap iconPixmap(QChar kind) {
+  QPixmap pm(44, 32);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  if (kind == 'B') {
+    QPolygonF hull;
+    hull << QPointF(42, 16) << QPointF(30, 6) << QPointF(8, 6) << QPointF(2, 9) << QPointF(2, 23) << QPointF(8, 26)
+         << QPointF(30, 26);
+    p.setPen(QPen(QColor(60, 60, 60), 1.5));
+    p.setBrush(QColor(250, 140, 30));
+    p.drawPolygon(hull);
+  } else {
+    p.setPen(QPen(QColor(160, 110, 40), 1.5, Qt::DashLine));
+    p.setBrush(QColor(230, 190, 120));
+    p.drawEllipse(QRectF(2, 6, 40, 20));
+  }
+  return pm;
+}
+
+QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, double value, int dec, const QString& suffix) {
+  auto* s = new QDoubleSpinBox(parent);
+  s->setObjectName(name);
+  s->setRange(lo, hi);
+  s->setDecimals(dec);
+  s->setValue(value);
+  s->setSuffix(suffix);
+  s->setKeyboardTracking(false);
+  return s;
+}
+
+QCheckBox* check(QWidget* parent, const char* name, const QString& text, bool on) {
+  auto* c = new QCheckBox(text, parent);
+  c->setObjectName(name);
+  c->setChecked(on);
+  return c;
+}
+
+QPushButton* button(QWidget* parent, const char* name, const QString& text, bool checkable = false) {
+  auto* b = new QPushButton(text, parent);
+  b->setObjectName(name);
+  b->setCheckable(checkable);
+  return b;
+}
+
+}  // namespace
+
+DragIcon::DragIcon(QChar kind, QWidget* parent) : QLabel(parent), kind_(kind) {
+  setObjectName(kind == 'B' ? "boatIcon" : "shallowIcon");
+  setPixmap(iconPixmap(kind));
+  setToolTip(kind == 'B' ? "drag onto the map to add a boat" : "drag onto the map to add a shallow");
+  setCursor(Qt::OpenHandCursor);
+}
+
+QMimeData* DragIcon::makeMimeData() const {
+  auto* m = new QMimeData;
+  m->setData(kIconMime, QByteArray(1, static_cast<char>(kind_.toLatin1())));
+  m->setText(QString(kind_));
+  return m;
+}
+
+void DragIcon::mousePressEvent(QMouseEvent* e) {
+  if (e->button() == Qt::LeftButton) {
+    pressed_ = true;
+    press_ = e->position().toPoint();
+  }
+}
+
+void DragIcon::mouseMoveEvent(QMouseEvent* e) {
+  if (!pressed_ || (e->position().toPoint() - press_).manhattanLength() < QApplication::startDragDistance()) return;
+  pressed_ = false;
+  auto* drag = new QDrag(this);
+  drag->setMimeData(makeMimeData());
+  drag->setPixmap(pixmap());
+  drag->setHotSpot(QPoint(pixmap().width() / 2, pixmap().height() / 2));
+  drag->exec(Qt::CopyAction);
+}
+
+CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
+  setObjectName("commandPanel");
+  auto* top = new QVBoxLayout(this);
+
+  auto* show = new QGroupBox("Show", this);
+  auto* sg = new QGridLayout(show);
+  show_currents = check(show, "showCurrents", "currents", true);
+  show_winds = check(show, "showWinds", "winds", true);
+  show_grid = check(show, "showGrid", "grid", true);
+  show_track = check(show, "showTrack", "track", true);
+  show_laser = check(show, "showLaser", "laser", true);
+  show_sonar = check(show, "showSonar", "sonar", true);
+  sg->addWidget(show_currents, 0, 0);
+  sg->addWidget(show_winds, 0, 1);
+  sg->addWidget(show_grid, 1, 0);
+  sg->addWidget(show_track, 1, 1);
+  sg->addWidget(show_laser, 2, 0);
+  sg->addWidget(show_sonar, 2, 1);
+  top->addWidget(show);
+
+  auto* wind = new QGroupBox("Wind", this);
+  auto* wg = new QGridLayout(wind);
+  wind_manual = check(wind, "windManual", "manual", false);
+  wind_speed_kn = spin(wind, "windSpeed", 0, 30, 10, 1, " kn");
+  wind_from_deg = spin(wind, "windFrom", 0, 359.9, 270, 0, " ° from");
+  wg->addWidget(wind_manual, 0, 0, 1, 2);
+  wg->addWidget(wind_speed_kn, 1, 0);
+  wg->addWidget(wind_from_deg, 1, 1);
+  top->addWidget(wind);
+
+  auto* current = new QGroupBox("Current", this);
+  auto* cg = new QGridLayout(current);
+  current_manual = check(current, "currentManual", "manual", false);
+  current_speed_kn = spin(current, "currentSpeed", 0, 4, 0.5, 2, " kn");
+  current_toward_deg = spin(current, "currentToward", 0, 359.9, 90, 0, " ° toward");
+  cg->addWidget(current_manual, 0, 0, 1, 2);
+  cg->addWidget(current_speed_kn, 1, 0);
+  cg->addWidget(current_toward_deg, 1, 1);
+  top->addWidget(current);
+
+  auto* waves = new QGroupBox("Waves", this);
+  auto* vg = new QGridLayout(waves);
+  waves_manual = check(waves, "wavesManual", "manual", false);
+  wave_amplitude_m = spin(waves, "waveAmplitude", 0, 20, 0.3, 2, " m");
+  wave_period_s = spin(waves, "wavePeriod", 0.1, 60, 4, 1, " s");
+  wave_length_m = spin(waves, "waveLength", 0.1, 5000, 25, 1, " m");
+  wave_toward_deg = spin(waves, "waveToward", 0, 359.9, 90, 0, " ° toward");
+  vg->addWidget(waves_manual, 0, 0, 1, 2);
+  vg->addWidget(wave_amplitude_m, 1, 0);
+  vg->addWidget(wave_period_s, 1, 1);
+  vg->addWidget(wave_length_m, 2, 0);
+  vg->addWidget(wave_toward_deg, 2, 1);
+  top->addWidget(waves);
+
+  auto* view = new QGroupBox("View", this);
+  auto* view_g = new QGridLayout(view);
+  zoom_in = button(view, "zoomIn", "Zoom +");
+  zoom_out = button(view, "zoomOut", "Zoom −");
+  follow = button(view, "follow", "Centre on vessel", true);
+  hand = button(view, "hand", "Hand", true);
+  follow->setChecked(true);
+  chart = button(view, "chart", "Chart", true);
+  imagery = button(view, "imagery", "Imagery", true);
+  chart->setChecked(true);
+  load_imagery = button(view, "loadImagery", "Load imagery…");
+  auto* view_group = new QButtonGroup(this);
+  view_group->addButton(follow);
+  view_group->addButton(hand);
+  auto* style_group = new QButtonGroup(this);
+  style_group->addButton(chart);
+  style_group->addButton(imagery);
+  view_g->addWidget(zoom_in, 0, 0);
+  view_g->addWidget(zoom_out, 0, 1);
+  view_g->addWidget(follow, 1, 0);
+  view_g->addWidget(hand, 1, 1);
+  view_g->addWidget(chart, 2, 0);
+  view_g->addWidget(imagery, 2, 1);
+  view_g->addWidget(load_imagery, 3, 0, 1, 2);
+  top->addWidget(view);
+
+  auto* mv = new QGroupBox("moveTo", this);
+  auto* mg = new QGridLayout(mv);
+  move_to = button(mv, "moveTo", "Place moveTo on the map", true);
+  waypoint_mode = new QRadioButton("waypoint", mv);
+  waypoint_mode->setObjectName("waypointMode");
+  line_mode = new QRadioButton("follow line", mv);
+  line_mode->setObjectName("lineMode");
+  add_wp = new QRadioButton("ADD_WP", mv);
+  add_wp->setObjectName("addWp");
+  new_wp = new QRadioButton("NEW_WP", mv);
+  new_wp->setObjectName("newWp");
+  auto* g1 = new QButtonGroup(this);
+  g1->addButton(waypoint_mode);
+  g1->addButton(line_mode);
+  auto* g2 = new QButtonGroup(this);
+  g2->addButton(add_wp);
+  g2->addButton(new_wp);
+  waypoint_mode->setChecked(true);
+  add_wp->setChecked(true);
+  mg->addWidget(move_to, 0, 0, 1, 2);
+  mg->addWidget(waypoint_mode, 1, 0);
+  mg->addWidget(line_mode, 1, 1);
+  mg->addWidget(add_wp, 2, 0);
+  mg->addWidget(new_wp, 2, 1);
+  top->addWidget(mv);
+
+  auto* icons = new QGroupBox("Drag onto the map", this);
+  auto* ig = new QGridLayout(icons);
+  shallow_icon = new DragIcon('S', icons);
+  boat_icon = new DragIcon('B', icons);
+  ig->addWidget(shallow_icon, 0, 0);
+  ig->addWidget(new QLabel("shallow", icons), 1, 0);
+  ig->addWidget(boat_icon, 0, 1);
+  ig->addWidget(new QLabel("boat", icons), 1, 1);
+  top->addWidget(icons);
+  top->addStretch(1);
+
+  connect(wind_manual, &QCheckBox::toggled, this, [this] { updateEnabled(); emit windChanged(); });
+  connect(current_manual, &QCheckBox::toggled, this, [this] { updateEnabled(); emit currentChanged(); });
+  connect(waves_manual, &QCheckBox::toggled, this, [this] { updateEnabled(); emit wavesChanged(); });
+  for (QDoubleSpinBox* s : {wind_speed_kn, wind_from_deg})
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this] { if (wind_manual->isChecked()) emit windChanged(); });
+  for (QDoubleSpinBox* s : {current_speed_kn, current_toward_deg})
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this] { if (current_manual->isChecked()) emit currentChanged(); });
+  for (QDoubleSpinBox* s : {wave_amplitude_m, wave_period_s, wave_length_m, wave_toward_deg})
+    connect(s, &QDoubleSpinBox::valueChanged, this, [this] { if (waves_manual->isChecked()) emit wavesChanged(); });
+  connect(move_to, &QPushButton::toggled, this, [this] { updateEnabled(); });
+  updateEnabled();
+}
+
+void CommandPanel::updateEnabled() {
+  wind_speed_kn->setEnabled(wind_manual->isChecked());
+  wind_from_deg->setEnabled(wind_manual->isChecked());
+  current_speed_kn->setEnabled(current_manual->isChecked());
+  current_toward_deg->setEnabled(current_manual->isChecked());
+  for (QDoubleSpinBox* s : {wave_amplitude_m, wave_period_s, wave_length_m, wave_toward_deg}) s->setEnabled(waves_manual->isChecked());
+  // the radio buttons are active in moveTo mode (seed)
+  for (QRadioButton* r : {waypoint_mode, line_mode, add_wp, new_wp}) r->setEnabled(move_to->isChecked());
+}
+
+MoveToMode CommandPanel::moveToMode() const { return line_mode->isChecked() ? MoveToMode::kFollowLine : MoveToMode::kWaypoint; }
+MoveToFlag CommandPanel::moveToFlag() const { return new_wp->isChecked() ? MoveToFlag::kNewWp : MoveToFlag::kAddWp; }
+
+}  // namespace asvsim::gui

@@ -1,0 +1,139 @@
+// asvsim-gui [SCENARIO.yaml]: the simulator's window (seed 3.3.2.2).
+// --screenshot out.png --after 30 runs 30 simulated seconds as fast as
+// possible, saves the window and exits (works with QT_QPA_PLATFORM=offscreen).
+// --bench-paint N [--bench-boats B] repaints the map N times and prints the
+// paint time and the process's resident memory.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTimer>
+
+#include "asvsim/scenario/scenario.hpp"
+#include "main_window.hpp"
+#include "map_view.hpp"
+#include "sim_worker.hpp"
+
+namespace {
+
+double rssMiB() {
+  QFile f("/proc/self/status");
+  if (!f.open(QIODevice::ReadOnly)) return 0.0;
+  for (const QByteArray& line : f.readAll().split('\n'))
+    if (line.startsWith("VmRSS:")) return line.mid(6).trimmed().split(' ').value(0).toDouble() / 1024.0;
+  return 0.0;
+}
+
+std::string defaultScenario() {
+  if (std::filesystem::exists("scenarios/default.yaml")) return "scenarios/default.yaml";
+  return std::string(ASVSIM_SOURCE_DIR) + "/scenarios/default.yaml";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("asvsim-gui");
+  QCommandLineParser cli;
+  cli.setApplicationDescription("asvsim: the simulator's window");
+  cli.addHelpOption();
+  cli.addPositionalArgument("scenario", "scenario file (default: scenarios/default.yaml, off Livorno)", "[SCENARIO.yaml]");
+  const QCommandLineOption shot(QStringLiteral("screenshot"), "save the window as PNG after --after simulated seconds, then exit", "out.png");
+  const QCommandLineOption after(QStringLiteral("after"), "simulated seconds before the screenshot (default 30)", "seconds", "30");
+  const QCommandLineOption size(QStringLiteral("size"), "window size (default 1600x1000)", "WxH", "1600x1000");
+  const QCommandLineOption zoom(QStringLiteral("zoom"), "initial zoom level (1.25 per step)", "level", "0");
+  const QCommandLineOption imagery(QStringLiteral("imagery"), "georeferenced PNG (+ world file) shown as imagery", "png");
+  const QCommandLineOption start(QStringLiteral("start"), "start running at once");
+  const QCommandLineOption bench(QStringLiteral("bench-paint"), "repaint the map N times, print the paint time and memory, exit", "N");
+  const QCommandLineOption bench_boats(QStringLiteral("bench-boats"), "boats added around the vessel before --bench-paint", "B", "0");
+  for (const auto& o : {shot, after, size, zoom, imagery, start, bench, bench_boats}) cli.addOption(o);
+  cli.process(app);
+
+  const std::string path = cli.positionalArguments().isEmpty() ? defaultScenario() : cli.positionalArguments().first().toStdString();
+  asvsim::Scenario scenario;
+  std::string text;
+  try {
+    scenario = asvsim::loadScenario(path);
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    text = ss.str();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "asvsim-gui: %s\n", e.what());
+    return 2;
+  }
+
+  asvsim::gui::MainWindow w(scenario, text, path);
+  const QStringList wh = cli.value(size).split('x');
+  w.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1600, wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 1000);
+  w.mapView()->setZoomLevel(cli.value(zoom).toInt());
+  if (cli.isSet(imagery)) {
+    QString err;
+    if (!w.mapView()->loadImagery(cli.value(imagery), &err)) std::fprintf(stderr, "asvsim-gui: %s\n", qPrintable(err));
+  }
+  w.show();
+  QApplication::processEvents();
+
+  if (cli.isSet(bench)) {
+    const int n = std::max(1, cli.value(bench).toInt());
+    const int boats = cli.value(bench_boats).toInt();
+    const asvsim::Sample v = w.snapshot()->vessels[0].sample;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> d(-400.0, 400.0), h(0.0, 6.28);
+    int added = 0;
+    for (int tries = 0; added < boats && tries < boats * 50; ++tries) {
+      asvsim::BoatDef b;
+      b.x_m = v.x_m + d(rng);
+      b.y_m = v.y_m + d(rng);
+      b.heading_rad = h(rng);
+      b.speed_mps = 1.0;
+      if (w.snapshot()->map->isLand({b.x_m, b.y_m})) continue;
+      w.worker().addBoat(b);
+      ++added;
+    }
+    w.runFor(5.0);
+    QApplication::processEvents();
+    asvsim::gui::MapView* map = w.mapView();
+    QElapsedTimer first;
+    first.start();
+    map->repaint();  // includes the coast render
+    const double first_ms = static_cast<double>(first.nsecsElapsed()) * 1e-6;
+    double sum = 0.0, worst = 0.0;
+    QElapsedTimer all;
+    all.start();
+    for (int i = 0; i < n; ++i) {
+      map->update();
+      map->repaint();
+      sum += map->lastPaintMs();
+      worst = std::max(worst, map->lastPaintMs());
+    }
+    const double wall_ms = static_cast<double>(all.nsecsElapsed()) * 1e-6;
+    std::printf("map %dx%d px, %zu boats, zoom %d: first paint (with coast render) %.1f ms; %d repaints: paint %.2f ms mean, %.2f ms worst, %.1f fps (paint time), %.1f fps (wall); coast renders %d; RSS %.1f MiB\n",
+                map->width(), map->height(), w.snapshot()->boats.size(), map->zoomLevel(), first_ms, n, sum / n, worst,
+                1000.0 * n / sum, 1000.0 * n / wall_ms, map->coastRenders(), rssMiB());
+    return 0;
+  }
+
+  if (cli.isSet(shot)) {
+    w.runFor(cli.value(after).toDouble());
+    for (int i = 0; i < 5; ++i) QApplication::processEvents();
+    const QString out = cli.value(shot);
+    if (!w.grab().save(out)) {
+      std::fprintf(stderr, "asvsim-gui: %s: cannot be written\n", qPrintable(out));
+      return 1;
+    }
+    std::printf("saved %s at t = %.1f s (RSS %.1f MiB)\n", qPrintable(out), w.snapshot()->t_s, rssMiB());
+    return 0;
+  }
+
+  if (cli.isSet(start)) w.startRun();
+  return QApplication::exec();
+}

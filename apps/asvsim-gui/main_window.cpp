@@ -1,0 +1,439 @@
+#include "main_window.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QRadioButton>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QVBoxLayout>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/scenario/scenario_writer.hpp"
+#include "command_panel.hpp"
+#include "dialogs.hpp"
+#include "map_view.hpp"
+#include "panels.hpp"
+#include "sim_worker.hpp"
+
+namespace asvsim::gui {
+
+MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string path, QWidget* parent)
+    : QMainWindow(parent), scenario_(scenario), yaml_text_(yaml_text), path_(std::move(path)) {
+  setObjectName("mainWindow");
+  worker_ = new SimWorker(std::move(scenario), std::move(yaml_text));
+  worker_->moveToThread(&thread_);
+  thread_.setObjectName("asvsim-sim");
+  thread_.start();
+  QMetaObject::invokeMethod(worker_, &SimWorker::init, Qt::QueuedConnection);
+  connect(worker_, &SimWorker::message, this, [this](const QString& m) {
+    statusBar()->showMessage(m, 8000);
+    events_->addItem(m);
+    events_->scrollToBottom();
+  });
+  buildUi();
+  connectPanel();
+  initPanelFrom(scenario_);
+  refresh_timer_ = new QTimer(this);
+  connect(refresh_timer_, &QTimer::timeout, this, &MainWindow::refresh);
+  refresh_timer_->start(33);
+  refresh();
+}
+
+MainWindow::~MainWindow() {
+  QMetaObject::invokeMethod(worker_, &SimWorker::shutdown, Qt::BlockingQueuedConnection);
+  thread_.quit();
+  thread_.wait();
+  delete worker_;
+}
+
+void MainWindow::buildUi() {
+  setWindowTitle(QString("asvsim — %1").arg(QString::fromStdString(scenario_.name)));
+  map_ = new MapView(this);
+  map_->setObjectName("mapView");
+  setCentralWidget(map_);
+
+  panel_ = new CommandPanel;
+  auto* scroll = new QScrollArea;
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(panel_->sizeHint().width() + 20);
+  auto* left = new QDockWidget("Commands", this);
+  left->setObjectName("commandsDock");
+  left->setWidget(scroll);
+  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, left);
+
+  auto* right_box = new QWidget;
+  auto* rv = new QVBoxLayout(right_box);
+  rv->setContentsMargins(2, 2, 2, 2);
+  props_ = new PropertiesPanel;
+  rv->addWidget(props_, 3);
+  rv->addWidget(new QLabel("Events"));
+  events_ = new QListWidget;
+  events_->setObjectName("eventList");
+  rv->addWidget(events_, 1);
+  auto* right = new QDockWidget("Properties", this);
+  right->setObjectName("propertiesDock");
+  right->setWidget(right_box);
+  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, right);
+
+  auto* bottom_box = new QWidget;
+  auto* bh = new QHBoxLayout(bottom_box);
+  bh->setContentsMargins(2, 2, 2, 2);
+  laser_ = new LaserView;
+  wave_ = new WaveView;
+  sonar_ = new SonarView;
+  plots_ = new PlotsView;
+  bh->addWidget(laser_, 2);
+  bh->addWidget(wave_, 3);
+  bh->addWidget(sonar_, 2);
+  bh->addWidget(plots_, 3);
+  auto* bottom = new QDockWidget("Sensors and plots", this);
+  bottom->setObjectName("bottomDock");
+  bottom->setWidget(bottom_box);
+  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  bottom_box->setMinimumHeight(190);
+  addDockWidget(Qt::BottomDockWidgetArea, bottom);
+
+  auto* tb = addToolBar("Run");
+  tb->setObjectName("runToolBar");
+  QAction* open = tb->addAction("Open…");
+  open->setObjectName("openAction");
+  connect(open, &QAction::triggered, this, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, "Open scenario", {}, "Scenarios (*.yaml *.yml)");
+    QString err;
+    if (!f.isEmpty() && !openScenarioFile(f, &err)) QMessageBox::warning(this, "Open scenario", err);
+  });
+  QAction* save = tb->addAction("Save…");
+  save->setObjectName("saveAction");
+  connect(save, &QAction::triggered, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, "Save scenario", {}, "Scenarios (*.yaml)");
+    QString err;
+    if (!f.isEmpty() && !saveScenarioFile(f, &err)) QMessageBox::warning(this, "Save scenario", err);
+  });
+  tb->addSeparator();
+  QAction* start = tb->addAction("▶ Start");
+  start->setObjectName("startAction");
+  connect(start, &QAction::triggered, this, &MainWindow::startRun);
+  QAction* pause = tb->addAction("❚❚ Pause");
+  pause->setObjectName("pauseAction");
+  connect(pause, &QAction::triggered, this, &MainWindow::pauseRun);
+  QAction* step = tb->addAction("Step");
+  step->setObjectName("stepAction");
+  connect(step, &QAction::triggered, this, &MainWindow::stepRun);
+  speed_ = new QComboBox;
+  speed_->setObjectName("speedCombo");
+  for (const auto& [label, f] : {std::pair{"×1", 1.0}, {"×2", 2.0}, {"×5", 5.0}, {"×10", 10.0}, {"max", 0.0}}) speed_->addItem(label, f);
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this](int) { setSpeed(speed_->currentData().toDouble()); });
+  tb->addWidget(speed_);
+  QAction* reset = tb->addAction("Reset");
+  reset->setObjectName("resetAction");
+  connect(reset, &QAction::triggered, this, &MainWindow::resetRun);
+  tb->addSeparator();
+  record_ = tb->addAction("● Record");
+  record_->setObjectName("recordAction");
+  record_->setCheckable(true);
+  connect(record_, &QAction::toggled, this, [this](bool on) { setRecording(on); });
+  status_ = new QLabel;
+  status_->setObjectName("runStatus");
+  statusBar()->addPermanentWidget(status_);
+}
+
+void MainWindow::connectPanel() {
+  CommandPanel* p = panel_;
+  connect(p->show_currents, &QCheckBox::toggled, map_, &MapView::setShowCurrents);
+  connect(p->show_winds, &QCheckBox::toggled, map_, &MapView::setShowWinds);
+  connect(p->show_grid, &QCheckBox::toggled, map_, &MapView::setShowGrid);
+  connect(p->show_track, &QCheckBox::toggled, map_, &MapView::setShowTrack);
+  connect(p->show_laser, &QCheckBox::toggled, map_, &MapView::setShowLaser);
+  connect(p->show_sonar, &QCheckBox::toggled, map_, &MapView::setShowSonar);
+  connect(p->zoom_in, &QPushButton::clicked, map_, [this] { map_->setZoomLevel(map_->zoomLevel() + 1); });
+  connect(p->zoom_out, &QPushButton::clicked, map_, [this] { map_->setZoomLevel(map_->zoomLevel() - 1); });
+  connect(p->follow, &QPushButton::clicked, map_, [this] {
+    panel_->move_to->setChecked(false);
+    map_->setTool(MapView::Tool::kNone);
+    map_->setFollow(true);
+  });
+  connect(p->hand, &QPushButton::clicked, map_, [this] {
+    panel_->move_to->setChecked(false);
+    map_->setTool(MapView::Tool::kHand);
+  });
+  connect(map_, &MapView::followChanged, p->follow, [this](bool on) {
+    panel_->follow->setChecked(on);
+    if (!on && map_->tool() == MapView::Tool::kHand) panel_->hand->setChecked(true);
+  });
+  connect(p->move_to, &QPushButton::toggled, map_, [this](bool on) {
+    map_->setTool(on ? MapView::Tool::kMoveTo : (map_->following() ? MapView::Tool::kNone : MapView::Tool::kHand));
+  });
+  connect(p->chart, &QPushButton::clicked, map_, [this] { map_->setStyle(MapView::Style::kChart); });
+  connect(p->imagery, &QPushButton::clicked, map_, [this] {
+    if (!map_->hasImagery()) {
+      const QString f = QFileDialog::getOpenFileName(this, "Georeferenced image (PNG + world file)", {}, "PNG (*.png)");
+      QString err;
+      if (f.isEmpty() || !map_->loadImagery(f, &err)) {
+        if (!err.isEmpty()) statusBar()->showMessage(err, 8000);
+        panel_->chart->setChecked(true);
+        return;
+      }
+    }
+    map_->setStyle(MapView::Style::kImagery);
+  });
+  connect(p->load_imagery, &QPushButton::clicked, map_, [this] {
+    const QString f = QFileDialog::getOpenFileName(this, "Georeferenced image (PNG + world file)", {}, "PNG (*.png)");
+    QString err;
+    if (f.isEmpty()) return;
+    if (map_->loadImagery(f, &err)) panel_->imagery->setChecked(true);
+    else statusBar()->showMessage(err, 8000);
+  });
+  connect(p, &CommandPanel::windChanged, this, &MainWindow::sendWind);
+  connect(p, &CommandPanel::currentChanged, this, &MainWindow::sendCurrent);
+  connect(p, &CommandPanel::wavesChanged, this, &MainWindow::sendWaves);
+  connect(map_, &MapView::moveToPlaced, this, &MainWindow::onMoveToPlaced);
+  connect(map_, &MapView::iconDropped, this, &MainWindow::onIconDropped);
+  connect(map_, &MapView::boatDragged, this, [this](BoatId id, double x, double y) { worker_->moveBoat(id, x, y); });
+}
+
+void MainWindow::initPanelFrom(const Scenario& s) {
+  const QSignalBlocker b(panel_);
+  const EnvironmentParams& e = s.environment;
+  for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
+                                                     panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
+                                                     panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
+                                                     panel_->wave_length_m, panel_->wave_toward_deg})
+    w->blockSignals(true);
+  panel_->wind_manual->setChecked(e.wind.manual);
+  if (e.wind.manual) {
+    panel_->wind_speed_kn->setValue(mpsToKnots(e.wind.manual_speed_mps));
+    panel_->wind_from_deg->setValue(wrap360(radToDeg(e.wind.manual_toward_rad) + 180.0));
+  }
+  panel_->current_manual->setChecked(e.current.manual);
+  if (e.current.manual) {
+    panel_->current_speed_kn->setValue(mpsToKnots(e.current.manual_speed_mps));
+    panel_->current_toward_deg->setValue(wrap360(radToDeg(e.current.manual_toward_rad)));
+  }
+  panel_->waves_manual->setChecked(e.waves.mode == WaveParams::Mode::kManual);
+  if (e.waves.mode == WaveParams::Mode::kManual) {
+    panel_->wave_amplitude_m->setValue(e.waves.amplitude_m);
+    panel_->wave_period_s->setValue(e.waves.period_s);
+    panel_->wave_length_m->setValue(e.waves.length_m);
+    panel_->wave_toward_deg->setValue(wrap360(radToDeg(e.waves.toward_rad)));
+  }
+  for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
+                                                     panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
+                                                     panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
+                                                     panel_->wave_length_m, panel_->wave_toward_deg})
+    w->blockSignals(false);
+  // enable states follow the checkboxes
+  panel_->wind_speed_kn->setEnabled(e.wind.manual);
+  panel_->wind_from_deg->setEnabled(e.wind.manual);
+  panel_->current_speed_kn->setEnabled(e.current.manual);
+  panel_->current_toward_deg->setEnabled(e.current.manual);
+  const bool wm = e.waves.mode == WaveParams::Mode::kManual;
+  for (QDoubleSpinBox* sp : {panel_->wave_amplitude_m, panel_->wave_period_s, panel_->wave_length_m, panel_->wave_toward_deg}) sp->setEnabled(wm);
+}
+
+void MainWindow::sendWind() {
+  FieldEdit e;
+  e.manual = panel_->wind_manual->isChecked();
+  if (e.manual) {
+    e.speed_kn = panel_->wind_speed_kn->value();
+    e.toward_deg = wrap360(panel_->wind_from_deg->value() + 180.0);
+  }
+  worker_->setWind(e);
+}
+
+void MainWindow::sendCurrent() {
+  FieldEdit e;
+  e.manual = panel_->current_manual->isChecked();
+  if (e.manual) {
+    e.speed_kn = panel_->current_speed_kn->value();
+    e.toward_deg = panel_->current_toward_deg->value();
+  }
+  worker_->setCurrent(e);
+}
+
+void MainWindow::sendWaves() {
+  WaveEdit e;
+  if (panel_->waves_manual->isChecked()) {
+    e.mode = WaveParams::Mode::kManual;
+    e.amplitude_m = panel_->wave_amplitude_m->value();
+    e.period_s = panel_->wave_period_s->value();
+    e.length_m = panel_->wave_length_m->value();
+    e.toward_deg = panel_->wave_toward_deg->value();
+  } else {
+    e.mode = WaveParams::Mode::kFromWind;
+  }
+  worker_->setWaves(e);
+}
+
+void MainWindow::onMoveToPlaced(double x_m, double y_m) {
+  if (!snap_ || snap_->vessels.empty()) return;
+  // WP1: the end of the previous leg, or the vessel
+  PointNed wp1{snap_->vessels[0].sample.x_m, snap_->vessels[0].sample.y_m};
+  if (!snap_->waypoints.empty() && panel_->moveToFlag() == MoveToFlag::kAddWp) wp1 = snap_->waypoints.back().wp2;
+  const MoveToParams defaults =
+      scenario_.vessels.empty() ? MoveToParams{} : scenario_.vessels[0].control.navigation.defaults;
+  MoveToDialog d(panel_->moveToMode(), panel_->moveToFlag(), wp1, PointNed{x_m, y_m}, defaults, this);
+  if (d.exec() == QDialog::Accepted) {
+    worker_->sendMoveTo(0, d.moveTo());
+    statusBar()->showMessage(QString("moveTo sent: x %1 m, y %2 m").arg(x_m, 0, 'f', 1).arg(y_m, 0, 'f', 1), 5000);
+  }
+}
+
+void MainWindow::onIconDropped(QChar kind, double x_m, double y_m) {
+  if (kind == 'B') {
+    BoatDialog d(x_m, y_m, this);
+    if (d.exec() == QDialog::Accepted) worker_->addBoat(d.boat());
+  } else if (kind == 'S') {
+    ShallowDialog d(x_m, y_m, this);
+    if (d.exec() == QDialog::Accepted) worker_->addShallow(d.shallow());
+  }
+}
+
+void MainWindow::refresh() {
+  SnapshotPtr s = worker_->latest();
+  if (!s || s == snap_) return;
+  snap_ = s;
+  map_->setSnapshot(s);
+  props_->setSnapshot(s);
+  laser_->setSnapshot(s);
+  sonar_->setSnapshot(s);
+  wave_->setSnapshot(s);
+  plots_->setSnapshot(s);
+  showEvents();
+  status_->setText(QString("t %1 / %2 s   %3 %4   rt ×%5%6")
+                       .arg(s->t_s, 0, 'f', 1)
+                       .arg(s->duration_s, 0, 'f', 0)
+                       .arg(s->running ? "running" : "paused")
+                       .arg(s->speed_factor > 0 ? QString("×%1").arg(s->speed_factor) : QString("max"))
+                       .arg(s->realtime_factor, 0, 'f', 1)
+                       .arg(s->recording ? "   ● rec" : ""));
+}
+
+void MainWindow::showEvents() {
+  if (snap_->events.size() < events_shown_) events_shown_ = 0;  // a reset
+  for (std::size_t i = events_shown_; i < snap_->events.size(); ++i) {
+    const SimEvent& e = snap_->events[i];
+    const QString text = e.kind == "waypoint"
+                             ? QString("t %1 s: %2").arg(e.t_s, 0, 'f', 1).arg(QString::fromStdString(e.other))
+                             : QString("t %1 s: %2 of vessel %3 with %4 at x %5 m, y %6 m")
+                                   .arg(e.t_s, 0, 'f', 1)
+                                   .arg(QString::fromStdString(e.kind))
+                                   .arg(e.vessel)
+                                   .arg(QString::fromStdString(e.other))
+                                   .arg(e.x_m, 0, 'f', 1)
+                                   .arg(e.y_m, 0, 'f', 1);
+    events_->addItem(text);
+    statusBar()->showMessage(text, 8000);
+  }
+  if (snap_->events.size() > events_shown_) events_->scrollToBottom();
+  events_shown_ = snap_->events.size();
+}
+
+bool MainWindow::openScenarioFile(const QString& path, QString* error) {
+  try {
+    Scenario s = loadScenario(path.toStdString());
+    std::ifstream in(path.toStdString());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    scenario_ = s;
+    yaml_text_ = ss.str();
+    path_ = path.toStdString();
+    worker_->load(std::move(s), yaml_text_);
+    events_shown_ = 0;
+    events_->clear();
+    initPanelFrom(scenario_);
+    setWindowTitle(QString("asvsim — %1").arg(QString::fromStdString(scenario_.name)));
+    statusBar()->showMessage("opened " + path, 5000);
+    return true;
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
+  refresh();
+  const SnapshotPtr s = worker_->latest();
+  ScenarioEdits e;
+  for (const BoatView& b : s->boats) {
+    BoatDef d = b.def;
+    d.x_m = b.state.x_m;
+    d.y_m = b.state.y_m;
+    d.heading_rad = b.state.heading_rad;
+    d.speed_mps = b.state.speed_mps;
+    e.boats.push_back(d);
+  }
+  for (const ShallowView& sh : s->shallows) e.shallows.push_back(sh.def);
+  e.environment = s->environment;
+  const std::string& src = scenario_.world.map_source;
+  if (src != "livorno" && src != "none" && !path_.empty()) {
+    // a map path relative to the old file must still be found from the new one
+    const std::filesystem::path beside = std::filesystem::path(path_).parent_path() / src;
+    std::error_code ec;
+    e.map = std::filesystem::exists(beside, ec) ? std::filesystem::absolute(beside).string() : std::filesystem::absolute(src).string();
+  }
+  try {
+    const std::string text = writeScenarioYaml(yaml_text_, e);
+    // check before writing: the loader must read it back
+    (void)parseScenario(text, path.toStdString());
+    std::ofstream out(path.toStdString());
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(path.toStdString() + ": cannot be written");
+    statusBar()->showMessage("saved " + path, 5000);
+    return true;
+  } catch (const std::exception& ex) {
+    if (error) *error = QString::fromStdString(ex.what());
+    return false;
+  }
+}
+
+void MainWindow::startRun() { QMetaObject::invokeMethod(worker_, &SimWorker::start, Qt::QueuedConnection); }
+void MainWindow::pauseRun() { QMetaObject::invokeMethod(worker_, &SimWorker::pause, Qt::QueuedConnection); }
+void MainWindow::stepRun() { QMetaObject::invokeMethod(worker_, &SimWorker::stepOnce, Qt::QueuedConnection); }
+void MainWindow::resetRun() {
+  events_shown_ = 0;
+  events_->clear();
+  QMetaObject::invokeMethod(worker_, &SimWorker::reset, Qt::QueuedConnection);
+}
+void MainWindow::setSpeed(double factor) {
+  QMetaObject::invokeMethod(worker_, [w = worker_, factor] { w->setSpeed(factor); }, Qt::QueuedConnection);
+}
+void MainWindow::runFor(double seconds) {
+  QMetaObject::invokeMethod(worker_, [w = worker_, seconds] { w->runFor(seconds); }, Qt::BlockingQueuedConnection);
+  refresh();
+}
+
+void MainWindow::setRecording(bool on, const QString& csv_path) {
+  QString path = csv_path;
+  if (on && path.isEmpty())
+    path = QString("timeseries-%1-%2.csv")
+               .arg(QString::fromStdString(scenario_.name))
+               .arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
+  worker_->setRecording(on ? path.toStdString() : std::string());
+  if (record_->isChecked() != on) {
+    const QSignalBlocker b(record_);
+    record_->setChecked(on);
+  }
+}
+
+}  // namespace asvsim::gui

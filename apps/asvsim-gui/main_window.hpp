@@ -1,0 +1,99 @@
+#pragma once
+/// \file
+/// The main window: the map in the middle, the Command panel on the left, the
+/// Properties panel and the event list on the right, the laser, wave, sonar
+/// and plot views along the bottom, run controls in the tool bar. The
+/// simulation runs in a SimWorker in its own thread; the window draws the
+/// worker's latest snapshot about 30 times a second.
+
+#include <QMainWindow>
+#include <QThread>
+
+#include "asvsim/scenario/scenario.hpp"
+#include "snapshot.hpp"
+
+class QAction;
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QTimer;
+
+namespace asvsim::gui {
+
+class CommandPanel;
+class LaserView;
+class MapView;
+class PlotsView;
+class PropertiesPanel;
+class SimWorker;
+class SonarView;
+class WaveView;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  /// `path` is the scenario file (for saving, relative maps); may be empty.
+  MainWindow(Scenario scenario, std::string yaml_text, std::string path, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  SimWorker& worker() { return *worker_; }
+  MapView* mapView() const { return map_; }
+  CommandPanel* commandPanel() const { return panel_; }
+  PropertiesPanel* properties() const { return props_; }
+  WaveView* waveView() const { return wave_; }
+  LaserView* laserView() const { return laser_; }
+  SonarView* sonarView() const { return sonar_; }
+  QListWidget* eventList() const { return events_; }
+  SnapshotPtr snapshot() const { return snap_; }
+
+  /// Pulls the worker's latest snapshot into every view (also run by a 30 Hz timer).
+  void refresh();
+  /// Loads a scenario file into the worker (paused at t = 0); false and a message on error.
+  bool openScenarioFile(const QString& path, QString* error = nullptr);
+  /// Writes the world as it is now as a scenario file; false and a message on error.
+  bool saveScenarioFile(const QString& path, QString* error = nullptr);
+
+  // run controls (the worker's slots, queued to its thread)
+  void startRun();
+  void pauseRun();
+  void stepRun();
+  void resetRun();
+  void setSpeed(double factor);
+  /// Runs simulated seconds as fast as possible in the worker, blocking, then refreshes.
+  void runFor(double seconds);
+  void setRecording(bool on, const QString& csv_path = {});
+
+ private:
+  void buildUi();
+  void connectPanel();
+  void initPanelFrom(const Scenario& s);
+  void onMoveToPlaced(double x_m, double y_m);
+  void onIconDropped(QChar kind, double x_m, double y_m);
+  void sendWind();
+  void sendCurrent();
+  void sendWaves();
+  void showEvents();
+
+  Scenario scenario_;
+  std::string yaml_text_;
+  std::string path_;
+  SimWorker* worker_ = nullptr;
+  QThread thread_;
+  SnapshotPtr snap_;
+  std::size_t events_shown_ = 0;
+
+  MapView* map_ = nullptr;
+  CommandPanel* panel_ = nullptr;
+  PropertiesPanel* props_ = nullptr;
+  LaserView* laser_ = nullptr;
+  SonarView* sonar_ = nullptr;
+  WaveView* wave_ = nullptr;
+  PlotsView* plots_ = nullptr;
+  QListWidget* events_ = nullptr;
+  QLabel* status_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QAction* record_ = nullptr;
+  QTimer* refresh_timer_ = nullptr;
+};
+
+}  // namespace asvsim::gui

@@ -1,0 +1,133 @@
+#pragma once
+/// \file
+/// The map view (seed 3.3.2.2): the coast (chart style, rendered once per
+/// view change into a cached image, or a georeferenced imagery PNG), the
+/// metric grid, the vessel to scale with its track, current and wind arrows,
+/// boats, shallows, the mission, laser beams and the sonar sector. Zoom by
+/// 1.25 per step (buttons, wheel), pan with the hand tool, follow the
+/// vessel; tooltips on arrows, boats and shallows; boats can be dragged;
+/// boat and shallow icons can be dropped on it.
+
+#include <optional>
+
+#include <QImage>
+#include <QPointF>
+#include <QString>
+#include <QWidget>
+
+#include "snapshot.hpp"
+
+namespace asvsim::gui {
+
+/// Mime type of the command panel's icons; the data is "B" (boat) or "S" (shallow).
+inline constexpr const char* kIconMime = "application/x-asvsim-icon";
+
+class MapView : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class Tool { kNone, kHand, kMoveTo };
+  enum class Style { kChart, kImagery };
+  static constexpr double kZoomRatio = 1.25;
+  /// Pixels per metre at zoom level 0 (the seed's 1.14 m per pixel).
+  static constexpr double kBaseScale = 1.0 / 1.14;
+
+  explicit MapView(QWidget* parent = nullptr);
+
+  void setSnapshot(SnapshotPtr s);
+  const SnapshotPtr& snapshot() const { return snap_; }
+
+  // view
+  int zoomLevel() const { return zoom_level_; }
+  double scale() const;  ///< pixels per metre
+  void setZoomLevel(int level);
+  Vec2 centre() const { return centre_; }
+  void setCentre(Vec2 c);
+  bool following() const { return follow_; }
+  void setFollow(bool on);
+  Tool tool() const { return tool_; }
+  void setTool(Tool t);
+  QPointF toScreen(double x_m, double y_m) const;
+  Vec2 toWorld(QPointF p) const;
+
+  // layers
+  void setShowGrid(bool on);
+  void setShowTrack(bool on);
+  void setShowCurrents(bool on);
+  void setShowWinds(bool on);
+  void setShowLaser(bool on);
+  void setShowSonar(bool on);
+  bool showGrid() const { return show_grid_; }
+
+  // background
+  Style style() const { return style_; }
+  void setStyle(Style s);
+  /// Loads a georeferenced PNG (ESRI world file beside it, lon/lat pixels) as imagery; false + message on error.
+  bool loadImagery(const QString& png_path, QString* error = nullptr);
+  bool hasImagery() const { return !imagery_.isNull(); }
+
+  /// The tooltip text for a point of the widget (empty: none).
+  QString toolTipAt(QPointF pos) const;
+  /// Index into snapshot()->boats of the boat under pos, or -1.
+  int boatAt(QPointF pos) const;
+  /// Milliseconds spent in the latest paintEvent.
+  double lastPaintMs() const { return last_paint_ms_; }
+  /// Number of coast re-renders so far (for tests and the performance page).
+  int coastRenders() const { return coast_renders_; }
+
+ signals:
+  void zoomChanged(int level);
+  void followChanged(bool on);
+  void moveToPlaced(double x_m, double y_m);
+  void boatDragged(asvsim::BoatId id, double x_m, double y_m);
+  void iconDropped(QChar kind, double x_m, double y_m);
+
+ protected:
+  void paintEvent(QPaintEvent* e) override;
+  void wheelEvent(QWheelEvent* e) override;
+  void mousePressEvent(QMouseEvent* e) override;
+  void mouseMoveEvent(QMouseEvent* e) override;
+  void mouseReleaseEvent(QMouseEvent* e) override;
+  void resizeEvent(QResizeEvent* e) override;
+  void dragEnterEvent(QDragEnterEvent* e) override;
+  void dragMoveEvent(QDragMoveEvent* e) override;
+  void dropEvent(QDropEvent* e) override;
+  bool event(QEvent* e) override;
+
+ private:
+  void ensureCoast();
+  void drawGrid(QPainter& p) const;
+  void drawArrows(QPainter& p, const std::vector<Arrow>& arrows, const QColor& colour, double ref_speed) const;
+  void drawImagery(QPainter& p) const;
+  double arrowLengthPx(double speed_mps, double ref_speed) const;
+  void updateCursor();
+
+  SnapshotPtr snap_;
+  int zoom_level_ = 0;
+  Vec2 centre_{0.0, 0.0};
+  bool follow_ = true;
+  Tool tool_ = Tool::kNone;
+  Style style_ = Style::kChart;
+  bool show_grid_ = true, show_track_ = true, show_currents_ = true, show_winds_ = true;
+  bool show_laser_ = true, show_sonar_ = true;
+
+  // the coast cache: an image of a world box a margin larger than the view
+  QImage coast_;
+  double coast_scale_ = 0.0;
+  Vec2 coast_origin_{0.0, 0.0};  ///< world point at the cache's pixel (0, 0) centre: x north of the top row, y east of the left column
+  const LandMap* coast_map_ = nullptr;
+  int coast_renders_ = 0;
+
+  QImage imagery_;
+  double img_west_deg_ = 0.0, img_north_deg_ = 0.0, img_dlon_deg_ = 0.0, img_dlat_deg_ = 0.0;
+
+  // interaction
+  bool panning_ = false;
+  QPointF last_mouse_;
+  int dragged_boat_ = -1;
+  std::optional<BoatId> dragged_id_;
+  Vec2 dragged_pos_{0.0, 0.0};
+  double last_paint_ms_ = 0.0;
+};
+
+}  // namespace asvsim::gui

@@ -1,0 +1,90 @@
+#pragma once
+/// \file
+/// The Properties panel and the bottom views of seed 3.3.2.2: laser graph,
+/// sonar graph, wave side view; plus the time-series plots. Each draws the
+/// latest Snapshot and nothing else.
+
+#include <QTableWidget>
+#include <QWidget>
+
+#include "snapshot.hpp"
+
+namespace asvsim::gui {
+
+/// Two columns: property (with unit) and value, updated every snapshot.
+class PropertiesPanel : public QTableWidget {
+  Q_OBJECT
+ public:
+  explicit PropertiesPanel(QWidget* parent = nullptr);
+  void setSnapshot(const SnapshotPtr& s);
+  /// The shown value text of a property row by its name ("psi", "u", ...).
+  QString valueText(const QString& key) const;
+  static const QStringList& keys();
+};
+
+/// The 270 degree laser sector, each beam as long as its range.
+class LaserView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LaserView(QWidget* parent = nullptr);
+  void setSnapshot(SnapshotPtr s);
+  QSize sizeHint() const override { return {220, 180}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  SnapshotPtr snap_;
+};
+
+/// The sonar sector with the sweep's echoes as they build up ping by ping.
+class SonarView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit SonarView(QWidget* parent = nullptr);
+  void setSnapshot(SnapshotPtr s);
+  QSize sizeHint() const override { return {220, 180}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  SnapshotPtr snap_;
+};
+
+/// The wave at the vessel seen from the side, along the wave's direction:
+/// the moving profile, the vessel riding on it and the laser beam tilting with the slope.
+class WaveView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit WaveView(QWidget* parent = nullptr);
+  void setSnapshot(SnapshotPtr s);
+  /// The wave parameters drawn (and written in the corner).
+  WaveState shownWaves() const { return snap_ ? snap_->waves : WaveState{}; }
+  QString infoText() const;
+  QSize sizeHint() const override { return {300, 180}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  SnapshotPtr snap_;
+};
+
+/// Speed, heading/course, rpm and rudder over the last two minutes.
+class PlotsView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotsView(QWidget* parent = nullptr);
+  void setSnapshot(SnapshotPtr s);
+  QSize sizeHint() const override { return {320, 180}; }
+  double windowSeconds() const { return 120.0; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
+
+ private:
+  SnapshotPtr snap_;
+};
+
+}  // namespace asvsim::gui

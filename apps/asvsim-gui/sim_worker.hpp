@@ -1,0 +1,129 @@
+#pragma once
+/// \file
+/// The simulation worker: a QObject that lives in its own QThread, owns the
+/// ScenarioRun and steps it at the chosen speed against absolute deadlines
+/// (simulated time = anchor + factor * wall time since the anchor, so a late
+/// tick catches up instead of drifting). GUI edits arrive as commands
+/// (post()) and are applied between control periods; after stepping the
+/// worker publishes a copied Snapshot (latest()).
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "asvsim/io/recorder.hpp"
+#include "asvsim/navigation/navigation_controller.hpp"
+#include "asvsim/scenario/scenario.hpp"
+#include "asvsim/sim/runner.hpp"
+#include "snapshot.hpp"
+
+class QTimer;
+
+namespace asvsim::gui {
+
+class SimWorker : public QObject {
+  Q_OBJECT
+
+ public:
+  /// `yaml_text` is the scenario file's text (kept for saving).
+  SimWorker(Scenario scenario, std::string yaml_text);
+  ~SimWorker() override;
+
+  /// Thread-safe: queue a command; it runs in the worker thread before the next control period.
+  void post(std::function<void(SimWorker&)> command);
+  /// Thread-safe: the latest published snapshot (never null).
+  SnapshotPtr latest() const;
+
+  // ---- commands (call from any thread; they post)
+  void addBoat(const BoatDef& def);
+  void moveBoat(BoatId id, double x_m, double y_m);
+  void addShallow(const ShallowDef& def);
+  void setWind(const FieldEdit& e);
+  void setCurrent(const FieldEdit& e);
+  void setWaves(const WaveEdit& e);
+  void sendMoveTo(std::size_t vessel, const MoveTo& m);
+  /// Starts (non-empty path) or stops recording vessel 0's time series as CSV.
+  void setRecording(const std::string& csv_path);
+  /// Replaces the run by a new scenario (at t = 0, paused).
+  void load(Scenario scenario, std::string yaml_text);
+
+  // ---- worker-thread API (also used directly before the thread starts)
+  ScenarioRun& run() { return *run_; }
+  const Scenario& scenario() const { return scenario_; }
+  const std::string& yamlText() const { return yaml_text_; }
+
+ public slots:
+  /// Creates the tick timer; call in the worker thread once it runs.
+  void init();
+  void start();
+  void pause();
+  /// One control period, then paused.
+  void stepOnce();
+  /// Simulated seconds per wall second; 0 = as fast as possible.
+  void setSpeed(double factor);
+  /// Back to t = 0 of the loaded scenario, paused.
+  void reset();
+  /// Runs `seconds` of simulated time as fast as possible, then publishes (blocking).
+  void runFor(double seconds);
+  /// Stops the timer (call in the worker thread before it quits).
+  void shutdown();
+
+ signals:
+  /// A new snapshot is available (latest()).
+  void published();
+  /// A message for the status area (errors of edits, recording).
+  void message(QString text);
+
+ private:
+  void tick();
+  void applyCommands();
+  void stepOne();
+  void publish();
+  void rebuild();
+  void reanchor();
+
+  Scenario scenario_;
+  std::string yaml_text_;
+  std::unique_ptr<ScenarioRun> run_;
+  /// per vessel: the GUI's own navigation when the scenario's controller is
+  /// not a NavigationController (its commands go in as an override)
+  std::vector<std::unique_ptr<NavigationController>> gui_nav_;
+  struct MoveRecord {
+    std::size_t index;  ///< order among the moveTos the vessel received
+    WaypointView view;
+  };
+  std::vector<MoveRecord> moves_;      ///< vessel 0's moveTos still drawn
+  std::size_t moves_received_ = 0;
+  std::vector<bool> leg_reported_;     ///< per received moveTo: its "reached" event was emitted
+  std::vector<SimEvent> gui_events_;   ///< waypoint events
+  std::vector<std::vector<Vec2>> tracks_;
+  std::vector<HistoryPoint> history_;
+  double next_history_s_ = 0.0;
+  std::unique_ptr<CsvTimeseriesWriter> recorder_;
+  std::string recording_path_;
+
+  QTimer* timer_ = nullptr;
+  bool running_ = false;
+  double speed_ = 1.0;
+  std::chrono::steady_clock::time_point anchor_wall_;
+  double anchor_sim_s_ = 0.0;
+  std::chrono::steady_clock::time_point last_publish_;
+  double rt_wall_s_ = 0.0, rt_sim_s_ = 0.0;  ///< for the measured realtime factor
+  double realtime_factor_ = 0.0;
+  bool dirty_ = true;
+  std::uint64_t serial_ = 0;
+
+  mutable std::mutex commands_mutex_;
+  std::vector<std::function<void(SimWorker&)>> commands_;
+  mutable std::mutex snapshot_mutex_;
+  SnapshotPtr snapshot_;
+};
+
+}  // namespace asvsim::gui

@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// Writes a scenario back as YAML: the file a run was loaded from, with the
+/// keys a user can change at run time (in the GUI or over the service)
+/// replaced by their present values. Everything else of the original file
+/// (vessels, gains, sensors, outputs, comments aside) is kept as it was, so
+/// `loadScenario` reads the result back into the same scenario with the
+/// edited world.
+///
+/// Keys written (docs/scenarios.md): `world.boats` (positions, headings and
+/// speeds as they are now, and their shapes), `world.shallows`,
+/// `environment.current` and `environment.wind` (`mode`, `speed_kn`,
+/// `toward_deg`; the automatic `field` is kept), `environment.waves` (`mode`,
+/// `depth_m`, and the manual amplitude, period, length and `toward_deg`),
+/// and optionally `world.map` (so a relative map path can be made absolute
+/// when the file is saved elsewhere). Units are converted at this edge:
+/// radians to degrees, m/s to knots.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "asvsim/environment/environment.hpp"
+#include "asvsim/world/world.hpp"
+
+namespace asvsim {
+
+/// The run-time editable part of a scenario.
+struct ScenarioEdits {
+  std::vector<BoatDef> boats;          ///< every boat, its pose fields the present pose
+  std::vector<ShallowDef> shallows;    ///< every shallow
+  EnvironmentParams environment;       ///< current, wind and waves as edited (the seed is not written)
+  std::optional<std::string> map;      ///< replaces world.map when set
+};
+
+/// Applies `edits` to the scenario YAML text `base_yaml` (the file as loaded;
+/// may be empty for a scenario with all defaults) and returns the new YAML
+/// text. Throws std::invalid_argument if `base_yaml` is not a YAML map.
+std::string writeScenarioYaml(const std::string& base_yaml, const ScenarioEdits& edits);
+
+}  // namespace asvsim

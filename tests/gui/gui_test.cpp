@@ -1,0 +1,344 @@
+// The GUI driven through its real widgets on the offscreen platform: drops,
+// dialogs, mouse clicks and drags, wheel, buttons, panels, save and reopen.
+#include <cmath>
+#include <functional>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QDialog>
+#include <QDoubleSpinBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QMimeData>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+#include <QWheelEvent>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/scenario/scenario.hpp"
+#include "command_panel.hpp"
+#include "dialogs.hpp"
+#include "main_window.hpp"
+#include "map_view.hpp"
+#include "panels.hpp"
+#include "sim_worker.hpp"
+
+using namespace asvsim;
+using namespace asvsim::gui;
+
+namespace {
+
+// open sea, the vessel at rest heading 300 deg, no current, no wind, waves from the wind
+const char* kBase = R"(name: gui-test
+duration_s: 600
+seed: 3
+world:
+  map: none
+  boats:
+    - {x_m: 40, y_m: 0, heading_deg: 90, speed_mps: 0, length_m: 8, width_m: 3}
+vessel:
+  name: asv
+  initial: {x_m: 0, y_m: 0, heading_deg: 300, speed_mps: 0}
+  control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}
+environment:
+  current: {mode: manual, speed_kn: 0}
+  wind: {mode: manual, speed_kn: 0}
+  waves: {mode: from_wind}
+)";
+
+/// Runs `act` on the first modal dialog of type D as soon as it is shown.
+template <class D>
+void onDialog(std::function<void(D*)> act) {
+  auto* timer = new QTimer;
+  timer->setInterval(10);
+  QObject::connect(timer, &QTimer::timeout, [timer, act] {
+    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
+      timer->stop();
+      timer->deleteLater();
+      act(d);
+    }
+  });
+  timer->start();
+}
+
+void dropIcon(MapView* map, DragIcon* icon, QPoint at) {
+  QMimeData* mime = icon->makeMimeData();
+  QDragEnterEvent enter(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(map, &enter);
+  QVERIFY(enter.isAccepted());
+  QDragMoveEvent move(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(map, &move);
+  QDropEvent drop(QPointF(at), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(map, &drop);
+  delete mime;
+}
+
+}  // namespace
+
+class GuiTest : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<MainWindow> window(const std::string& yaml = kBase) {
+    Scenario s = parseScenario(yaml, "<gui test>");
+    auto w = std::make_unique<MainWindow>(s, yaml, "");
+    w->resize(1400, 900);
+    w->show();
+    QApplication::processEvents();
+    w->runFor(0.0);  // applies pending commands, publishes
+    return w;
+  }
+
+ private slots:
+  void droppedBoatAcceptedIsAdded() {
+    auto w = window();
+    MapView* map = w->mapView();
+    const std::size_t before = w->snapshot()->boats.size();
+    const QPoint at = QPoint(map->width() / 2 + 120, map->height() / 2 - 60);
+    const Vec2 expect = map->toWorld(at);
+    onDialog<BoatDialog>([](BoatDialog* d) {
+      d->findChild<QDoubleSpinBox*>("length")->setValue(12.0);
+      d->findChild<QDoubleSpinBox*>("speed")->setValue(0.0);
+      d->accept();
+    });
+    dropIcon(map, w->commandPanel()->boat_icon, at);
+    w->runFor(0.0);
+    const SnapshotPtr s = w->snapshot();
+    QCOMPARE(s->boats.size(), before + 1);
+    const BoatView& b = s->boats.back();
+    QVERIFY(std::abs(b.state.x_m - expect.x) < 0.01);
+    QVERIFY(std::abs(b.state.y_m - expect.y) < 0.01);
+    QCOMPARE(b.def.length_m, 12.0);
+  }
+
+  void droppedBoatCancelledAddsNone() {
+    auto w = window();
+    const std::size_t before = w->snapshot()->boats.size();
+    onDialog<BoatDialog>([](BoatDialog* d) { d->reject(); });
+    dropIcon(w->mapView(), w->commandPanel()->boat_icon, QPoint(200, 200));
+    w->runFor(0.0);
+    QCOMPARE(w->snapshot()->boats.size(), before);
+  }
+
+  void droppedShallowAcceptedIsAdded() {
+    auto w = window();
+    MapView* map = w->mapView();
+    const QPoint at(map->width() / 2 - 100, map->height() / 2 + 40);
+    const Vec2 expect = map->toWorld(at);
+    onDialog<ShallowDialog>([](ShallowDialog* d) {
+      d->findChild<QDoubleSpinBox*>("depth")->setValue(0.3);
+      d->accept();
+    });
+    dropIcon(map, w->commandPanel()->shallow_icon, at);
+    w->runFor(0.0);
+    QCOMPARE(w->snapshot()->shallows.size(), std::size_t{1});
+    QVERIFY(std::abs(w->snapshot()->shallows[0].def.x_m - expect.x) < 0.01);
+    QCOMPARE(w->snapshot()->shallows[0].def.depth_m, 0.3);
+  }
+
+  void moveToPlacedWithTheMouseStartsTheVessel() {
+    auto w = window();
+    MapView* map = w->mapView();
+    QTest::mouseClick(w->commandPanel()->move_to, Qt::LeftButton);
+    QCOMPARE(map->tool(), MapView::Tool::kMoveTo);
+    // 100 px east of the vessel (the view follows it, so it is at the centre)
+    const QPoint at(map->width() / 2 + 100, map->height() / 2);
+    const Vec2 goal = map->toWorld(at);
+    QVERIFY(goal.y > 50.0);
+    onDialog<MoveToDialog>([](MoveToDialog* d) { d->accept(); });
+    QTest::mouseClick(map, Qt::LeftButton, Qt::NoModifier, at);
+    w->runFor(40.0);
+    const SnapshotPtr s = w->snapshot();
+    QCOMPARE(s->waypoints.size(), std::size_t{1});
+    QVERIFY(std::abs(s->waypoints[0].wp2.y_m - goal.y) < 0.0051);  // the dialog shows centimetres
+    const Sample& v = s->vessels[0].sample;
+    const double d0 = std::hypot(goal.x, goal.y);
+    const double d1 = std::hypot(goal.x - v.x_m, goal.y - v.y_m);
+    QVERIFY2(d1 < d0 - 25.0, qPrintable(QString("distance %1 -> %2").arg(d0).arg(d1)));
+    QVERIFY(v.y_m > 20.0);
+  }
+
+  void zoomIsOneQuarterPerStep() {
+    auto w = window();
+    MapView* map = w->mapView();
+    const double s0 = map->scale();
+    QTest::mouseClick(w->commandPanel()->zoom_in, Qt::LeftButton);
+    QCOMPARE(map->zoomLevel(), 1);
+    QVERIFY(std::abs(map->scale() / s0 - 1.25) < 1e-12);
+    QTest::mouseClick(w->commandPanel()->zoom_out, Qt::LeftButton);
+    QTest::mouseClick(w->commandPanel()->zoom_out, Qt::LeftButton);
+    QVERIFY(std::abs(map->scale() / s0 - 1.0 / 1.25) < 1e-12);
+    const QPointF c(map->width() / 2.0, map->height() / 2.0);
+    QWheelEvent up(c, map->mapToGlobal(c), QPoint(), QPoint(0, 240), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(map, &up);
+    QCOMPARE(map->zoomLevel(), 1);
+    QVERIFY(std::abs(map->scale() / s0 - 1.25) < 1e-12);
+    QWheelEvent down(c, map->mapToGlobal(c), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(map, &down);
+    QCOMPARE(map->zoomLevel(), 0);
+    QVERIFY(std::abs(map->scale() - s0) < 1e-15);
+  }
+
+  void manualWindChangesTheWavesShown() {
+    auto w = window();
+    w->runFor(1.0);
+    QCOMPARE(w->waveView()->shownWaves().period_s, 0.0);  // no wind, no waves
+    CommandPanel* p = w->commandPanel();
+    QTest::mouseClick(p->wind_manual, Qt::LeftButton);
+    QVERIFY(p->wind_speed_kn->isEnabled());
+    p->wind_speed_kn->setValue(20.0);
+    w->runFor(1.0);
+    const WaveState expect = wavesFromWind(knotsToMps(20.0), 0.0, 20.0);
+    const WaveState shown = w->waveView()->shownWaves();
+    QVERIFY2(std::abs(shown.amplitude_m - expect.amplitude_m) < 1e-9, qPrintable(w->waveView()->infoText()));
+    QVERIFY(std::abs(shown.period_s - expect.period_s) < 1e-9);
+    QVERIFY(w->waveView()->infoText().contains(QString::number(expect.amplitude_m, 'f', 3)));
+  }
+
+  void hidingTheGridRemovesItFromTheImage() {
+    auto w = window();
+    MapView* map = w->mapView();
+    QCheckBox* grid = w->commandPanel()->show_grid;
+    QVERIFY(grid->isChecked());
+    const QImage with = map->grab().toImage();
+    const QPoint box(6, grid->height() / 2);  // on the check indicator
+    QTest::mouseClick(grid, Qt::LeftButton, Qt::NoModifier, box);
+    QVERIFY(!map->showGrid());
+    const QImage without = map->grab().toImage();
+    QTest::mouseClick(grid, Qt::LeftButton, Qt::NoModifier, box);
+    const QImage again = map->grab().toImage();
+    QCOMPARE(with.size(), without.size());
+    int differ = 0;
+    for (int y = 0; y < with.height(); ++y)
+      for (int x = 0; x < with.width(); ++x) differ += with.pixel(x, y) != without.pixel(x, y);
+    // whole grid lines: at least a few full-height columns of pixels
+    QVERIFY2(differ > 2 * map->height(), qPrintable(QString::number(differ)));
+    QVERIFY(with == again);
+  }
+
+  void propertiesShowTheSimulatedHeading() {
+    auto w = window();
+    w->runFor(2.0);
+    const double psi = w->snapshot()->vessels[0].sample.heading_deg;
+    QVERIFY(std::abs(psi - 300.0) < 1e-6);
+    QCOMPARE(w->properties()->valueText("psi"), QString::number(psi, 'f', 1));
+    QCOMPARE(w->properties()->valueText("psi"), QString("300.0"));
+    QCOMPARE(w->properties()->valueText("t"), QString("2.00"));
+  }
+
+  void draggingABoatMovesIt() {
+    auto w = window();
+    MapView* map = w->mapView();
+    map->setZoomLevel(3);
+    QApplication::processEvents();
+    const BoatView b = w->snapshot()->boats.at(0);
+    const QPoint from = map->toScreen(b.state.x_m, b.state.y_m).toPoint();
+    QCOMPARE(map->boatAt(from), 0);
+    QVERIFY(map->toolTipAt(from).startsWith("boat"));
+    QTest::mousePress(map, Qt::LeftButton, Qt::NoModifier, from);
+    QTest::mouseMove(map, from + QPoint(30, 10));
+    QTest::mouseMove(map, from + QPoint(60, 20));
+    QTest::mouseRelease(map, Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 20));
+    w->runFor(0.0);
+    const BoatView moved = w->snapshot()->boats.at(0);
+    const double s = map->scale();
+    QVERIFY2(std::abs(moved.state.y_m - (b.state.y_m + 60 / s)) < 1.0 / s,
+             qPrintable(QString("y %1 expected %2").arg(moved.state.y_m).arg(b.state.y_m + 60 / s)));
+    QVERIFY(std::abs(moved.state.x_m - (b.state.x_m - 20 / s)) < 1.0 / s);
+  }
+
+  void tooltipsOnArrowsAndShallows() {
+    auto w = window();
+    MapView* map = w->mapView();
+    map->setZoomLevel(-12);  // the 500 m field grid in view
+    QApplication::processEvents();
+    const SnapshotPtr s = w->snapshot();
+    QVERIFY(!s->current_arrows.empty());
+    const Arrow& a = s->current_arrows[s->current_arrows.size() / 2];
+    QString tip = map->toolTipAt(map->toScreen(a.x_m, a.y_m));
+    QVERIFY2(tip.startsWith("current") || tip.startsWith("wind"), qPrintable(tip));
+  }
+
+  void savingThenReopeningReproducesTheWorld() {
+    auto w = window();
+    BoatDef b;
+    b.x_m = -120;
+    b.y_m = 75;
+    b.heading_rad = degToRad(45);
+    b.speed_mps = 0.0;
+    b.length_m = 15;
+    w->worker().addBoat(b);
+    ShallowDef sh;
+    sh.x_m = 60;
+    sh.y_m = -30;
+    sh.length_m = 30;
+    sh.width_m = 8;
+    sh.axis_rad = degToRad(20);
+    sh.depth_m = 0.4;
+    w->worker().addShallow(sh);
+    QTest::mouseClick(w->commandPanel()->current_manual, Qt::LeftButton);  // off: automatic
+    QTest::mouseClick(w->commandPanel()->current_manual, Qt::LeftButton);  // manual again
+    w->commandPanel()->current_speed_kn->setValue(1.25);
+    w->commandPanel()->current_toward_deg->setValue(135);
+    w->runFor(0.5);
+    const SnapshotPtr before = w->snapshot();
+    QTemporaryDir dir;
+    const QString path = dir.filePath("saved.yaml");
+    QString err;
+    QVERIFY2(w->saveScenarioFile(path, &err), qPrintable(err));
+
+    auto w2 = window();
+    QVERIFY2(w2->openScenarioFile(path, &err), qPrintable(err));
+    w2->runFor(0.0);
+    const SnapshotPtr after = w2->snapshot();
+    QCOMPARE(after->boats.size(), before->boats.size());
+    for (std::size_t i = 0; i < before->boats.size(); ++i) {
+      QVERIFY(std::abs(after->boats[i].state.x_m - before->boats[i].state.x_m) < 1e-9);
+      QVERIFY(std::abs(after->boats[i].state.y_m - before->boats[i].state.y_m) < 1e-9);
+      QVERIFY(std::abs(after->boats[i].state.heading_rad - before->boats[i].state.heading_rad) < 1e-9);
+      QCOMPARE(after->boats[i].def.length_m, before->boats[i].def.length_m);
+    }
+    QCOMPARE(after->shallows.size(), std::size_t{1});
+    QCOMPARE(after->shallows[0].def.depth_m, 0.4);
+    QVERIFY(std::abs(after->shallows[0].def.axis_rad - degToRad(20)) < 1e-9);
+    QVERIFY(after->environment.current.manual);
+    QVERIFY(std::abs(after->environment.current.manual_speed_mps - knotsToMps(1.25)) < 1e-9);
+    QVERIFY(std::abs(after->environment.current.manual_toward_rad - degToRad(135)) < 1e-9);
+    QVERIFY(w2->commandPanel()->current_manual->isChecked());
+    QCOMPARE(w2->commandPanel()->current_speed_kn->value(), 1.25);
+  }
+
+  void runControlsStepAndReset() {
+    auto w = window();
+    w->stepRun();
+    w->runFor(0.0);
+    QVERIFY(std::abs(w->snapshot()->t_s - 0.05) < 1e-9);
+    w->setSpeed(0.0);
+    w->startRun();
+    QTRY_VERIFY_WITH_TIMEOUT((w->refresh(), w->snapshot()->t_s > 5.0), 10000);
+    w->pauseRun();
+    w->resetRun();
+    w->runFor(0.0);
+    QCOMPARE(w->snapshot()->t_s, 0.0);
+    QVERIFY(!w->snapshot()->running);
+  }
+
+  void recordingWritesTheTimeSeries() {
+    auto w = window();
+    QTemporaryDir dir;
+    const QString path = dir.filePath("ts.csv");
+    w->setRecording(true, path);
+    w->runFor(1.0);
+    w->setRecording(false);
+    w->runFor(0.0);
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    QVERIFY(lines.first().startsWith("t_s"));
+    QCOMPARE(lines.size(), 1 + 1 + 20);  // header, t = 0, 20 control periods
+  }
+};
+
+QTEST_MAIN(GuiTest)
+#include "gui_test.moc"
