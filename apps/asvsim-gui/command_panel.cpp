@@ -6,6 +6,7 @@
 #include <QDoubleSpinBox>
 #include <QDrag>
 #include <QGridLayout>
+#include <QHBoxLayout>
 #include <QGroupBox>
 #include <QMimeData>
 #include <QMouseEvent>
@@ -99,7 +100,13 @@ void DragIcon::mouseMoveEvent(QMouseEvent* e) {
 
 CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("commandPanel");
-  auto* top = new QVBoxLayout(this);
+  // two columns, as the seed's panel had its wave frame on the right side
+  auto* cols = new QHBoxLayout(this);
+  cols->setContentsMargins(2, 2, 2, 2);
+  auto* top = new QVBoxLayout;
+  auto* right = new QVBoxLayout;
+  cols->addLayout(top);
+  cols->addLayout(right);
 
   auto* show = new QGroupBox("Show", this);
   auto* sg = new QGridLayout(show);
@@ -150,6 +157,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   vg->addWidget(wave_length_m, 2, 0);
   vg->addWidget(wave_toward_deg, 2, 1);
   top->addWidget(waves);
+  top->addStretch(1);
 
   auto* view = new QGroupBox("View", this);
   auto* view_g = new QGridLayout(view);
@@ -175,7 +183,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   view_g->addWidget(chart, 2, 0);
   view_g->addWidget(imagery, 2, 1);
   view_g->addWidget(load_imagery, 3, 0, 1, 2);
-  top->addWidget(view);
+  right->addWidget(view);
 
   auto* mv = new QGroupBox("moveTo", this);
   auto* mg = new QGridLayout(mv);
@@ -201,7 +209,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   mg->addWidget(line_mode, 1, 1);
   mg->addWidget(add_wp, 2, 0);
   mg->addWidget(new_wp, 2, 1);
-  top->addWidget(mv);
+  right->addWidget(mv);
 
   auto* icons = new QGroupBox("Drag onto the map", this);
   auto* ig = new QGridLayout(icons);
@@ -211,8 +219,8 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   ig->addWidget(new QLabel("shallow", icons), 1, 0);
   ig->addWidget(boat_icon, 0, 1);
   ig->addWidget(new QLabel("boat", icons), 1, 1);
-  top->addWidget(icons);
-  top->addStretch(1);
+  right->addWidget(icons);
+  right->addStretch(1);
 
   connect(wind_manual, &QCheckBox::toggled, this, [this] { updateEnabled(); emit windChanged(); });
   connect(current_manual, &QCheckBox::toggled, this, [this] { updateEnabled(); emit currentChanged(); });

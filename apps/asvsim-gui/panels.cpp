@@ -192,7 +192,8 @@ void WaveView::paintEvent(QPaintEvent*) {
   const double span_m = waves ? std::max(20.0, 2.0 * w.length_m) : 20.0;
   const double px_per_m = width() / span_m;
   // vertical: the amplitude fills a third of the height (at least 1 m full scale)
-  const double vscale = 0.3 * height() / std::max(0.5, w.amplitude_m);
+  // (exaggerated at most 4 times, so the slopes drawn stay readable)
+  const double vscale = std::min(0.3 * height() / std::max(0.05, w.amplitude_m), 4.0 * px_per_m);
   const double dx = std::cos(w.toward_rad), dy = std::sin(w.toward_rad);
   const auto eta = [&](double s) { return waves ? waveElevation(w, v.x_m + s * dx, v.y_m + s * dy) : 0.0; };
   const auto pt = [&](double s, double z) { return QPointF(0.5 * width() + s * px_per_m, mid_y - z * vscale); };
@@ -226,11 +227,10 @@ void WaveView::paintEvent(QPaintEvent*) {
   p.setPen(QPen(Qt::black, 1));
   p.setBrush(QColor(30, 60, 200));
   p.drawRect(QRectF(-0.5 * L, -6, L, 8));
-  const double mast = 0.5 * vscale > 14 ? std::min(0.5 * vscale, 40.0) : 14.0;  // laser 0.5 m above the water
+  const double mast = 14.0;  // the laser on its mast (not to scale)
   p.drawLine(QPointF(0, -6), QPointF(0, -6 - mast));
   p.setPen(QPen(Qt::red, 1.5));
-  p.drawLine(QPointF(0, -6 - mast), QPointF(0.45 * width(), -6 - mast));
-  p.drawLine(QPointF(0, -6 - mast), QPointF(-0.45 * width(), -6 - mast));
+  p.drawLine(QPointF(0, -6 - mast), QPointF(0.3 * width(), -6 - mast));
   p.restore();
   p.setPen(Qt::black);
   p.drawText(QPointF(6, height() - 6), infoText() + QString("  pitch %1°  roll %2°").arg(v.pitch_deg, 0, 'f', 1).arg(v.roll_deg, 0, 'f', 1));
@@ -288,8 +288,9 @@ void PlotsView::paintEvent(QPaintEvent*) {
     p.drawRect(r);
     p.setPen(Qt::black);
     p.drawText(QPointF(r.left() + 2, r.top() - 2), pl.title);
-    p.drawText(QRectF(0, r.top() - 6, 32, 12), Qt::AlignRight, QString::number(hi, 'g', 3));
-    p.drawText(QRectF(0, r.bottom() - 6, 32, 12), Qt::AlignRight, QString::number(lo, 'g', 3));
+    const auto label = [](double v) { return QString::number(v, 'f', std::abs(v) >= 10 ? 0 : 1); };
+    p.drawText(QRectF(0, r.top() - 6, 32, 12), Qt::AlignRight, label(hi));
+    p.drawText(QRectF(0, r.bottom() - 6, 32, 12), Qt::AlignRight, label(lo));
     for (const Series& s : pl.series) {
       QPolygonF poly;
       for (const HistoryPoint& q : h) {
