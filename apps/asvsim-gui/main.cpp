@@ -102,6 +102,10 @@ int main(int argc, char** argv) {
     w.runFor(5.0);
     QApplication::processEvents();
     asvsim::gui::MapView* map = w.mapView();
+    // one coast render at this view, timed on its own
+    map->setZoomLevel(map->zoomLevel() + 1);
+    map->repaint();
+    map->setZoomLevel(map->zoomLevel() - 1);
     QElapsedTimer first;
     first.start();
     map->repaint();  // includes the coast render
@@ -116,8 +120,8 @@ int main(int argc, char** argv) {
       worst = std::max(worst, map->lastPaintMs());
     }
     const double wall_ms = static_cast<double>(all.nsecsElapsed()) * 1e-6;
-    std::printf("map %dx%d px, %zu boats, zoom %d: first paint (with coast render) %.1f ms; %d repaints: paint %.2f ms mean, %.2f ms worst, %.1f fps (paint time), %.1f fps (wall); coast renders %d; RSS %.1f MiB\n",
-                map->width(), map->height(), w.snapshot()->boats.size(), map->zoomLevel(), first_ms, n, sum / n, worst,
+    std::printf("map %dx%d px, %zu boats, zoom %d: first paint (with coast render) %.1f ms (coast render %.1f ms); %d repaints: paint %.2f ms mean, %.2f ms worst, %.1f fps (paint time), %.1f fps (wall); coast renders %d; RSS %.1f MiB\n",
+                map->width(), map->height(), w.snapshot()->boats.size(), map->zoomLevel(), first_ms, map->lastCoastMs(), n, sum / n, worst,
                 1000.0 * n / sum, 1000.0 * n / wall_ms, map->coastRenders(), rssMiB());
     return 0;
   }

@@ -182,6 +182,8 @@ void MapView::ensureCoast() {
     valid = top <= coast_origin_.x && left >= coast_origin_.y && bottom >= c_bottom && right <= c_right;
   }
   if (valid) return;
+  QElapsedTimer timer;
+  timer.start();
   // a quarter of the view's size of margin on every side: following the vessel re-renders rarely
   const int cw = w + w / 2, ch = h + h / 2;
   coast_ = QImage(cw, ch, QImage::Format_RGB32);
@@ -214,6 +216,7 @@ void MapView::ensureCoast() {
   coast_scale_ = s;
   coast_map_ = snap_->map.get();
   ++coast_renders_;
+  last_coast_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
 }
 
 void MapView::drawImagery(QPainter& p) const {

@@ -74,6 +74,8 @@ class MapView : public QWidget {
   double lastPaintMs() const { return last_paint_ms_; }
   /// Number of coast re-renders so far (for tests and the performance page).
   int coastRenders() const { return coast_renders_; }
+  /// Milliseconds the latest coast render took.
+  double lastCoastMs() const { return last_coast_ms_; }
 
  signals:
   void zoomChanged(int level);
@@ -117,6 +119,7 @@ class MapView : public QWidget {
   Vec2 coast_origin_{0.0, 0.0};  ///< world point at the cache's pixel (0, 0) centre: x north of the top row, y east of the left column
   const LandMap* coast_map_ = nullptr;
   int coast_renders_ = 0;
+  double last_coast_ms_ = 0.0;
 
   QImage imagery_;
   double img_west_deg_ = 0.0, img_north_deg_ = 0.0, img_dlon_deg_ = 0.0, img_dlat_deg_ = 0.0;
