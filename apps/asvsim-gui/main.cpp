@@ -15,9 +15,11 @@
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QPushButton>
 #include <QTimer>
 
 #include "asvsim/scenario/scenario.hpp"
+#include "command_panel.hpp"
 #include "main_window.hpp"
 #include "map_view.hpp"
 #include "sim_worker.hpp"
@@ -78,6 +80,7 @@ int main(int argc, char** argv) {
   if (cli.isSet(imagery)) {
     QString err;
     if (!w.mapView()->loadImagery(cli.value(imagery), &err)) std::fprintf(stderr, "asvsim-gui: %s\n", qPrintable(err));
+    else w.commandPanel()->imagery->setChecked(true);
   }
   w.show();
   QApplication::processEvents();
