@@ -197,6 +197,8 @@ void writeTrackPlot(const std::string& path, const TrackPlotInput& in) {
     }
   }
   for (const SimEvent& e : in.state->events) {
+    // contacts only: faults and rejected commands happen anywhere, they are not places
+    if (e.kind != "grounding" && e.kind != "collision") continue;
     const auto [px, py] = toPx({e.x_m, e.y_m});
     c.line(px - 7, py - 7, px + 7, py + 7, kEvent, 1);
     c.line(px - 7, py + 7, px + 7, py - 7, kEvent, 1);

@@ -15,6 +15,7 @@
 #include "asvsim/geo/georef.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sensors/suite.hpp"
+#include "asvsim/sim/faults.hpp"
 #include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
 
@@ -75,6 +76,7 @@ struct Scenario {
   EnvironmentParams environment;
   WorldConfig world;
   std::vector<VesselConfig> vessels;  ///< at least one
+  std::vector<FaultDef> faults;       ///< injected hardware failures (the `faults:` list)
   OutputsConfig outputs;
 };
 

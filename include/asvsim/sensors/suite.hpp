@@ -38,10 +38,13 @@ struct SensorSuiteState {
   std::uint64_t sonar_pings = 0;    ///< pings taken
   GpsFix gps;                       ///< the latest fix
   SimTimeNs gps_next_ns = 0;
+  std::uint64_t gps_fixes = 0;      ///< fixes taken
   double compass_rad = 0.0;         ///< the latest heading reading [rad]
   SimTimeNs compass_next_ns = 0;
+  std::uint64_t compass_readings = 0;  ///< headings read
   double depth_m = 0.0;             ///< the latest depth under the transducer [m]
   SimTimeNs depth_next_ns = 0;
+  std::uint64_t depth_readings = 0;    ///< depths read
   Rng laser_rng, gps_rng, compass_rng, depth_rng;  ///< noise streams, one per sensor
   /// Readings taken since the last drain, kept only when recording is on
   /// (a laser at 40 Hz scans twice per 50 ms control period).
@@ -58,12 +61,27 @@ struct SensorSuiteState {
   std::vector<TimedSweep> sweeps_pending;  ///< sweeps completed
 };
 
+/// Injected failures of one vessel's sensors at one step (sim/faults.hpp
+/// schedules them). A dropped sensor takes no reading (its latest reading and
+/// count stay); a frozen one keeps its schedule and count but repeats its
+/// latest reading.
+struct SensorFaults {
+  struct Flags {
+    bool dropout = false;
+    bool frozen = false;
+  };
+  Flags laser, sonar, gps, compass, depth;
+  double gps_extra_std_m = 0.0;  ///< extra GPS position noise per axis [m]
+  bool laser_no_data = false;    ///< every beam reads the laser's maximum range
+};
+
 /// Fresh state: noise streams from the seed (one stream per vessel and sensor).
 SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t seed, std::size_t vessel_index);
 
 /// Takes every reading that is due at `now_ns`. With `record`, readings are
-/// also queued in the *_pending vectors for a recorder to drain.
+/// also queued in the *_pending vectors for a recorder to drain. `faults`
+/// are the injected failures in force.
 void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
-                 const VesselPose& pose, SimTimeNs now_ns, bool record);
+                 const VesselPose& pose, SimTimeNs now_ns, bool record, const SensorFaults& faults = {});
 
 }  // namespace asvsim

@@ -83,7 +83,8 @@ struct RunSummary {
   double wall_s = 0.0;              ///< wall-clock time of the run
   double realtime_factor = 0.0;     ///< simulated seconds per wall second
   std::vector<VesselSummary> vessels;
-  std::vector<SimEvent> events;     ///< groundings and collisions, in time order
+  std::vector<SimEvent> events;     ///< groundings, collisions, bad commands and faults, in time order
+  bool interrupted = false;         ///< should_stop ended the run before its duration (e.g. SIGINT)
 };
 
 /// A running simulation with its controllers.

@@ -8,11 +8,14 @@
 /// commands).
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "asvsim/core/time.hpp"
 #include "asvsim/environment/environment.hpp"
 #include "asvsim/geo/georef.hpp"
+#include "asvsim/sim/faults.hpp"
 #include "asvsim/sensors/suite.hpp"
 #include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
@@ -32,16 +35,42 @@ struct SimModel {
   std::vector<SensorSuiteParams> sensors;   ///< one per vessel
   bool record_laser = false;                ///< queue every laser scan for a recorder
   bool record_sonar = false;                ///< queue every sonar ping and sweep for a recorder
+  std::vector<FaultDef> faults;             ///< injected hardware failures, in scenario order
 };
 
 /// Something that happened during the run (a grounding, a collision, ...).
 struct SimEvent {
   double t_s = 0.0;           ///< simulated time [s]
-  std::string kind;           ///< "grounding" (land or a shallow), "collision" (a boat)
+  std::string kind;           ///< "grounding" (land or a shallow), "collision" (a boat),
+                              ///< "bad_command" (a non-finite actuator command was rejected),
+                              ///< "fault_start", "fault_end" (an injected failure, sim/faults.hpp)
   std::size_t vessel = 0;     ///< index of the vessel
   double x_m = 0.0, y_m = 0.0;  ///< where (a point of the contact) [m]
-  std::string other;          ///< what was hit: "land", "boat 3", "shallow 0"
+  std::string other;          ///< what was hit: "land", "boat 3", "shallow 0"; for bad_command
+                              ///< the fields: "vessel 0 nL_rpm = nan (controller)"; for faults
+                              ///< the fault: "rudder_jammed at 10 deg", "sensor_dropout gps"
 };
+
+/// The run cannot go on: a vessel's state became non-finite or beyond a huge
+/// bound after a step (an unstable model, or a physics step too large for
+/// it). what() is one line naming the vessel, the time and the field.
+class NumericalError : public std::runtime_error {
+ public:
+  NumericalError(std::size_t vessel, double t_s, const std::string& what)
+      : std::runtime_error(what), vessel_(vessel), t_s_(t_s) {}
+  std::size_t vessel() const { return vessel_; }
+  double timeSeconds() const { return t_s_; }
+
+ private:
+  std::size_t vessel_;
+  double t_s_;
+};
+
+/// Limits past which a vessel's state counts as blown up (STYLE.md 11: detected,
+/// reported, never propagated): no small surface vehicle gets near them.
+inline constexpr double kBlowUpPositionM = 1e9;
+inline constexpr double kBlowUpSpeedMps = 1e4;
+inline constexpr double kBlowUpYawRateRadps = 1e4;
 
 /// Everything that changes during the run.
 struct SimState {
@@ -50,6 +79,11 @@ struct SimState {
   EnvironmentState environment;           ///< written by the environment stage
   std::vector<VesselState> vessels;       ///< one per model vessel, written by dynamics
   std::vector<ActuatorCommand> commands;  ///< held commands, written by controllers between steps
+  std::vector<std::string> command_sources;  ///< who wrote each held command ("controller", "override"), written with it
+  std::vector<ActuatorCommand> valid_commands;  ///< last finite command per vessel (motors 0 at first), written by step
+  std::vector<std::uint8_t> bad_command_burst;  ///< per vessel: 1 while non-finite commands keep coming, written by step
+  std::uint64_t bad_command_steps = 0;    ///< steps that ran on a held valid command instead of a bad one
+  std::vector<FaultState> faults;         ///< one per model fault, written by the fault stage of step
   World world;                            ///< boats and shallows (and the shared map), written by the traffic stage
   std::vector<SensorSuiteState> sensors;  ///< one per vessel, written by the sensor stage
   std::vector<SimEvent> events;           ///< event log, appended by the contact stage
@@ -65,7 +99,10 @@ VesselPose vesselPose(const VesselState& s);
 SimModel makeModel(const Scenario& scenario);
 SimState makeInitialState(const SimModel& model, const Scenario& scenario);
 
-/// Advances the state by one physics step.
+/// Advances the state by one physics step. A held command with a NaN or an
+/// infinity is not applied: the last finite one is (motors 0 if none), and a
+/// "bad_command" event is logged once per burst. Throws NumericalError when a
+/// vessel's state is non-finite or past the kBlowUp* bounds after the step.
 void step(const SimModel& model, SimState& state);
 
 /// Environment seen by a vessel at its position: current and wind velocities.

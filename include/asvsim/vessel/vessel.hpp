@@ -86,7 +86,7 @@ BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_
 /// Name of the model ("surge_yaw" or "fossen3dof").
 const char* modelName(const DynamicsParams& params);
 
-/// Clamps a command to the actuator limits.
+/// Clamps a command to the actuator limits; a non-finite value is passed on unchanged (step() rejects it).
 ActuatorCommand clampCommand(const ActuatorParams& p, const ActuatorCommand& cmd);
 
 /// Advances the actual actuator positions over dt toward the (clamped) command:

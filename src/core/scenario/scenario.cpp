@@ -628,6 +628,15 @@ VesselConfig readVessel(const MapView& m, const std::string& default_name, const
   VesselConfig v;
   v.params.name = m.string("name", default_name);
   if (v.params.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
+  // the name becomes part of output file names (timeseries_<i>_<name>.csv): no path separators
+  for (const char c : v.params.name) {
+    if (c == '/' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      std::string shown = v.params.name;
+      for (char& s : shown) s = static_cast<unsigned char>(s) < 0x20 || s == 0x7f ? '?' : s;
+      m.fail("name", "expected a name without '/', '\\' or control characters (it names output files), found '" +
+                         shown + "'");
+    }
+  }
 
   const Model model = m.choice("model", Model::kSurgeYaw, {{"surge_yaw", Model::kSurgeYaw}, {"fossen3dof", Model::kFossen3Dof}});
   const std::string_view model_name = model == Model::kSurgeYaw ? "surge_yaw" : "fossen3dof";
@@ -743,6 +752,119 @@ EnvironmentParams readEnvironment(const MapView& m) {
 }
 
 // ---------------------------------------------------------------------------
+// faults: injected hardware failures (sim/faults.hpp)
+
+constexpr int kMaxFaults = 1000;
+
+FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, const SensorSuiteParams* suites,
+                   double duration_s) {
+  FaultDef f;
+  f.kind = m.choice("kind", FaultKind::kPropellerLost,
+                    {{"propeller_stuck", FaultKind::kPropellerStuck},
+                     {"propeller_lost", FaultKind::kPropellerLost},
+                     {"rudder_jammed", FaultKind::kRudderJammed},
+                     {"sensor_dropout", FaultKind::kSensorDropout},
+                     {"sensor_frozen", FaultKind::kSensorFrozen},
+                     {"gps_noise_burst", FaultKind::kGpsNoiseBurst},
+                     {"laser_no_data", FaultKind::kLaserNoData}});
+  if (!m.has("kind")) m.failHere("expected a fault with a kind, found none");
+  std::vector<std::string_view> keys{"t_s", "duration_s", "kind", "vessel"};
+  switch (f.kind) {
+    case FaultKind::kPropellerStuck: keys.insert(keys.end(), {"propeller", "rpm"}); break;
+    case FaultKind::kPropellerLost: keys.push_back("propeller"); break;
+    case FaultKind::kRudderJammed: keys.push_back("angle_deg"); break;
+    case FaultKind::kSensorDropout:
+    case FaultKind::kSensorFrozen: keys.push_back("sensor"); break;
+    case FaultKind::kGpsNoiseBurst: keys.push_back("std_m"); break;
+    case FaultKind::kLaserNoData: break;
+  }
+  m.allow(keys, std::string("for kind ") + faultKindName(f.kind));
+  f.t_s = m.requiredNumber("t_s", Range::closed(0.0, duration_s));
+  f.duration_s = m.number("duration_s", f.duration_s, Range::positive());
+  // a vessel by index or by name; the only vessel by default
+  if (m.has("vessel")) {
+    const YAML::Node v = m.value("vessel");
+    bool found = false;
+    if (v.IsScalar()) {
+      for (std::size_t i = 0; i < vessels.size() && !found; ++i) {
+        if (v.Scalar() == vessels[i].params.name || v.Scalar() == std::to_string(i)) {
+          f.vessel = i;
+          found = true;
+        }
+      }
+    }
+    if (!found) {
+      std::string names;
+      for (std::size_t i = 0; i < vessels.size(); ++i) names += (i ? ", " : "") + vessels[i].params.name;
+      m.fail("vessel", "expected a vessel index in [0, " + std::to_string(vessels.size() - 1) + "] or name (" + names +
+                           "), found " + describe(v));
+    }
+  } else if (vessels.size() > 1) {
+    m.failHere("expected a vessel (index or name) in a scenario with several vessels, found none");
+  }
+  const ActuatorParams& a = vessels[f.vessel].params.actuators;
+  if (m.has("propeller")) {
+    f.propeller = m.choice("propeller", f.propeller, {{"left", FaultPropeller::kLeft}, {"right", FaultPropeller::kRight}});
+  } else if (f.kind == FaultKind::kPropellerStuck || f.kind == FaultKind::kPropellerLost) {
+    m.failHere("expected a propeller (left or right), found none");
+  }
+  f.rpm = m.optionalNumber("rpm", Range::closed(a.rpm_min, a.rpm_max), "rpm");
+  if (const auto deg = m.optionalNumber("angle_deg", Range::closed(-radToDeg(a.rudder_max_rad), radToDeg(a.rudder_max_rad)), "deg")) {
+    f.angle_rad = degToRad(*deg);
+  }
+  if (f.kind == FaultKind::kSensorDropout || f.kind == FaultKind::kSensorFrozen) {
+    if (!m.has("sensor")) m.failHere("expected a sensor (laser, sonar, gps, compass or depth), found none");
+    f.sensor = m.choice("sensor", f.sensor,
+                        {{"laser", FaultSensor::kLaser},
+                         {"sonar", FaultSensor::kSonar},
+                         {"gps", FaultSensor::kGps},
+                         {"compass", FaultSensor::kCompass},
+                         {"depth", FaultSensor::kDepth}});
+  }
+  if (f.kind == FaultKind::kGpsNoiseBurst) f.extra_std_m = m.requiredNumber("std_m", Range::openClosed(0.0, 1e5));
+  // a fault of a sensor the vessel does not carry would silently do nothing
+  const SensorSuiteParams& ss = suites[f.vessel];
+  const bool fitted = [&] {
+    if (f.kind == FaultKind::kGpsNoiseBurst) return ss.gps.has_value();
+    if (f.kind == FaultKind::kLaserNoData) return ss.laser.has_value();
+    if (f.kind != FaultKind::kSensorDropout && f.kind != FaultKind::kSensorFrozen) return true;
+    switch (f.sensor) {
+      case FaultSensor::kLaser: return ss.laser.has_value();
+      case FaultSensor::kSonar: return ss.sonar.has_value();
+      case FaultSensor::kGps: return ss.gps.has_value();
+      case FaultSensor::kCompass: return ss.compass.has_value();
+      case FaultSensor::kDepth: return ss.depth.has_value();
+    }
+    return true;
+  }();
+  if (!fitted) {
+    const std::string which = f.kind == FaultKind::kGpsNoiseBurst ? "gps"
+                              : f.kind == FaultKind::kLaserNoData  ? "laser"
+                                                                  : faultSensorName(f.sensor);
+    m.fail(m.has("sensor") ? "sensor" : "kind",
+           "expected a sensor vessel '" + vessels[f.vessel].params.name + "' carries, found " + which +
+               " (not in its sensors)");
+  }
+  return f;
+}
+
+std::vector<FaultDef> readFaults(const MapView& m, const std::vector<VesselConfig>& vessels, double duration_s) {
+  const std::vector<YAML::Node> items = readList(m, "faults", false);
+  if (items.size() > static_cast<std::size_t>(kMaxFaults)) {
+    m.fail("faults", "expected at most " + std::to_string(kMaxFaults) + " faults, found " + std::to_string(items.size()));
+  }
+  std::vector<SensorSuiteParams> suites;
+  for (const VesselConfig& v : vessels) suites.push_back(v.sensors);
+  std::vector<FaultDef> faults;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string path = scenario_detail::joinPath("faults", i);
+    if (!items[i].IsMap()) m.context().fail(items[i], path, "expected a fault map, found " + describe(items[i]));
+    faults.push_back(readFault(MapView(m.context(), items[i], path), vessels, suites.data(), duration_s));
+  }
+  return faults;
+}
+
+// ---------------------------------------------------------------------------
 // top level
 
 Scenario readScenario(Context& ctx, const YAML::Node& root) {
@@ -750,7 +872,7 @@ Scenario readScenario(Context& ctx, const YAML::Node& root) {
   if (!root.IsMap()) ctx.fail(root, "", "expected a map of scenario keys, found " + describe(root));
   const MapView m(ctx, root, "");
   m.allow({"name", "description", "duration_s", "seed", "physics_step_s", "control_period_s", "origin", "world",
-           "vessel", "vessels", "environment", "outputs"});
+           "vessel", "vessels", "environment", "outputs", "faults"});
 
   Scenario s;
   s.source = ctx.source();
@@ -807,6 +929,7 @@ Scenario readScenario(Context& ctx, const YAML::Node& root) {
 
   s.environment = readEnvironment(m.map("environment"));
   s.environment.seed = s.seed;
+  s.faults = readFaults(m, s.vessels, s.duration_s);
 
   const MapView out = m.map("outputs");
   out.allow({"timeseries", "summary", "steady_fraction", "record", "track_plot"});

@@ -27,36 +27,55 @@ SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t 
 }
 
 void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
-                 const VesselPose& pose, SimTimeNs now_ns, bool record) {
-  if (p.laser && now_ns >= s.laser_next_ns) {
-    scanLaser(*p.laser, world, waves, pose, s.laser, p.laser->range_noise_std_m > 0.0 ? &s.laser_rng : nullptr);
+                 const VesselPose& pose, SimTimeNs now_ns, bool record, const SensorFaults& faults) {
+  if (p.laser && now_ns >= s.laser_next_ns && !faults.laser.dropout) {
+    if (faults.laser_no_data) {
+      // no return on any beam
+      s.laser.ranges_mm.assign(static_cast<std::size_t>(p.laser->beam_count),
+                               static_cast<std::uint32_t>(std::lround(p.laser->max_range_m * 1000.0)));
+      s.laser.hits.assign(static_cast<std::size_t>(p.laser->beam_count), LaserHit::kNone);
+    } else if (!faults.laser.frozen || s.laser_scans == 0) {
+      scanLaser(*p.laser, world, waves, pose, s.laser, p.laser->range_noise_std_m > 0.0 ? &s.laser_rng : nullptr);
+    }
     s.laser.stamp_ns = now_ns;
     ++s.laser_scans;
     s.laser_next_ns += laserPeriodNs(*p.laser) * ((now_ns - s.laser_next_ns) / laserPeriodNs(*p.laser) + 1);
     if (record) s.laser_pending.push_back(s.laser);
   }
-  if (p.sonar && now_ns >= s.sonar_next_ns) {
-    // a ping listens for its two-way travel time; the next one starts after it (seed chapter 4.5)
-    s.sonar_ping = pingSonar(*p.sonar, world, pose, s.sonar);
+  if (p.sonar && now_ns >= s.sonar_next_ns && !faults.sonar.dropout) {
+    // a ping listens for its two-way travel time; the next one starts after it (seed chapter 4.5);
+    // a frozen head repeats its last ping and leaves the matrix as it was
+    if (!faults.sonar.frozen || s.sonar_pings == 0) s.sonar_ping = pingSonar(*p.sonar, world, pose, s.sonar);
     ++s.sonar_pings;
     s.sonar_next_ns = now_ns + s.sonar_ping.duration_ns;
     if (record) {
       s.sonar_pending.push_back({now_ns, s.sonar_ping});
       // the head reverses at either end of the sector: the matrix is then a complete sweep
       const bool sweep_done = s.sonar_ping.line == 0 || s.sonar_ping.line == p.sonar->scanlines - 1;
-      if (sweep_done && s.sonar_pings > 1) s.sweeps_pending.push_back({now_ns, s.sonar.matrix});
+      if (sweep_done && s.sonar_pings > 1 && !faults.sonar.frozen) s.sweeps_pending.push_back({now_ns, s.sonar.matrix});
     }
   }
-  if (p.gps && now_ns >= s.gps_next_ns) {
-    s.gps = readGps(*p.gps, world.map().georef, pose, p.gps->position_std_m > 0 || p.gps->sog_std_mps > 0 || p.gps->cog_std_rad > 0 ? &s.gps_rng : nullptr);
+  if (p.gps && now_ns >= s.gps_next_ns && !faults.gps.dropout) {
+    if (!faults.gps.frozen || s.gps_fixes == 0) {
+      GpsParams g = *p.gps;
+      g.position_std_m = std::hypot(g.position_std_m, faults.gps_extra_std_m);
+      s.gps = readGps(g, world.map().georef, pose, g.position_std_m > 0 || g.sog_std_mps > 0 || g.cog_std_rad > 0 ? &s.gps_rng : nullptr);
+    }
+    ++s.gps_fixes;
     s.gps_next_ns = now_ns + periodNs(p.gps->rate_hz);
   }
-  if (p.compass && now_ns >= s.compass_next_ns) {
-    s.compass_rad = readCompass(*p.compass, pose, p.compass->heading_std_rad > 0 ? &s.compass_rng : nullptr);
+  if (p.compass && now_ns >= s.compass_next_ns && !faults.compass.dropout) {
+    if (!faults.compass.frozen || s.compass_readings == 0) {
+      s.compass_rad = readCompass(*p.compass, pose, p.compass->heading_std_rad > 0 ? &s.compass_rng : nullptr);
+    }
+    ++s.compass_readings;
     s.compass_next_ns = now_ns + periodNs(p.compass->rate_hz);
   }
-  if (p.depth && now_ns >= s.depth_next_ns) {
-    s.depth_m = readDepth(*p.depth, world, pose, p.depth->std_m > 0 ? &s.depth_rng : nullptr);
+  if (p.depth && now_ns >= s.depth_next_ns && !faults.depth.dropout) {
+    if (!faults.depth.frozen || s.depth_readings == 0) {
+      s.depth_m = readDepth(*p.depth, world, pose, p.depth->std_m > 0 ? &s.depth_rng : nullptr);
+    }
+    ++s.depth_readings;
     s.depth_next_ns = now_ns + periodNs(p.depth->rate_hz);
   }
 }

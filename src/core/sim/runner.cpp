@@ -64,10 +64,12 @@ void ScenarioRun::stepControlPeriod() {
   for (std::size_t i = 0; i < controllers_.size(); ++i) {
     if (overrides_[i]) {
       state_.commands[i] = *overrides_[i];
+      state_.command_sources[i] = "override";
       continue;
     }
     ControllerInput in{nsToSeconds(state_.t_ns), dt, &model_.vessels[i], &state_.vessels[i]};
     state_.commands[i] = controllers_[i]->update(in);
+    state_.command_sources[i] = "controller";
   }
   const SimTimeNs period_end = state_.t_ns + model_.control_period_ns;
   while (state_.t_ns < period_end) step(model_, state_);
@@ -172,8 +174,12 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
   };
   emit();
   drain();
+  bool interrupted = false;
   while (!run.done()) {
-    if (callbacks.should_stop && callbacks.should_stop()) break;
+    if (callbacks.should_stop && callbacks.should_stop()) {
+      interrupted = true;
+      break;
+    }
     run.stepControlPeriod();
     emit();
     drain();
@@ -191,6 +197,7 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
   summary.control_periods = run.controlPeriods();
   summary.state_hash = stateHash(run.state());
   summary.events = run.state().events;
+  summary.interrupted = interrupted;
   for (std::size_t i = 0; i < run.state().vessels.size(); ++i) {
     VesselSummary v;
     v.name = run.model().vessels[i].name;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "asvsim/core/units.hpp"
@@ -46,6 +47,10 @@ SimModel makeModel(const Scenario& scenario) {
   }
   m.record_laser = scenario.outputs.record_laser;
   m.record_sonar = scenario.outputs.record_sonar;
+  m.faults = scenario.faults;
+  for (const FaultDef& f : m.faults) {
+    if (f.vessel >= m.vessels.size()) throw std::invalid_argument("a fault names a vessel the scenario does not have");
+  }
   return m;
 }
 
@@ -69,6 +74,10 @@ SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
     s.vessels.push_back(vs);
   }
   s.commands.resize(s.vessels.size());
+  s.command_sources.assign(s.vessels.size(), "controller");
+  s.valid_commands.resize(s.vessels.size());
+  s.bad_command_burst.assign(s.vessels.size(), 0);
+  s.faults.resize(model.faults.size());
   // the wave system and the derived velocities are valid from t = 0
   const double x0 = s.vessels.empty() ? 0.0 : s.vessels.front().x_m;
   const double y0 = s.vessels.empty() ? 0.0 : s.vessels.front().y_m;
@@ -162,23 +171,183 @@ void checkContacts(const VesselParams& p, std::size_t vessel, double t_s, const 
   s.vn_mps = s.ve_mps = 0.0;
 }
 
+std::string formatValue(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// a held command with a NaN or an infinity in it is rejected: the last finite
+// one is applied instead, and the first step of each bad burst is logged
+const ActuatorCommand& admitCommand(std::size_t vessel, double t_s, const VesselState& vs, SimState& state) {
+  const ActuatorCommand& cmd = state.commands[vessel];
+  std::string bad;
+  for (const auto& [name, value] : {std::pair{"rudder_rad", cmd.rudder_rad}, std::pair{"nL_rpm", cmd.nL_rpm},
+                                    std::pair{"nR_rpm", cmd.nR_rpm}}) {
+    if (std::isfinite(value)) continue;
+    bad += (bad.empty() ? " " : ", ") + std::string(name) + " = " + formatValue(value);
+  }
+  if (bad.empty()) {
+    state.bad_command_burst[vessel] = 0;
+    state.valid_commands[vessel] = cmd;
+    return cmd;
+  }
+  ++state.bad_command_steps;
+  if (state.bad_command_burst[vessel] == 0) {
+    state.bad_command_burst[vessel] = 1;
+    SimEvent e;
+    e.t_s = t_s;
+    e.kind = "bad_command";
+    e.vessel = vessel;
+    e.x_m = vs.x_m;
+    e.y_m = vs.y_m;
+    const std::string& source = vessel < state.command_sources.size() ? state.command_sources[vessel] : "";
+    e.other = "vessel " + std::to_string(vessel) + bad + (source.empty() ? "" : " (" + source + ")");
+    state.events.push_back(std::move(e));
+  }
+  return state.valid_commands[vessel];
+}
+
+// a state that is non-finite or past the blow-up bounds stops the run with the field named
+void checkFinite(const VesselParams& p, std::size_t vessel, double t_s, double dt_s, const VesselState& s) {
+  struct Field {
+    const char* name;
+    double value;
+    double bound;
+    const char* unit;
+  };
+  const Field fields[] = {
+      {"x", s.x_m, kBlowUpPositionM, "m"},
+      {"y", s.y_m, kBlowUpPositionM, "m"},
+      {"heading", s.psi_rad, 1e6, "rad"},
+      {"u", s.nu_r.u, kBlowUpSpeedMps, "m/s"},
+      {"v", s.nu_r.v, kBlowUpSpeedMps, "m/s"},
+      {"r", s.nu_r.r, kBlowUpYawRateRadps, "rad/s"},
+      {"du/dt", s.nu_r_dot.u, HUGE_VAL, "m/s^2"},
+      {"dv/dt", s.nu_r_dot.v, HUGE_VAL, "m/s^2"},
+      {"dr/dt", s.nu_r_dot.r, HUGE_VAL, "rad/s^2"},
+      {"rudder", s.actuators.rudder_rad, 1e3, "rad"},
+      {"nL", s.actuators.nL_rpm, 1e9, "rpm"},
+      {"nR", s.actuators.nR_rpm, 1e9, "rpm"},
+      {"heave", s.heave_m, 1e6, "m"},
+  };
+  for (const Field& f : fields) {
+    if (std::isfinite(f.value) && std::abs(f.value) <= f.bound) continue;
+    const std::string found = std::isfinite(f.value) ? formatValue(f.value) + " " + f.unit + " (beyond " +
+                                                           formatValue(f.bound) + " " + f.unit + ")"
+                                                     : formatValue(f.value);
+    throw NumericalError(vessel, t_s,
+                         "vessel " + std::to_string(vessel) + " (" + p.name + ") at t = " + formatValue(t_s) +
+                             " s: the state blew up: " + f.name + " = " + found +
+                             "; the vessel model is unstable or physics_step_s (" + formatValue(dt_s) +
+                             " s) is too large for it");
+  }
+}
+
+// faults start and end at the beginning of the step at or after their times;
+// each start and end is logged
+void scheduleFaults(const SimModel& model, SimState& state) {
+  if (state.faults.size() != model.faults.size()) state.faults.resize(model.faults.size());
+  const double t_s = nsToSeconds(state.t_ns);
+  for (std::size_t k = 0; k < model.faults.size(); ++k) {
+    const FaultDef& f = model.faults[k];
+    FaultState& fs = state.faults[k];
+    if (fs.ended) continue;
+    const SimTimeNs start_ns = secondsToNs(f.t_s);
+    const bool forever = !std::isfinite(f.duration_s);
+    const SimTimeNs end_ns = forever ? 0 : start_ns + secondsToNs(f.duration_s);
+    const VesselState& vs = state.vessels[f.vessel];
+    const VesselParams& p = model.vessels[f.vessel];
+    SimEvent e;
+    e.t_s = t_s;
+    e.vessel = f.vessel;
+    e.x_m = vs.x_m;
+    e.y_m = vs.y_m;
+    e.other = describeFault(f);
+    if (!fs.active && state.t_ns >= start_ns) {
+      fs.active = true;
+      if (f.kind == FaultKind::kPropellerStuck) {
+        const double actual = f.propeller == FaultPropeller::kLeft ? vs.actuators.nL_rpm : vs.actuators.nR_rpm;
+        fs.held = std::clamp(f.rpm.value_or(actual), p.actuators.rpm_min, p.actuators.rpm_max);
+        e.other += " at " + formatValue(fs.held) + " rpm";
+      } else if (f.kind == FaultKind::kRudderJammed) {
+        fs.held = std::clamp(f.angle_rad.value_or(vs.actuators.rudder_rad), -p.actuators.rudder_max_rad,
+                             p.actuators.rudder_max_rad);
+        e.other += " at " + formatValue(radToDeg(fs.held)) + " deg";
+      }
+      e.kind = "fault_start";
+      state.events.push_back(e);
+    }
+    if (fs.active && !forever && state.t_ns >= end_ns) {
+      fs.active = false;
+      fs.ended = true;
+      e.kind = "fault_end";
+      state.events.push_back(std::move(e));
+    }
+  }
+}
+
+// stuck, lost and jammed actuators override what the actuator dynamics made of the command
+void applyActuatorFaults(const SimModel& model, const SimState& state, std::size_t vessel, ActuatorState& act) {
+  for (std::size_t k = 0; k < model.faults.size(); ++k) {
+    const FaultDef& f = model.faults[k];
+    if (f.vessel != vessel || !state.faults[k].active) continue;
+    double& rpm = f.propeller == FaultPropeller::kLeft ? act.nL_rpm : act.nR_rpm;
+    switch (f.kind) {
+      case FaultKind::kPropellerStuck: rpm = state.faults[k].held; break;
+      case FaultKind::kPropellerLost: rpm = 0.0; break;
+      case FaultKind::kRudderJammed: act.rudder_rad = state.faults[k].held; break;
+      default: break;
+    }
+  }
+}
+
+SensorFaults sensorFaults(const SimModel& model, const SimState& state, std::size_t vessel) {
+  SensorFaults out;
+  for (std::size_t k = 0; k < model.faults.size(); ++k) {
+    const FaultDef& f = model.faults[k];
+    if (f.vessel != vessel || !state.faults[k].active) continue;
+    SensorFaults::Flags* flags = nullptr;
+    switch (f.sensor) {
+      case FaultSensor::kLaser: flags = &out.laser; break;
+      case FaultSensor::kSonar: flags = &out.sonar; break;
+      case FaultSensor::kGps: flags = &out.gps; break;
+      case FaultSensor::kCompass: flags = &out.compass; break;
+      case FaultSensor::kDepth: flags = &out.depth; break;
+    }
+    switch (f.kind) {
+      case FaultKind::kSensorDropout: flags->dropout = true; break;
+      case FaultKind::kSensorFrozen: flags->frozen = true; break;
+      case FaultKind::kGpsNoiseBurst: out.gps_extra_std_m = std::hypot(out.gps_extra_std_m, f.extra_std_m); break;
+      case FaultKind::kLaserNoData: out.laser_no_data = true; break;
+      default: break;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void step(const SimModel& model, SimState& state) {
   const double dt = nsToSeconds(model.physics_step_ns);
   const SimTimeNs t_next = state.t_ns + model.physics_step_ns;
   const double t_next_s = nsToSeconds(t_next);
+  // states made by hand (tests, tools) may lack the per-vessel command bookkeeping
+  if (state.valid_commands.size() != state.vessels.size()) state.valid_commands.resize(state.vessels.size());
+  if (state.bad_command_burst.size() != state.vessels.size()) state.bad_command_burst.resize(state.vessels.size());
 
   // environment: fields advance, the wave system follows the wind at the first vessel
   const double xr = state.vessels.empty() ? 0.0 : state.vessels.front().x_m;
   const double yr = state.vessels.empty() ? 0.0 : state.vessels.front().y_m;
   stepEnvironment(model.environment, state.environment, t_next_s, dt, xr, yr);
+  if (!model.faults.empty()) scheduleFaults(model, state);
 
   for (std::size_t i = 0; i < state.vessels.size(); ++i) {
     const VesselParams& p = model.vessels[i];
     VesselState& s = state.vessels[i];
     // actuators, then the hull with the actuators held over the step
-    stepActuators(p.actuators, state.commands[i], dt, s.actuators);
+    stepActuators(p.actuators, admitCommand(i, t_next_s, s, state), dt, s.actuators);
+    if (!model.faults.empty()) applyActuatorFaults(model, state, i, s.actuators);
     if (s.stopped) {
       s.nu_r = {};
       s.nu_r_dot = {};
@@ -193,6 +362,7 @@ void step(const SimModel& model, SimState& state) {
     }
     waveResponse(state.environment.waves, s);
     flowmeter(p.flowmeter, t_next_s, s);
+    checkFinite(p, i, t_next_s, dt, s);
   }
 
   // traffic, then what the vessels touch and see
@@ -200,8 +370,9 @@ void step(const SimModel& model, SimState& state) {
   for (std::size_t i = 0; i < state.vessels.size(); ++i) {
     VesselState& s = state.vessels[i];
     if (!s.stopped) checkContacts(model.vessels[i], i, t_next_s, state.world, s, state.events);
+    const SensorFaults faults = model.faults.empty() ? SensorFaults{} : sensorFaults(model, state, i);
     stepSensors(model.sensors[i], state.sensors[i], state.world, state.environment.waves, vesselPose(s), t_next,
-                model.record_laser || model.record_sonar);
+                model.record_laser || model.record_sonar, faults);
   }
   state.t_ns = t_next;
   ++state.steps;

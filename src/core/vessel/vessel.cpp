@@ -20,10 +20,13 @@ const char* modelName(const DynamicsParams& params) {
 }
 
 ActuatorCommand clampCommand(const ActuatorParams& p, const ActuatorCommand& cmd) {
+  // a NaN or an infinity stays what it is, for the step to reject and report
+  // (an infinity clamped to the limit would hide a broken controller)
+  auto clampFinite = [](double v, double lo, double hi) { return std::isfinite(v) ? std::clamp(v, lo, hi) : v; };
   ActuatorCommand c;
-  c.rudder_rad = std::clamp(cmd.rudder_rad, -p.rudder_max_rad, p.rudder_max_rad);
-  c.nL_rpm = std::clamp(cmd.nL_rpm, p.rpm_min, p.rpm_max);
-  c.nR_rpm = std::clamp(cmd.nR_rpm, p.rpm_min, p.rpm_max);
+  c.rudder_rad = clampFinite(cmd.rudder_rad, -p.rudder_max_rad, p.rudder_max_rad);
+  c.nL_rpm = clampFinite(cmd.nL_rpm, p.rpm_min, p.rpm_max);
+  c.nR_rpm = clampFinite(cmd.nR_rpm, p.rpm_min, p.rpm_max);
   return c;
 }
 

@@ -1,0 +1,56 @@
+#pragma once
+/// \file
+/// Hardware-failure injection: faults a scenario schedules (the `faults:` key,
+/// docs/scenarios.md) that the step applies between their start and end. Each
+/// start and end is logged as a SimEvent ("fault_start", "fault_end") so the
+/// summary shows when the vehicle under test lost what.
+
+#include <cstddef>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "asvsim/core/time.hpp"
+
+namespace asvsim {
+
+enum class FaultKind {
+  kPropellerStuck,  ///< the propeller keeps its rpm (or `rpm`) whatever is commanded
+  kPropellerLost,   ///< the propeller gives no thrust (reads 0 rpm)
+  kRudderJammed,    ///< the rudder keeps its angle (or `angle_rad`) whatever is commanded
+  kSensorDropout,   ///< the sensor takes no readings: its latest reading and count stay as they were
+  kSensorFrozen,    ///< the sensor keeps reporting, but each reading repeats the last one
+  kGpsNoiseBurst,   ///< the GPS position gets extra noise (`extra_std_m` per axis)
+  kLaserNoData,     ///< the laser keeps scanning, every beam reads its maximum range
+};
+
+enum class FaultPropeller { kLeft, kRight };
+enum class FaultSensor { kLaser, kSonar, kGps, kCompass, kDepth };
+
+/// One scheduled fault. Loaded from the scenario; immutable during the run.
+struct FaultDef {
+  double t_s = 0.0;                                              ///< start [s]
+  double duration_s = std::numeric_limits<double>::infinity();  ///< how long [s]; infinity: to the end of the run
+  FaultKind kind = FaultKind::kPropellerLost;
+  std::size_t vessel = 0;                         ///< index of the vessel
+  FaultPropeller propeller = FaultPropeller::kLeft;  ///< propeller_stuck, propeller_lost
+  std::optional<double> rpm;                      ///< propeller_stuck: at this rpm; default: its rpm at the start
+  std::optional<double> angle_rad;                ///< rudder_jammed: at this angle; default: its angle at the start
+  FaultSensor sensor = FaultSensor::kGps;         ///< sensor_dropout, sensor_frozen
+  double extra_std_m = 0.0;                       ///< gps_noise_burst: added position noise per axis [m]
+};
+
+/// Where one fault is in its life, written by the step.
+struct FaultState {
+  bool active = false;
+  bool ended = false;
+  double held = 0.0;  ///< propeller_stuck: the rpm; rudder_jammed: the angle [rad]
+};
+
+/// The scenario word for a kind ("propeller_stuck") and for a sensor ("gps").
+const char* faultKindName(FaultKind kind);
+const char* faultSensorName(FaultSensor sensor);
+/// "propeller_stuck left", "sensor_dropout gps", "gps_noise_burst 5 m" (the event's `other`).
+std::string describeFault(const FaultDef& f);
+
+}  // namespace asvsim

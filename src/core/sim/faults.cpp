@@ -1,0 +1,56 @@
+#include "asvsim/sim/faults.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace asvsim {
+
+const char* faultKindName(FaultKind kind) {
+  switch (kind) {
+    case FaultKind::kPropellerStuck: return "propeller_stuck";
+    case FaultKind::kPropellerLost: return "propeller_lost";
+    case FaultKind::kRudderJammed: return "rudder_jammed";
+    case FaultKind::kSensorDropout: return "sensor_dropout";
+    case FaultKind::kSensorFrozen: return "sensor_frozen";
+    case FaultKind::kGpsNoiseBurst: return "gps_noise_burst";
+    case FaultKind::kLaserNoData: return "laser_no_data";
+  }
+  return "unknown";
+}
+
+const char* faultSensorName(FaultSensor sensor) {
+  switch (sensor) {
+    case FaultSensor::kLaser: return "laser";
+    case FaultSensor::kSonar: return "sonar";
+    case FaultSensor::kGps: return "gps";
+    case FaultSensor::kCompass: return "compass";
+    case FaultSensor::kDepth: return "depth";
+  }
+  return "unknown";
+}
+
+std::string describeFault(const FaultDef& f) {
+  std::string s = faultKindName(f.kind);
+  switch (f.kind) {
+    case FaultKind::kPropellerStuck:
+    case FaultKind::kPropellerLost:
+      s += f.propeller == FaultPropeller::kLeft ? " left" : " right";
+      break;
+    case FaultKind::kSensorDropout:
+    case FaultKind::kSensorFrozen:
+      s += std::string(" ") + faultSensorName(f.sensor);
+      break;
+    case FaultKind::kGpsNoiseBurst: {
+      char buf[48];
+      std::snprintf(buf, sizeof buf, " %g m", f.extra_std_m);
+      s += buf;
+      break;
+    }
+    case FaultKind::kRudderJammed:
+    case FaultKind::kLaserNoData:
+      break;
+  }
+  return s;
+}
+
+}  // namespace asvsim
