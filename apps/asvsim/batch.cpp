@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <charconv>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +75,11 @@ bool readResults(const fs::path& file, std::vector<std::string>& header, std::ve
       continue;
     }
     if (fields.size() != header.size()) continue;
+    // a damaged line whose run number does not read is dropped like a cut one
+    unsigned long long run = 0;
+    const std::string& f0 = fields.front();
+    const auto [end, ec] = std::from_chars(f0.data(), f0.data() + f0.size(), run);
+    if (f0.empty() || ec != std::errc() || end != f0.data() + f0.size()) continue;
     rows.push_back(std::move(fields));
   }
   if (first) {

@@ -1,10 +1,14 @@
 // asvsim: the command-line front end. A thin client of the core and io
 // libraries: it parses arguments, loads the scenario, runs it and writes results.
 //
-// Exit codes: 0 success, 1 run-time failure (e.g. an output cannot be written),
-// 2 bad input (command line or scenario).
+// Exit codes: 0 success, 1 run-time failure (e.g. an output cannot be written,
+// the model blew up), 2 bad input (command line or scenario), 130 interrupted
+// (SIGINT or SIGTERM: the results so far are written, summary.json says
+// "interrupted": true).
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -26,6 +30,12 @@ namespace {
 
 constexpr int kExitRuntime = 1;
 constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+// set by SIGINT/SIGTERM during `run`: the run stops at the next control period
+// and writes what it has
+std::atomic<bool> g_run_stop{false};
+extern "C" void onRunSignal(int) { g_run_stop.store(true); }
 
 struct RunArgs {
   std::string scenario;
@@ -143,6 +153,9 @@ int runCommand(const RunArgs& args) {
       };
     }
 
+    callbacks.should_stop = [] { return g_run_stop.load(std::memory_order_relaxed); };
+    std::signal(SIGINT, onRunSignal);
+    std::signal(SIGTERM, onRunSignal);
     const asvsim::RunSummary summary = asvsim::runScenario(scenario, callbacks);
     for (auto& w : writers) w->flush();
     if (laser_out) laser_out->flush();
@@ -151,10 +164,19 @@ int runCommand(const RunArgs& args) {
     if (scenario.outputs.summary) {
       asvsim::writeFileAtomically((fs::path(args.out) / "summary.json").string(), asvsim::summaryToJson(summary));
     }
+    if (summary.interrupted) {
+      std::fprintf(stderr, "asvsim: %s: interrupted at t = %.2f s; the results so far are in %s\n",
+                   scenario.name.c_str(), summary.duration_s, args.out.c_str());
+      return kExitInterrupted;
+    }
     if (!args.quiet) {
       std::fprintf(stderr, "asvsim: %s: %.0f s simulated in %.3f s (%.0fx real time), results in %s\n",
                    scenario.name.c_str(), summary.duration_s, summary.wall_s, summary.realtime_factor, args.out.c_str());
     }
+  } catch (const asvsim::NumericalError& e) {
+    // the model blew up: one line naming the vessel, the time and the field
+    std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitRuntime;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitRuntime;

@@ -102,8 +102,9 @@ void CsvTimeseriesWriter::write(const Sample& s) {
     appendNumber(buffer_, values[i]);
   }
   buffer_ += '\n';
-  // whole rows only reach the file: a crash loses at most the rows still buffered
-  if (buffer_.size() >= 1 << 16) flush();
+  // each whole row goes to the OS at once (a write, not an fsync): a kill or a
+  // crash of asvsim loses at most the row being written
+  flush();
 }
 
 void CsvTimeseriesWriter::flush() {
@@ -128,6 +129,7 @@ std::string summaryToJson(const RunSummary& s) {
   j["state_hash"] = hash;
   j["wall_s"] = s.wall_s;
   j["realtime_factor"] = s.realtime_factor;
+  j["interrupted"] = s.interrupted;
   // the first vessel's results at top level; all vessels in `vessels`
   if (!s.vessels.empty()) {
     j["final"] = sampleJson(s.vessels.front().final);

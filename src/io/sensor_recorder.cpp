@@ -54,7 +54,8 @@ JsonLinesWriter::~JsonLinesWriter() {
 void JsonLinesWriter::writeLine(const std::string& json_object) {
   buffer_ += json_object;
   buffer_ += '\n';
-  if (buffer_.size() >= 1 << 16) flush();
+  // each whole line goes to the OS at once: a kill or a crash loses at most the line being written
+  flush();
 }
 
 void JsonLinesWriter::flush() {

@@ -1,8 +1,9 @@
 #pragma once
 /// \file
 /// Writers for a run's results: the time series as CSV (one row per control
-/// period) and the summary as JSON. Rows are written whole and flushed in
-/// blocks, so an interrupted run leaves at most its last row incomplete.
+/// period) and the summary as JSON. Each row is handed to the OS whole as soon
+/// as it is written, so a killed or crashed run leaves every row before the
+/// last complete, and at most the last one cut short.
 
 #include <cstdio>
 #include <string>

@@ -2,8 +2,8 @@
 /// \file
 /// Recordings of the range sensors as JSON Lines (one JSON object per line,
 /// docs/sensors.md gives the fields): laser.jsonl holds every scan, sonar.jsonl
-/// every ping and every completed sweep. Lines are written whole and flushed in
-/// blocks, so an interrupted run loses at most its last lines.
+/// every ping and every completed sweep. Each line is handed to the OS whole
+/// as soon as it is written, so a killed run loses at most the line being written.
 
 #include <cstdio>
 #include <string>
