@@ -184,7 +184,10 @@ void step(const SimModel& model, SimState& state) {
       s.nu_r_dot = {};
       s.vn_mps = s.ve_mps = 0.0;
     } else {
-      auto current_at = [&](double x, double y) { return currentAt(model, state, x, y); };
+      // a manual current is uniform: one evaluation serves every RK4 stage
+      const bool uniform = model.environment.current.manual;
+      const VelocityNed uniform_current = uniform ? currentAt(model, state, s.x_m, s.y_m) : VelocityNed{};
+      auto current_at = [&](double x, double y) { return uniform ? uniform_current : currentAt(model, state, x, y); };
       integrateVesselRk4(p, s, dt, current_at);
       const VesselDerivative d = vesselDerivative(p, s, current_at(s.x_m, s.y_m));
       s.nu_r_dot = d.dnu;
