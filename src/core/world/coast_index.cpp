@@ -99,21 +99,27 @@ CoastIndex::CoastIndex(std::vector<Segment> edges, const Box2& bounds, double ce
       row_crossings[static_cast<std::size_t>(r)].push_back(y);
     }
   }
+  // only the cells that are stored need a flag: every cell of a used block, and
+  // the centre cell of an empty one (an empty block is all land or all water)
   const int bc = block_cells;
   for (int r = 0; r < g.nx; ++r) {
     auto& ys = row_crossings[static_cast<std::size_t>(r)];
     std::sort(ys.begin(), ys.end());
     std::size_t k = 0;
-    for (int c = 0; c < g.ny; ++c) {
+    auto landAt = [&](int c) {  // c must not decrease between calls
       const double yc = g.origin.y + (c + 0.5) * g.cell_m;
       while (k < ys.size() && ys[k] < yc) ++k;
-      const bool land = (k % 2) == 1;
-      const std::size_t b = static_cast<std::size_t>(grid_.blockIndex(r / bc, c / bc));
+      return (k % 2) == 1;
+    };
+    const bool centre_row = r % bc == bc / 2;
+    for (int by = 0; by < grid_.blocks.ny; ++by) {
+      const std::size_t b = static_cast<std::size_t>(grid_.blockIndex(r / bc, by));
       if (block_slot_[b] >= 0) {
-        cell_land_[slotIndex(r, c)] = land ? 1 : 0;
-      } else if (r % bc == bc / 2 && c % bc == bc / 2) {
-        // an empty block is all land or all water: its centre cell decides
-        block_land_[b] = land ? 1 : 0;
+        const int c_end = std::min(g.ny, (by + 1) * bc);
+        for (int c = by * bc; c < c_end; ++c) cell_land_[slotIndex(r, c)] = landAt(c) ? 1 : 0;
+      } else if (centre_row) {
+        const int c = by * bc + bc / 2;
+        if (c < g.ny) block_land_[b] = landAt(c) ? 1 : 0;
       }
     }
   }
