@@ -2,6 +2,9 @@
 
 #include <png.h>
 
+#include <csetjmp>
+#include <cstdio>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -84,16 +87,31 @@ class Canvas {
     }
   }
   void save(const std::string& path) const {
-    png_image img{};
-    img.version = PNG_IMAGE_VERSION;
-    img.width = static_cast<png_uint_32>(w_);
-    img.height = static_cast<png_uint_32>(h_);
-    img.format = PNG_FORMAT_RGB;
-    if (!png_image_write_to_file(&img, path.c_str(), 0, px_.data(), 0, nullptr)) {
-      throw std::runtime_error(path + ": cannot write the track plot: " + img.message);
+    // the classic libpng API, for the filter and compression settings: the
+    // picture is flat colours, which the 'sub' filter and a fast zlib level
+    // compress well at a fraction of the simplified API's adaptive filtering
+    std::FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) throw std::runtime_error(path + ": cannot create the track plot");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!png || !info || setjmp(png_jmpbuf(png))) {
+      png_destroy_write_struct(&png, &info);
+      std::fclose(f);
+      throw std::runtime_error(path + ": cannot write the track plot");
     }
+    png_init_io(png, f);
+    png_set_IHDR(png, info, static_cast<png_uint_32>(w_), static_cast<png_uint_32>(h_), 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_filter(png, 0, PNG_FILTER_SUB);
+    png_set_compression_level(png, 3);
+    png_write_info(png, info);
+    for (int y = 0; y < h_; ++y) {
+      png_write_row(png, &px_[static_cast<std::size_t>(y) * static_cast<std::size_t>(w_) * 3]);
+    }
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    if (std::fclose(f) != 0) throw std::runtime_error(path + ": cannot write the track plot");
   }
-
  private:
   int w_, h_;
   std::vector<std::uint8_t> px_;
