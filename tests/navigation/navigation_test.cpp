@@ -181,12 +181,7 @@ TEST(Navigation, FollowLineMissionHoldsTheLines) {
 
 Scenario otterNavScenario(double duration_s) {
   Scenario sc = navScenario(duration_s);
-  VesselConfig& v = sc.vessels[0];
-  v.params.dynamics = Fossen3DofParams{};
-  v.params.actuators.rpm_max = kOtterRpmMax;
-  v.params.actuators.rpm_min = kOtterRpmMin;
-  v.params.actuators.dynamic = true;
-  v.control.gains.steering = SteeringMode::kDifferential;
+  test::useOtter(sc.vessels[0]);
   return sc;
 }
 

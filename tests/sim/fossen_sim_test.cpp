@@ -14,12 +14,7 @@ namespace {
 
 Scenario otterScenario(double duration_s) {
   Scenario sc = test::calmSea(duration_s, "otter");
-  VesselConfig& v = sc.vessels[0];
-  v.params.dynamics = Fossen3DofParams{};
-  v.params.actuators.rpm_max = kOtterRpmMax;
-  v.params.actuators.rpm_min = kOtterRpmMin;
-  v.params.actuators.dynamic = true;
-  v.control.gains.steering = SteeringMode::kDifferential;
+  test::useOtter(sc.vessels[0]);
   return sc;
 }
 

@@ -17,4 +17,14 @@ inline Scenario calmSea(double duration_s, const char* name = "test") {
   return sc;
 }
 
+/// Makes the vessel the Otter (fossen3dof) with its published rpm limits,
+/// propeller lag and differential steering, as the scenario loader's otter preset.
+inline void useOtter(VesselConfig& v) {
+  v.params.dynamics = Fossen3DofParams{};
+  v.params.actuators.rpm_max = kOtterRpmMax;
+  v.params.actuators.rpm_min = kOtterRpmMin;
+  v.params.actuators.dynamic = true;
+  v.control.gains.steering = SteeringMode::kDifferential;
+}
+
 }  // namespace asvsim::test

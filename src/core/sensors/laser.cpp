@@ -363,10 +363,7 @@ void scanLaser(const LaserParams& p, const World& world, const WaveState& waves,
     const auto& edges = world.map().coast.edges();
     for (const std::uint32_t e : sc.edges) {
       const Segment& seg = edges[e];
-      const Vec2 ab = seg.b - seg.a;
-      const double l2 = dot(ab, ab);
-      const double tc = l2 > 0.0 ? std::clamp(dot(o2 - seg.a, ab) / l2, 0.0, 1.0) : 0.0;
-      const double dist = norm(seg.a + tc * ab - o2);
+      const double dist = norm(closestOnSegment(o2, seg.a, seg.b) - o2);
       if (dist > r_max || dist < 1e-9) continue;
       const double aa = sensorAngle(seg.a);
       const double delta = wrapPi(sensorAngle(seg.b) - aa);

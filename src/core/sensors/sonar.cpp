@@ -188,10 +188,7 @@ SimTimeNs sweepSonar(const SonarParams& p, const World& world, const VesselPose&
   const auto& edges = world.map().coast.edges();
   for (const std::uint32_t e : sc.edges) {
     const Segment& seg = edges[e];
-    const Vec2 ab = seg.b - seg.a;
-    const double l2 = dot(ab, ab);
-    const double tc = l2 > 0.0 ? std::clamp(dot(o - seg.a, ab) / l2, 0.0, 1.0) : 0.0;
-    const double dist = norm(seg.a + tc * ab - o);
+    const double dist = norm(closestOnSegment(o, seg.a, seg.b) - o);
     if (dist > range + 1e-9) continue;
     auto crossLine = [&](int i) {
       const double t = raySegment(o, sc.u[static_cast<std::size_t>(i)], seg);
