@@ -27,7 +27,7 @@ find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 # the service adapters only (src/io/service); the core stays Qt-free
-find_package(Qt6 REQUIRED COMPONENTS Core Network)
+find_package(Qt6 REQUIRED COMPONENTS Core Network SerialBus)
 
 add_library(asvsim_warnings INTERFACE)
 target_compile_options(asvsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)

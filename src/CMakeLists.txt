@@ -10,9 +10,10 @@ target_link_libraries(asvsim_core PUBLIC Eigen3::Eigen
 target_compile_definitions(asvsim_core PRIVATE ASVSIM_SOURCE_DATA_DIR="${ASVSIM_SOURCE_DATA_DIR}")
 
 # io: recorders and Qt-free protocol codecs; every .cpp below src/io except the
-# Qt transports in src/io/service (their own library below).
+# Qt transports in src/io/service and the adapters' *_adapter.cpp (their own libraries below).
 file(GLOB_RECURSE ASVSIM_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp")
 list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "/io/service/")
+list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "_adapter\\.cpp$")
 list(REMOVE_ITEM ASVSIM_IO_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim_io STATIC ${ASVSIM_IO_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim::io ALIAS asvsim_io)
@@ -26,3 +27,12 @@ add_library(asvsim::service ALIAS asvsim_service)
 target_include_directories(asvsim_service PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(asvsim_service PUBLIC asvsim_io Qt6::Core Qt6::Network
                                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads asvsim_warnings)
+
+# adapters (issue 7): the Qt transports of src/io/nmea, src/io/can, src/io/ardupilot
+# over their Qt-free codecs in asvsim_io; each attaches to the service.
+file(GLOB_RECURSE ASVSIM_ADAPTER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*_adapter.cpp")
+add_library(asvsim_adapters STATIC ${ASVSIM_ADAPTER_SOURCES})
+add_library(asvsim::adapters ALIAS asvsim_adapters)
+target_include_directories(asvsim_adapters PUBLIC "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(asvsim_adapters PUBLIC asvsim_service Qt6::Core Qt6::Network Qt6::SerialBus
+                                      PRIVATE yaml-cpp nlohmann_json::nlohmann_json asvsim_warnings)

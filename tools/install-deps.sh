@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libgeographiclib-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev
   qt6-base-dev qt6-serialbus-dev libqt6serialbus6-bin
   libgtest-dev libgmock-dev libbenchmark-dev
+  gpsd gpsd-clients
   python3
 )
 

@@ -11,6 +11,7 @@
 
 #include <QCoreApplication>
 
+#include "asvsim/io/nmea/nmea_adapter.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
@@ -32,6 +33,11 @@ struct ServeArgs {
   bool bind_any = false;
   bool quiet = false;
   std::vector<std::string> overrides;
+  // adapters (issue 7)
+  std::vector<std::string> nmea;
+  double nmea_gps_hz = 1.0, nmea_heading_hz = 10.0, nmea_wind_hz = 1.0, nmea_depth_hz = 1.0, nmea_ais_hz = 0.0;
+  std::size_t nmea_vessel = 0;
+  double nmea_epoch = -1.0;
 };
 
 ServeArgs g_args;
@@ -65,6 +71,25 @@ CLI::App* addServeCommand(CLI::App& app) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   serve->add_flag("--quiet,-q", a.quiet, "No start line or event lines on stderr");
+  // NMEA 0183 out (docs/nmea.md)
+  serve->add_option("--nmea", a.nmea, "NMEA 0183 out: udp://HOST:PORT or tcp-listen://HOST:PORT (repeatable)")
+      ->type_name("URL")
+      ->allow_extra_args(false)
+      ->group("Adapters");
+  serve->add_option("--nmea-gps-hz", a.nmea_gps_hz, "GGA/RMC/VTG rate [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-heading-hz", a.nmea_heading_hz, "HDT rate [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-wind-hz", a.nmea_wind_hz, "MWV rate [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-depth-hz", a.nmea_depth_hz, "DPT rate [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-ais-hz", a.nmea_ais_hz, "AIS !AIVDM type 1 rate for the boats [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-vessel", a.nmea_vessel, "Index of the vessel whose sensors NMEA reports")
+      ->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-epoch", a.nmea_epoch, "UTC of simulated t=0 in Unix seconds (default: now)")
+      ->check(CLI::NonNegativeNumber)->group("Adapters");
   return serve;
 }
 
@@ -82,6 +107,16 @@ int runServeCommand(int argc, char** argv) {
       }
       opt.listen.push_back(addr);
     }
+    nmea::NmeaOptions nopt;
+    nopt.vessel = a.nmea_vessel;
+    nopt.gps_hz = a.nmea_gps_hz;
+    nopt.heading_hz = a.nmea_heading_hz;
+    nopt.wind_hz = a.nmea_wind_hz;
+    nopt.depth_hz = a.nmea_depth_hz;
+    nopt.ais_hz = a.nmea_ais_hz;
+    if (a.nmea_epoch >= 0.0) nopt.epoch_unix_s = a.nmea_epoch;
+    nopt.bind_any = a.bind_any;
+    for (const std::string& n : a.nmea) opt.adapters.push_back(nmea::makeNmeaAdapter(nmea::parseNmeaEndpoint(n), nopt));
   } catch (const service::ServiceError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;

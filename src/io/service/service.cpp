@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -70,7 +71,7 @@ struct TopicInfo {
   bool available;
 };
 constexpr TopicInfo kTopics[] = {
-    {"state", true},  {"environment", true}, {"events", true},
+    {"state", true},  {"environment", true}, {"events", true}, {"status", true},
     {"laser", false}, {"sonar_ping", false}, {"sonar_sweep", false}, {"gps", false},
 };
 
@@ -139,13 +140,14 @@ struct Driver {
   int priority = 0;
 };
 
-class Server {
+class Server : private AdapterHost {
  public:
   Server(const Scenario& scenario, const ServiceOptions& options)
       : scenario_(scenario), opt_(options), run_(withDuration(scenario, options)) {
     drivers_.resize(run_.state().vessels.size());
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
+    initial_state_ = run_.state();
   }
 
   ServiceReport run();
@@ -194,6 +196,19 @@ class Server {
 
   void writeEndpoints();
   void writeSummary();
+
+  // adapters (io/service/adapter.hpp)
+  const ScenarioRun& run() const override { return run_; }
+  void drive(std::size_t vessel, const std::string& source, std::optional<ActuatorCommand> command) override;
+  void step() override { stepOnce(); }
+  void reset() override;
+  void event(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail) override;
+  void log(const std::string& line) override {
+    if (!opt_.quiet) std::fprintf(stderr, "asvsim: serve: %s\n", line.c_str());
+  }
+  std::string peersLine() const;
+  void publishPeers();
+  SimState initial_state_;
 
   Scenario scenario_;
   ServiceOptions opt_;
@@ -502,6 +517,7 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
   for (const std::string& t : added) {
     if (t == "state") sendState(c);
     if (t == "environment") sendEnvironment(c);
+    if (t == "status") send(c, peersLine());
   }
 }
 
@@ -660,7 +676,11 @@ void Server::stepOnce() {
   run_.stepControlPeriod();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
   publishStates();
-  if (run_.controlPeriods() % env_every_ == 0) publishEnvironment();
+  for (auto& a : opt_.adapters) a->afterStep();
+  if (run_.controlPeriods() % env_every_ == 0) {
+    publishEnvironment();
+    publishPeers();
+  }
   flushAll();
   last_step_ns_ = monotonicNs();
   report_.timing.step_ms.add(static_cast<double>(last_step_ns_ - t_start) * 1e-6);
@@ -747,6 +767,71 @@ void Server::stop(const std::string& reason) {
   loop_.quit();
 }
 
+// ---- adapters ---------------------------------------------------------------------
+
+void Server::drive(std::size_t vessel, const std::string& source, std::optional<ActuatorCommand> command) {
+  if (vessel >= drivers_.size()) return;
+  std::optional<Driver>& d = drivers_[vessel];
+  if (!command) {
+    if (d && d->client_id == 0 && d->source == source) d.reset();
+    run_.setCommandOverride(vessel, std::nullopt);
+    return;
+  }
+  // an adapter drives like a client with id 0 and the highest priority: a native controller is displaced
+  if (!d || d->client_id != 0 || d->source != source) {
+    proto::Event e;
+    e.kind = d ? "controller_changed" : "controller_claimed";
+    e.t_s = run_.timeSeconds();
+    e.vessel = vessel;
+    e.client = source;
+    e.source = source;
+    e.detail = d ? "adapter took over from \"" + d->client + "\"" : "adapter";
+    d = Driver{0, source, source, std::numeric_limits<int>::max()};
+    publishEvent(e);
+  }
+  run_.setCommandOverride(vessel, *command);
+}
+
+void Server::reset() {
+  run_.mutableState() = initial_state_;
+  proto::Event e;
+  e.kind = "reset";
+  e.t_s = run_.timeSeconds();
+  e.detail = "the run was put back to its initial state";
+  publishEvent(e);
+}
+
+void Server::event(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail) {
+  proto::Event e;
+  e.kind = kind;
+  e.t_s = run_.timeSeconds();
+  e.vessel = vessel;
+  e.detail = detail;
+  publishEvent(e);
+}
+
+std::string Server::peersLine() const {
+  json list = json::array();
+  for (const auto& a : opt_.adapters) {
+    const AdapterStatus st = a->status();
+    list.push_back({{"kind", st.kind}, {"endpoint", st.endpoint}, {"up", st.up}, {"peers", st.peers},
+                    {"rx", st.rx}, {"tx", st.tx}, {"drops", st.drops}, {"last_error", st.last_error}});
+  }
+  json clients = json::array();
+  for (const auto& [id, c] : clients_)
+    if (!c->gone) clients.push_back({{"id", id}, {"name", c->name}, {"endpoint", c->endpoint}});
+  return json{{"type", "peers"}, {"t_s", run_.timeSeconds()}, {"clients", clients}, {"adapters", list}}.dump() + "\n";
+}
+
+void Server::publishPeers() {
+  std::string line;
+  for (auto& [id, c] : clients_) {
+    if (c->gone || !c->topics.count("status")) continue;
+    if (line.empty()) line = peersLine();
+    send(*c, line, true);
+  }
+}
+
 // ---- files ------------------------------------------------------------------------
 
 void Server::writeEndpoints() {
@@ -798,6 +883,7 @@ void Server::writeSummary() {
     vessels.push_back({{"name", run_.model().vessels[v].name}, {"final", final_state}});
   }
   j["vessels"] = vessels;
+  if (!report_.adapters.empty()) j["adapters"] = json::parse(peersLine())["adapters"];
   report_.summary_path = (fs::path(report_.run_dir) / "summary.json").string();
   writeFileAtomically(report_.summary_path, j.dump(2) + "\n");
 }
@@ -810,6 +896,11 @@ ServiceReport Server::run() {
     throw ServiceError("--speed: expected a positive number, found " + std::to_string(opt_.speed));
   report_.run_dir = prepareRunDir(opt_.run_dir);
   listenAll();
+  for (auto& a : opt_.adapters) {
+    if (a->ownsClock() && opt_.clock != ClockMode::kLockstep)
+      throw ServiceError(a->status().kind + " " + a->status().endpoint + " steps the simulation: it needs --clock lockstep");
+    a->start(*this);
+  }
 
   if (scenario_.outputs.timeseries) {
     for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
@@ -859,6 +950,10 @@ ServiceReport Server::run() {
 
   pacer_stop_ = true;
   if (pacer_.joinable()) pacer_.join();
+  for (auto& a : opt_.adapters) {
+    a->stop();
+    report_.adapters.push_back(a->status());
+  }
   qt_timer_.stop();
   fast_timer_.stop();
   // give the clients a moment to receive the `stopped` event, then close

@@ -13,12 +13,14 @@
 /// sonar and gps subscriptions slot in when the sensors land.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "asvsim/io/service/adapter.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
 namespace asvsim::service {
@@ -68,6 +70,9 @@ struct ServiceOptions {
   bool quiet = false;                 ///< no start line on stderr (the closing line is always printed)
   std::size_t skip_state_bytes = 256 * 1024;   ///< a client with more unsent bytes skips `state` messages
   std::size_t drop_client_bytes = 4 * 1024 * 1024;  ///< ... and is dropped beyond this
+  /// NMEA, CAN, ArduPilot adapters (io/service/adapter.hpp), started after the
+  /// listeners; one that owns the clock needs ClockMode::kLockstep.
+  std::vector<std::shared_ptr<Adapter>> adapters;
 };
 
 /// Running mean, standard deviation, min and max (Welford).
@@ -107,6 +112,7 @@ struct ServiceReport {
   std::uint64_t clients_accepted = 0, clients_dropped_slow = 0, protocol_errors = 0;
   std::uint64_t states_sent = 0, states_skipped = 0;
   std::string summary_path;     ///< RUN_DIR/summary.json
+  std::vector<AdapterStatus> adapters;  ///< each adapter's status at the end
 };
 
 /// Runs the service in the calling thread until the duration is reached, a

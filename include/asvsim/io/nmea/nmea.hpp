@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// NMEA 0183 sentences (pure codec, no Qt): GGA, RMC, VTG, HDT, MWV, DPT and
+/// AIS `!AIVDM` type 1 position reports, each a complete line with its
+/// checksum and CR LF. Formats after NMEA 0183 v4.10 as gpsd's documentation
+/// (gpsd.gitlab.io/gpsd/NMEA.html) and Raymond's "AIVDM/AIVDO protocol
+/// decoding" describe them. Units at this edge: degrees, knots, metres.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace asvsim::nmea {
+
+/// XOR of the bytes between '$' (or '!') and '*' (both excluded).
+std::uint8_t checksum(std::string_view body);
+/// "$" or "!" + body + "*HH\r\n".
+std::string sentence(char start, std::string_view body);
+/// True when `line` ("$...*HH" with or without CR LF) carries the right checksum.
+bool checksumValid(std::string_view line);
+
+/// UTC time of a fix: seconds since the Unix epoch (fractions kept).
+struct UtcTime {
+  double unix_s = 0.0;
+};
+
+struct Fix {
+  UtcTime time;
+  double lat_deg = 0.0, lon_deg = 0.0;
+  double sog_kn = 0.0;
+  double cog_deg = 0.0;   ///< true course over ground [0, 360)
+  double alt_m = 0.0;     ///< antenna altitude above mean sea level
+  int satellites = 10;
+  double hdop = 0.9;
+};
+
+std::string gga(const Fix& f, std::string_view talker = "GP");
+std::string rmc(const Fix& f, std::string_view talker = "GP");
+std::string vtg(const Fix& f, std::string_view talker = "GP");
+/// True heading [deg].
+std::string hdt(double heading_deg, std::string_view talker = "HE");
+/// Wind angle relative to the bow [deg, 0..360) and speed [kn]; `true_wind`
+/// selects reference T (true) instead of R (relative, apparent).
+std::string mwv(double angle_deg, double speed_kn, bool true_wind, std::string_view talker = "WI");
+/// Depth below the transducer [m] and the transducer's offset (negative: from the keel up).
+std::string dpt(double depth_m, double offset_m, std::string_view talker = "SD");
+
+/// AIS message 1 (Class A position report) fields (ITU-R M.1371-5 table 45).
+struct AisPosition {
+  std::uint32_t mmsi = 0;
+  int nav_status = 0;        ///< 0 under way using engine
+  double rot_deg_min = 0.0;  ///< rate of turn [deg/min]
+  double sog_kn = 0.0;
+  bool accurate = false;
+  double lon_deg = 0.0, lat_deg = 0.0;
+  double cog_deg = 0.0;
+  double heading_deg = 0.0;
+  int utc_second = 60;       ///< 60: not available
+};
+/// The 168-bit payload armoured in 6-bit ASCII (28 characters, 0 fill bits).
+std::string aisPayload(const AisPosition& p);
+/// One `!AIVDM,1,1,,A,<payload>,0*HH` line (channel A).
+std::string aivdm(const AisPosition& p, char channel = 'A');
+/// Decodes an armoured payload back to bits ('0'/'1' characters) for tests.
+std::string aisBits(std::string_view payload);
+
+}  // namespace asvsim::nmea

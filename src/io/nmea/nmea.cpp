@@ -1,0 +1,209 @@
+// NMEA 0183 and AIVDM encoding (pure, no Qt): see include/asvsim/io/nmea/nmea.hpp.
+
+#include "asvsim/io/nmea/nmea.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+namespace asvsim::nmea {
+namespace {
+
+double wrap360(double a) {
+  double w = std::fmod(a, 360.0);
+  if (w < 0.0) w += 360.0;
+  if (w >= 360.0) w = 0.0;
+  return w;
+}
+
+// "hhmmss.ss" and "ddmmyy" of a UTC time
+struct Clock {
+  char hms[48];
+  char dmy[40];
+};
+Clock clockOf(UtcTime t) {
+  Clock c{};
+  // centiseconds first so that 59.999 rounds to the next minute, not to "60.00"
+  const auto cs = static_cast<long long>(std::llround(t.unix_s * 100.0));
+  const std::time_t secs = static_cast<std::time_t>(cs / 100);
+  std::tm tm{};
+  gmtime_r(&secs, &tm);
+  std::snprintf(c.hms, sizeof c.hms, "%02d%02d%02d.%02lld", tm.tm_hour, tm.tm_min, tm.tm_sec, cs % 100);
+  std::snprintf(c.dmy, sizeof c.dmy, "%02d%02d%02d", tm.tm_mday, tm.tm_mon + 1, tm.tm_year % 100);
+  return c;
+}
+
+// ddmm.mmmmmm,N / dddmm.mmmmmm,E with 6 decimals of minutes (2 mm)
+std::string angle(double deg, int deg_digits, char pos, char neg) {
+  const char hemi = deg < 0.0 ? neg : pos;
+  const auto micro_min = static_cast<long long>(std::llround(std::fabs(deg) * 60.0 * 1e6));
+  const long long d = micro_min / (60LL * 1000000LL);
+  const long long rest = micro_min % (60LL * 1000000LL);
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%0*lld%02lld.%06lld,%c", deg_digits, d, rest / 1000000, rest % 1000000, hemi);
+  return buf;
+}
+
+// an angle in [0, 360) as text: wrapped after rounding, so 359.96 at 1 decimal reads 0.0, not 360.0
+std::string angleText(double deg, int decimals) {
+  const double k = std::pow(10.0, decimals);
+  double r = std::round(wrap360(deg) * k) / k;
+  if (r >= 360.0) r -= 360.0;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
+  return buf;
+}
+
+std::string num(double v, int decimals) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+}  // namespace
+
+std::uint8_t checksum(std::string_view body) {
+  std::uint8_t x = 0;
+  for (char c : body) x ^= static_cast<std::uint8_t>(c);
+  return x;
+}
+
+std::string sentence(char start, std::string_view body) {
+  char tail[8];
+  std::snprintf(tail, sizeof tail, "*%02X\r\n", checksum(body));
+  std::string s(1, start);
+  s.append(body);
+  s.append(tail);
+  return s;
+}
+
+bool checksumValid(std::string_view line) {
+  while (!line.empty() && (line.back() == '\r' || line.back() == '\n')) line.remove_suffix(1);
+  if (line.size() < 4 || (line[0] != '$' && line[0] != '!')) return false;
+  const std::size_t star = line.rfind('*');
+  if (star == std::string_view::npos || star + 3 != line.size()) return false;
+  unsigned v = 0;
+  if (std::sscanf(std::string(line.substr(star + 1)).c_str(), "%2X", &v) != 1) return false;
+  return checksum(line.substr(1, star - 1)) == v;
+}
+
+std::string gga(const Fix& f, std::string_view talker) {
+  const Clock c = clockOf(f.time);
+  std::string b(talker);
+  b += "GGA,";
+  b += c.hms;
+  b += "," + angle(f.lat_deg, 2, 'N', 'S') + "," + angle(f.lon_deg, 3, 'E', 'W');
+  char tail[64];
+  std::snprintf(tail, sizeof tail, ",1,%02d,%.1f,%.1f,M,0.0,M,,", f.satellites, f.hdop, f.alt_m);
+  b += tail;
+  return sentence('$', b);
+}
+
+std::string rmc(const Fix& f, std::string_view talker) {
+  const Clock c = clockOf(f.time);
+  std::string b(talker);
+  b += "RMC,";
+  b += c.hms;
+  b += ",A," + angle(f.lat_deg, 2, 'N', 'S') + "," + angle(f.lon_deg, 3, 'E', 'W') + ",";
+  b += num(f.sog_kn, 3) + "," + angleText(f.cog_deg, 2) + ",";
+  b += c.dmy;
+  b += ",,,A";
+  return sentence('$', b);
+}
+
+std::string vtg(const Fix& f, std::string_view talker) {
+  std::string b(talker);
+  b += "VTG," + angleText(f.cog_deg, 2) + ",T,,M," + num(f.sog_kn, 3) + ",N," + num(f.sog_kn * 1.852, 3) + ",K,A";
+  return sentence('$', b);
+}
+
+std::string hdt(double heading_deg, std::string_view talker) {
+  std::string b(talker);
+  b += "HDT," + angleText(heading_deg, 1) + ",T";
+  return sentence('$', b);
+}
+
+std::string mwv(double angle_deg, double speed_kn, bool true_wind, std::string_view talker) {
+  std::string b(talker);
+  b += "MWV," + angleText(angle_deg, 1) + (true_wind ? ",T," : ",R,") + num(speed_kn, 1) + ",N,A";
+  return sentence('$', b);
+}
+
+std::string dpt(double depth_m, double offset_m, std::string_view talker) {
+  std::string b(talker);
+  b += "DPT," + num(depth_m, 2) + "," + num(offset_m, 2) + ",";
+  return sentence('$', b);
+}
+
+// ---- AIS -----------------------------------------------------------------------
+
+namespace {
+
+class BitWriter {
+ public:
+  void put(std::uint64_t value, int bits) {
+    for (int i = bits - 1; i >= 0; --i) bits_.push_back(((value >> i) & 1U) != 0);
+  }
+  void putSigned(long long value, int bits) {
+    put(static_cast<std::uint64_t>(value) & ((std::uint64_t{1} << bits) - 1), bits);
+  }
+  std::string armour() const {
+    std::string out;
+    for (std::size_t i = 0; i < bits_.size(); i += 6) {
+      unsigned v = 0;
+      for (std::size_t k = 0; k < 6; ++k) v = (v << 1) | ((i + k < bits_.size() && bits_[i + k]) ? 1U : 0U);
+      out.push_back(static_cast<char>(v < 40 ? v + 48 : v + 56));
+    }
+    return out;
+  }
+  std::size_t size() const { return bits_.size(); }
+
+ private:
+  std::vector<bool> bits_;
+};
+
+}  // namespace
+
+std::string aisPayload(const AisPosition& p) {
+  BitWriter w;
+  w.put(1, 6);  // message type
+  w.put(0, 2);  // repeat indicator
+  w.put(p.mmsi & 0x3FFFFFFFU, 30);
+  w.put(static_cast<unsigned>(p.nav_status) & 0xFU, 4);
+  // rate of turn: ROT_AIS = 4.733 sqrt(|ROT|) with ROT's sign, saturating at +-126 (ITU-R M.1371-5)
+  long long rot = std::llround(4.733 * std::sqrt(std::fabs(p.rot_deg_min)));
+  if (rot > 126) rot = 126;
+  w.putSigned(p.rot_deg_min < 0.0 ? -rot : rot, 8);
+  w.put(static_cast<unsigned>(std::min(1022LL, std::llround(p.sog_kn * 10.0))), 10);
+  w.put(p.accurate ? 1 : 0, 1);
+  w.putSigned(std::llround(p.lon_deg * 600000.0), 28);
+  w.putSigned(std::llround(p.lat_deg * 600000.0), 27);
+  w.put(static_cast<unsigned>(std::llround(wrap360(p.cog_deg) * 10.0)) % 3600U, 12);
+  w.put(static_cast<unsigned>(std::llround(wrap360(p.heading_deg))) % 360U, 9);
+  w.put(static_cast<unsigned>(p.utc_second) & 0x3FU, 6);
+  w.put(0, 2);   // manoeuvre indicator: not available
+  w.put(0, 3);   // spare
+  w.put(0, 1);   // RAIM
+  w.put(0, 19);  // radio status (SOTDMA state, unused here)
+  return w.armour();
+}
+
+std::string aivdm(const AisPosition& p, char channel) {
+  std::string b = "AIVDM,1,1,,";
+  b.push_back(channel);
+  b += "," + aisPayload(p) + ",0";  // 168 bits = 28 characters exactly: 0 fill bits
+  return sentence('!', b);
+}
+
+std::string aisBits(std::string_view payload) {
+  std::string bits;
+  for (char c : payload) {
+    int v = static_cast<unsigned char>(c) - 48;
+    if (v > 40) v -= 8;
+    for (int i = 5; i >= 0; --i) bits.push_back(((v >> i) & 1) ? '1' : '0');
+  }
+  return bits;
+}
+
+}  // namespace asvsim::nmea

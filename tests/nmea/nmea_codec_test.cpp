@@ -1,0 +1,104 @@
+// NMEA 0183 and AIVDM codec: checksums against sentences from the NMEA
+// literature, field layout, and AIS bit fields against a published report.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "asvsim/io/nmea/nmea.hpp"
+
+namespace asvsim::nmea {
+namespace {
+
+// the classic examples (NMEA 0183 references, gpsd's NMEA.html)
+TEST(NmeaChecksum, KnownSentences) {
+  EXPECT_TRUE(checksumValid("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47"));
+  EXPECT_TRUE(checksumValid("$GPRMC,123519,A,4807.038,N,01131.000,E,022.4,084.4,230394,003.1,W*6A\r\n"));
+  EXPECT_TRUE(checksumValid("!AIVDM,1,1,,B,177KQJ5000G?tO`K>RA1wUbN0TKH,0*5C"));
+  EXPECT_FALSE(checksumValid("$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*48"));
+  EXPECT_FALSE(checksumValid("$GPGGA,123519*4"));
+  EXPECT_EQ(sentence('$', "GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"),
+            "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n");
+}
+
+Fix livorno() {
+  Fix f;
+  f.time.unix_s = 764426119.5;  // 1994-03-23 12:35:19.5 UTC
+  f.lat_deg = 43.0 + 30.123456 / 60.0;
+  f.lon_deg = 10.0 + 17.5 / 60.0;
+  f.sog_kn = 3.5;
+  f.cog_deg = 84.4;
+  return f;
+}
+
+TEST(NmeaSentences, GgaRmcVtgFields) {
+  const Fix f = livorno();
+  const std::string g = gga(f);
+  EXPECT_EQ(g.substr(0, 51), "$GPGGA,123519.50,4330.123456,N,01017.500000,E,1,10,");
+  EXPECT_TRUE(checksumValid(g));
+  EXPECT_EQ(g.substr(g.size() - 2), "\r\n");
+  const std::string r = rmc(f);
+  EXPECT_NE(r.find("$GPRMC,123519.50,A,4330.123456,N,01017.500000,E,3.500,84.40,230394,,,A*"), std::string::npos) << r;
+  EXPECT_TRUE(checksumValid(r));
+  const std::string v = vtg(f);
+  EXPECT_NE(v.find("$GPVTG,84.40,T,,M,3.500,N,6.482,K,A*"), std::string::npos) << v;
+  EXPECT_TRUE(checksumValid(v));
+  // southern and western hemispheres, and minutes that round up to a whole degree
+  Fix s = f;
+  s.lat_deg = -(12.0 + 59.9999999 / 60.0);
+  s.lon_deg = -0.5;
+  const std::string gs = gga(s);
+  EXPECT_NE(gs.find(",1300.000000,S,00030.000000,W,"), std::string::npos) << gs;
+}
+
+TEST(NmeaSentences, HeadingWindDepth) {
+  EXPECT_EQ(hdt(274.07), sentence('$', "HEHDT,274.1,T"));
+  EXPECT_EQ(hdt(-0.04), sentence('$', "HEHDT,0.0,T"));
+  EXPECT_EQ(hdt(359.96), sentence('$', "HEHDT,0.0,T"));
+  EXPECT_EQ(mwv(-30.0, 12.34, false), sentence('$', "WIMWV,330.0,R,12.3,N,A"));
+  EXPECT_EQ(mwv(45.0, 10.0, true), sentence('$', "WIMWV,45.0,T,10.0,N,A"));
+  EXPECT_EQ(dpt(12.345, -0.3), sentence('$', "SDDPT,12.35,-0.30,"));
+  EXPECT_EQ(hdt(10.0, "II"), sentence('$', "IIHDT,10.0,T"));
+}
+
+// Raymond, "AIVDM/AIVDO protocol decoding": !AIVDM,1,1,,B,177KQJ5000G?tO`K>RA1wUbN0TKH,0*5C
+// MMSI 477553000, status 5 (moored), SOG 0, lon -122.345832, lat 47.582833, COG 51.0, heading 181
+unsigned field(const std::string& bits, std::size_t from, std::size_t len) {
+  return static_cast<unsigned>(std::stoul(bits.substr(from, len), nullptr, 2));
+}
+
+TEST(Ais, Type1FieldsMatchAPublishedReport) {
+  const std::string known = aisBits("177KQJ5000G?tO`K>RA1wUbN0TKH");
+  ASSERT_EQ(known.size(), 168u);
+  EXPECT_EQ(field(known, 0, 6), 1u);
+  EXPECT_EQ(field(known, 8, 30), 477553000u);
+  AisPosition p;
+  p.mmsi = 477553000;
+  p.nav_status = 5;
+  p.sog_kn = 0.0;
+  p.lon_deg = -122.3458333;  // the report's raw -73407500 / 600000 (published rounded to -122.345832)
+  p.lat_deg = 47.582833;
+  p.cog_deg = 51.0;
+  p.heading_deg = 181.0;
+  p.utc_second = field(known, 137, 6);
+  const std::string ours = aisBits(aisPayload(p));
+  ASSERT_EQ(ours.size(), 168u);
+  EXPECT_EQ(ours.substr(0, 42), known.substr(0, 42));     // type, repeat, MMSI, status
+  EXPECT_EQ(ours.substr(50, 93), known.substr(50, 93));   // SOG, accuracy, lon, lat, COG, heading, second
+  const std::string line = aivdm(p);
+  EXPECT_TRUE(checksumValid(line));
+  EXPECT_EQ(line.substr(0, 14), "!AIVDM,1,1,,A,");
+  EXPECT_NE(line.find(",0*"), std::string::npos);  // 0 fill bits
+}
+
+TEST(Ais, ArmouringCoversTheWholeAlphabet) {
+  // 6-bit values 0..63 map to '0'..'W' and '`'..'w'
+  AisPosition p;
+  p.mmsi = 0x3FFFFFFF;
+  const std::string payload = aisPayload(p);
+  for (char c : payload) EXPECT_TRUE((c >= '0' && c <= 'W') || (c >= '`' && c <= 'w')) << c;
+  EXPECT_EQ(field(aisBits(payload), 8, 30), 0x3FFFFFFFu);
+}
+
+}  // namespace
+}  // namespace asvsim::nmea
