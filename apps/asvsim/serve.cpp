@@ -11,6 +11,7 @@
 
 #include <QCoreApplication>
 
+#include "asvsim/io/can/can_adapter.hpp"
 #include "asvsim/io/nmea/nmea_adapter.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
@@ -38,6 +39,9 @@ struct ServeArgs {
   double nmea_gps_hz = 1.0, nmea_heading_hz = 10.0, nmea_wind_hz = 1.0, nmea_depth_hz = 1.0, nmea_ais_hz = 0.0;
   std::size_t nmea_vessel = 0;
   double nmea_epoch = -1.0;
+  std::vector<std::string> can;
+  std::string can_config;
+  double can_timeout_s = -1.0;
 };
 
 ServeArgs g_args;
@@ -90,6 +94,14 @@ CLI::App* addServeCommand(CLI::App& app) {
       ->capture_default_str()->group("Adapters");
   serve->add_option("--nmea-epoch", a.nmea_epoch, "UTC of simulated t=0 in Unix seconds (default: now)")
       ->check(CLI::NonNegativeNumber)->group("Adapters");
+  // CAN bus, hybrid configuration (docs/can.md)
+  serve->add_option("--can", a.can, "CAN bus: PLUGIN:INTERFACE, e.g. socketcan:can0, virtualcan:can0 (repeatable)")
+      ->type_name("BUS")
+      ->allow_extra_args(false)
+      ->group("Adapters");
+  serve->add_option("--can-config", a.can_config, "CAN frame layout override (YAML, docs/can.md)")->group("Adapters");
+  serve->add_option("--can-timeout", a.can_timeout_s, "Commands older than this stop the motors [s]")
+      ->check(CLI::PositiveNumber)->group("Adapters");
   return serve;
 }
 
@@ -117,8 +129,16 @@ int runServeCommand(int argc, char** argv) {
     if (a.nmea_epoch >= 0.0) nopt.epoch_unix_s = a.nmea_epoch;
     nopt.bind_any = a.bind_any;
     for (const std::string& n : a.nmea) opt.adapters.push_back(nmea::makeNmeaAdapter(nmea::parseNmeaEndpoint(n), nopt));
+    if (!a.can.empty()) {
+      can::CanLayout layout = a.can_config.empty() ? can::defaultCanLayout() : can::loadCanLayout(a.can_config);
+      if (a.can_timeout_s > 0.0) layout.command_timeout_s = a.can_timeout_s;
+      for (const std::string& c : a.can) opt.adapters.push_back(can::makeCanAdapter(can::parseCanEndpoint(c), layout));
+    }
   } catch (const service::ServiceError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const can::CanConfigError& e) {
+    std::fprintf(stderr, "asvsim: error: --can-config %s\n", e.what());
     return kExitBadInput;
   }
   opt.clock = a.clock == "fast"       ? service::ClockMode::kFast

@@ -1,0 +1,162 @@
+// CAN transport (Qt SerialBus) over the codec in can_codec.cpp.
+
+#include "asvsim/io/can/can_adapter.hpp"
+
+#include <cstdio>
+
+#include <QCanBus>
+#include <QCanBusDevice>
+#include <QCanBusFrame>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/io/service/service.hpp"
+
+namespace asvsim::can {
+namespace {
+
+using service::ServiceError;
+
+class CanAdapter final : public service::Adapter {
+ public:
+  CanAdapter(CanEndpoint ep, CanLayout layout) : ep_(std::move(ep)), layout_(std::move(layout)) {}
+
+  void start(service::AdapterHost& host) override {
+    host_ = &host;
+    if (layout_.vessel >= host.run().model().vessels.size())
+      throw ServiceError("--can: vessel " + std::to_string(layout_.vessel) + " is not in the scenario");
+    QString err;
+    const QStringList plugins = QCanBus::instance()->plugins();
+    if (!plugins.contains(QString::fromStdString(ep_.plugin)))
+      throw ServiceError("--can " + ep_.text + ": no CAN plugin \"" + ep_.plugin + "\"; installed: " +
+                         plugins.join(", ").toStdString());
+    device_.reset(QCanBus::instance()->createDevice(QString::fromStdString(ep_.plugin),
+                                                    QString::fromStdString(ep_.interface_name), &err));
+    if (!device_) throw ServiceError("--can " + ep_.text + ": " + err.toStdString());
+    if (device_->error() != QCanBusDevice::NoError)
+      throw ServiceError("--can " + ep_.text + ": " + device_->errorString().toStdString());
+    QObject::connect(device_.get(), &QCanBusDevice::framesReceived, device_.get(), [this] { onFrames(); });
+    QObject::connect(device_.get(), &QCanBusDevice::errorOccurred, device_.get(), [this](QCanBusDevice::CanBusError) {
+      last_error_ = device_->errorString().toStdString();
+      host_->log("can " + ep_.text + ": " + last_error_);
+    });
+    QObject::connect(device_.get(), &QCanBusDevice::stateChanged, device_.get(), [this](QCanBusDevice::CanBusDeviceState s) {
+      if (s == QCanBusDevice::ConnectedState) host_->log("can " + ep_.text + ": connected");
+      if (s == QCanBusDevice::UnconnectedState && !stopping_) {
+        last_error_ = "the bus disconnected";
+        host_->log("can " + ep_.text + ": disconnected");
+      }
+    });
+    if (!device_->connectDevice())
+      throw ServiceError("--can " + ep_.text + ": cannot connect: " + device_->errorString().toStdString());
+  }
+
+  void afterStep() override {
+    const ScenarioRun& run = host_->run();
+    const double t = run.timeSeconds();
+    // the command timeout runs in simulated time, so it means the same at any --speed
+    if (have_command_ && !timed_out_ && t - last_command_t_ > layout_.command_timeout_s + 1e-9) {
+      timed_out_ = true;
+      host_->drive(layout_.vessel, "can", ActuatorCommand{});
+      host_->event("command_timeout", layout_.vessel,
+                   "no CAN command for " + std::to_string(t - last_command_t_) + " s (limit " +
+                       std::to_string(layout_.command_timeout_s) + " s): motors and rudder set to 0");
+    }
+    if (!device_ || device_->state() != QCanBusDevice::ConnectedState) return;
+    const Sample s = run.sample(layout_.vessel);
+    VesselCanState st;
+    st.lat_deg = s.lat_deg;
+    st.lon_deg = s.lon_deg;
+    st.heading_deg = s.heading_deg;
+    st.surge_mps = s.u_mps;
+    st.yaw_rate_dps = s.r_dps;
+    st.flow_mps = s.uflow_mps;
+    st.pitch_deg = s.pitch_deg;
+    st.roll_deg = s.roll_deg;
+    st.t_s = s.t_s;
+    for (const Frame& f : encodeState(layout_, st)) {
+      QCanBusFrame q(f.id, QByteArray(reinterpret_cast<const char*>(f.payload.data()), static_cast<qsizetype>(f.payload.size())));
+      q.setExtendedFrameFormat(f.extended);
+      if (device_->writeFrame(q)) ++tx_;
+      else last_error_ = "write failed: " + device_->errorString().toStdString();
+    }
+  }
+
+  void stop() override {
+    stopping_ = true;
+    if (device_ && device_->state() != QCanBusDevice::UnconnectedState) device_->disconnectDevice();
+  }
+
+  service::AdapterStatus status() const override {
+    service::AdapterStatus st;
+    st.kind = "can";
+    st.endpoint = ep_.text;
+    st.up = device_ && device_->state() == QCanBusDevice::ConnectedState;
+    // a bus has no addresses: the peer is "the navigation" while its commands are fresh
+    if (have_command_ && !timed_out_) st.peers.push_back("navigation (command id " + std::to_string(layout_.command.id) + ")");
+    st.rx = rx_;
+    st.tx = tx_;
+    st.drops = drops_;
+    st.last_error = last_error_;
+    return st;
+  }
+
+ private:
+  void onFrames() {
+    for (const QCanBusFrame& f : device_->readAllFrames()) {
+      if (f.frameType() != QCanBusFrame::DataFrame) continue;
+      const QByteArray b = f.payload();
+      const Payload p(b.begin(), b.end());
+      Reject why = Reject::kNone;
+      const auto cmd = decodeCommand(layout_, f.frameId(), f.hasExtendedFrameFormat(), p, &why);
+      if (!cmd) {
+        // our own state frames are not echoed by the plugins; anything else on the bus is someone else's traffic
+        ++drops_;
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "frame id 0x%X with %d bytes dropped: %s", f.frameId(), static_cast<int>(b.size()),
+                      why == Reject::kWrongId ? "not the command id" : "wrong length");
+        last_error_ = buf;
+        if (drops_ <= 5 || drops_ % 1000 == 0) host_->log("can " + ep_.text + ": " + last_error_ + " (" + std::to_string(drops_) + " so far)");
+        continue;
+      }
+      ++rx_;
+      if (timed_out_) host_->event("command_resumed", layout_.vessel, "CAN commands are arriving again");
+      timed_out_ = false;
+      have_command_ = true;
+      last_command_t_ = host_->run().timeSeconds();
+      host_->drive(layout_.vessel, "can", ActuatorCommand{degToRad(cmd->rudder_deg), cmd->nl_rpm, cmd->nr_rpm});
+    }
+  }
+
+  struct DeviceDeleter {
+    void operator()(QCanBusDevice* d) const { delete d; }
+  };
+
+  CanEndpoint ep_;
+  CanLayout layout_;
+  service::AdapterHost* host_ = nullptr;
+  std::unique_ptr<QCanBusDevice, DeviceDeleter> device_;
+  bool have_command_ = false, timed_out_ = false, stopping_ = false;
+  double last_command_t_ = 0.0;
+  std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0;
+  std::string last_error_;
+};
+
+}  // namespace
+
+CanEndpoint parseCanEndpoint(std::string_view text) {
+  CanEndpoint ep;
+  ep.text = std::string(text);
+  const std::size_t colon = text.find(':');
+  if (colon == std::string_view::npos || colon == 0 || colon + 1 == text.size())
+    throw ServiceError("--can " + ep.text + ": expected PLUGIN:INTERFACE, e.g. socketcan:can0 or virtualcan:can0");
+  ep.plugin = std::string(text.substr(0, colon));
+  ep.interface_name = std::string(text.substr(colon + 1));
+  return ep;
+}
+
+std::shared_ptr<service::Adapter> makeCanAdapter(const CanEndpoint& endpoint, const CanLayout& layout) {
+  validate(layout);
+  return std::make_shared<CanAdapter>(endpoint, layout);
+}
+
+}  // namespace asvsim::can
