@@ -11,6 +11,7 @@
 
 #include <QCoreApplication>
 
+#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
 #include "asvsim/io/can/can_adapter.hpp"
 #include "asvsim/io/nmea/nmea_adapter.hpp"
 #include "asvsim/io/service/service.hpp"
@@ -42,6 +43,13 @@ struct ServeArgs {
   std::vector<std::string> can;
   std::string can_config;
   double can_timeout_s = -1.0;
+  std::string ardupilot;
+  double ardupilot_rate = 1200.0;
+  std::string ardupilot_mode = "skid";
+  std::vector<int> ardupilot_channels;
+  std::vector<double> ardupilot_pwm;
+  std::vector<std::string> ardupilot_reverse;
+  double ardupilot_max_rpm = 1000.0, ardupilot_max_rudder = 30.0;
 };
 
 ServeArgs g_args;
@@ -102,6 +110,24 @@ CLI::App* addServeCommand(CLI::App& app) {
   serve->add_option("--can-config", a.can_config, "CAN frame layout override (YAML, docs/can.md)")->group("Adapters");
   serve->add_option("--can-timeout", a.can_timeout_s, "Commands older than this stop the motors [s]")
       ->check(CLI::PositiveNumber)->group("Adapters");
+  // ArduPilot SITL JSON backend (docs/ardupilot.md)
+  serve->add_option("--ardupilot", a.ardupilot, "ArduPilot SITL JSON backend: udp://HOST:PORT (implies --clock lockstep)")
+      ->type_name("URL")->group("Adapters");
+  serve->add_option("--ardupilot-rate", a.ardupilot_rate, "Physics rate = SITL's SIM_RATE_HZ [Hz]")
+      ->check(CLI::Range(1.0, 100000.0))->capture_default_str()->group("Adapters");
+  serve->add_option("--ardupilot-mode", a.ardupilot_mode, "skid (throttle left/right) | throttle-steering")
+      ->check(CLI::IsMember({"skid", "throttle-steering"}))->capture_default_str()->group("Adapters");
+  serve->add_option("--ardupilot-channels", a.ardupilot_channels,
+                    "1-based servo channels: LEFT,RIGHT (skid; default 1,3) or STEERING,THROTTLE (default 1,3)")
+      ->delimiter(',')->expected(2)->group("Adapters");
+  serve->add_option("--ardupilot-pwm", a.ardupilot_pwm, "MIN,TRIM,MAX [us] (default 1000,1500,2000)")
+      ->delimiter(',')->expected(3)->group("Adapters");
+  serve->add_option("--ardupilot-reverse", a.ardupilot_reverse, "Reverse outputs: left,right,throttle,steering")
+      ->delimiter(',')->check(CLI::IsMember({"left", "right", "throttle", "steering"}))->group("Adapters");
+  serve->add_option("--ardupilot-max-rpm", a.ardupilot_max_rpm, "Propeller speed at full throttle [rpm]")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--ardupilot-max-rudder", a.ardupilot_max_rudder, "Rudder at full steering [deg]")
+      ->check(CLI::PositiveNumber)->capture_default_str()->group("Adapters");
   return serve;
 }
 
@@ -134,6 +160,36 @@ int runServeCommand(int argc, char** argv) {
       if (a.can_timeout_s > 0.0) layout.command_timeout_s = a.can_timeout_s;
       for (const std::string& c : a.can) opt.adapters.push_back(can::makeCanAdapter(can::parseCanEndpoint(c), layout));
     }
+    if (!a.ardupilot.empty()) {
+      ardupilot::ArduPilotOptions ao;
+      ardupilot::parseArduPilotEndpoint(a.ardupilot, ao);
+      ao.bind_any = a.bind_any;
+      ardupilot::PwmMapping& m = ao.mapping;
+      m.mode = a.ardupilot_mode == "skid" ? ardupilot::PwmMapping::Mode::kSkidSteer
+                                          : ardupilot::PwmMapping::Mode::kThrottleSteering;
+      if (a.ardupilot_channels.size() == 2) {
+        for (int c : a.ardupilot_channels)
+          if (c < 1 || c > 32) throw service::ServiceError("--ardupilot-channels: expected channels in [1, 32]");
+        m.left_channel = m.steering_channel = a.ardupilot_channels[0] - 1;
+        m.right_channel = m.throttle_channel = a.ardupilot_channels[1] - 1;
+      }
+      if (a.ardupilot_pwm.size() == 3) {
+        m.pwm_min = a.ardupilot_pwm[0];
+        m.pwm_trim = a.ardupilot_pwm[1];
+        m.pwm_max = a.ardupilot_pwm[2];
+        if (!(m.pwm_min < m.pwm_trim && m.pwm_trim < m.pwm_max))
+          throw service::ServiceError("--ardupilot-pwm: expected MIN < TRIM < MAX");
+      }
+      for (const std::string& r : a.ardupilot_reverse) {
+        if (r == "left") m.reverse_left = true;
+        if (r == "right") m.reverse_right = true;
+        if (r == "throttle") m.reverse_throttle = true;
+        if (r == "steering") m.reverse_steering = true;
+      }
+      m.max_rpm = a.ardupilot_max_rpm;
+      m.max_rudder_deg = a.ardupilot_max_rudder;
+      opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+    }
   } catch (const service::ServiceError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;
@@ -144,6 +200,8 @@ int runServeCommand(int argc, char** argv) {
   opt.clock = a.clock == "fast"       ? service::ClockMode::kFast
               : a.clock == "lockstep" ? service::ClockMode::kLockstep
                                       : service::ClockMode::kRealtime;
+  // ArduPilot's frames are the clock
+  if (!a.ardupilot.empty()) opt.clock = service::ClockMode::kLockstep;
   opt.pacer = a.pacer == "qtimer" ? service::Pacer::kQtTimer : service::Pacer::kThread;
   opt.speed = a.speed;
   opt.run_dir = a.run_dir;
@@ -155,6 +213,7 @@ int runServeCommand(int argc, char** argv) {
   Scenario scenario;
   try {
     scenario = loadScenario(a.scenario, a.overrides);
+    if (!a.ardupilot.empty()) ardupilot::prepareScenarioForArduPilot(scenario, a.ardupilot_rate);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;

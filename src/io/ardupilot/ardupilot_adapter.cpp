@@ -1,0 +1,206 @@
+// ArduPilot SITL JSON transport (Qt Network, UDP) over the codec in sim_json.cpp.
+
+#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+#include <QHostAddress>
+#include <QNetworkDatagram>
+#include <QUdpSocket>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/io/service/service.hpp"
+
+namespace asvsim::ardupilot {
+namespace {
+
+using service::ServiceError;
+constexpr double kGravity = 9.80665;
+
+class ArduPilotAdapter final : public service::Adapter {
+ public:
+  explicit ArduPilotAdapter(ArduPilotOptions o) : opt_(std::move(o)) {}
+
+  bool ownsClock() const override { return true; }
+
+  void start(service::AdapterHost& host) override {
+    host_ = &host;
+    if (opt_.vessel >= host.run().model().vessels.size())
+      throw ServiceError("--ardupilot: vessel " + std::to_string(opt_.vessel) + " is not in the scenario");
+    QHostAddress addr;
+    if (opt_.host == "localhost") addr = QHostAddress(QHostAddress::LocalHost);
+    else if (!addr.setAddress(QString::fromStdString(opt_.host)))
+      throw ServiceError("--ardupilot " + opt_.text + ": \"" + opt_.host + "\" is not an IP address");
+    if (!addr.isLoopback() && !opt_.bind_any)
+      throw ServiceError("--ardupilot " + opt_.text + ": " + opt_.host +
+                         " is not a loopback address; pass --bind-any to listen on it");
+    sock_ = std::make_unique<QUdpSocket>();
+    if (!sock_->bind(addr, opt_.port))
+      throw ServiceError("--ardupilot " + opt_.text + ": cannot bind: " + sock_->errorString().toStdString());
+    bound_ = "udp://" + opt_.host + ":" + std::to_string(sock_->localPort());
+    QObject::connect(sock_.get(), &QUdpSocket::readyRead, sock_.get(), [this] { onReadable(); });
+    period_ns_ = host.run().model().control_period_ns;
+  }
+
+  void stop() override {
+    if (sock_) sock_->close();
+  }
+
+  service::AdapterStatus status() const override {
+    service::AdapterStatus st;
+    st.kind = "ardupilot";
+    st.endpoint = bound_.empty() ? opt_.text : bound_;
+    st.up = sock_ && sock_->state() == QAbstractSocket::BoundState;
+    if (!peer_.empty()) st.peers.push_back(peer_);
+    st.rx = rx_;
+    st.tx = tx_;
+    st.drops = drops_;
+    st.last_error = last_error_;
+    return st;
+  }
+
+ private:
+  void onReadable() {
+    while (sock_->hasPendingDatagrams()) {
+      const QNetworkDatagram d = sock_->receiveDatagram();
+      const QByteArray b = d.data();
+      PacketError why = PacketError::kNone;
+      const auto pkt = decodeServoPacket(reinterpret_cast<const std::uint8_t*>(b.constData()),
+                                         static_cast<std::size_t>(b.size()), &why);
+      if (!pkt) {
+        ++drops_;
+        last_error_ = std::to_string(b.size()) + "-byte datagram from " + d.senderAddress().toString().toStdString() +
+                      (why == PacketError::kSize ? " dropped: expected 40 (16 channels) or 72 (32 channels) bytes"
+                                                 : " dropped: wrong magic for its size (expected 18458 or 29569)");
+        if (drops_ <= 5 || drops_ % 1000 == 0) host_->log("ardupilot: " + last_error_);
+        continue;
+      }
+      ++rx_;
+      const std::string peer = d.senderAddress().toString().toStdString() + ":" + std::to_string(d.senderPort());
+      if (peer != peer_) host_->log("ardupilot: SITL at " + peer);
+      peer_ = peer;
+      onPacket(*pkt);
+      if (stopped()) return;
+      const std::string reply = encodeStateJson(state());
+      if (sock_->writeDatagram(reply.data(), static_cast<qint64>(reply.size()), d.senderAddress(), static_cast<quint16>(d.senderPort())) < 0)
+        last_error_ = "reply failed: " + sock_->errorString().toStdString();
+      else
+        ++tx_;
+    }
+  }
+
+  bool stopped() const { return host_->run().done(); }
+
+  void onPacket(const ServoPacket& p) {
+    if (have_frame_ && p.frame_count == last_frame_) return;  // a resend: same answer, no step
+    if (have_frame_ && p.frame_count < last_frame_) {
+      // SITL restarted: the vessel starts over with it
+      host_->reset();
+      host_->event("ardupilot_restart", opt_.vessel,
+                   "frame count went back from " + std::to_string(last_frame_) + " to " + std::to_string(p.frame_count) +
+                       ": the run was reset");
+      target_ns_ = host_->run().state().t_ns;
+      prev_valid_ = false;
+    }
+    if (!have_frame_) target_ns_ = host_->run().state().t_ns;
+    have_frame_ = true;
+    last_frame_ = p.frame_count;
+    host_->drive(opt_.vessel, "ardupilot", mapServos(opt_.mapping, p));
+    // 1/frame_rate of simulated time per frame; with frame_rate = 1/control period, exactly one period
+    const double rate = p.frame_rate > 0 ? p.frame_rate : 1e9 / static_cast<double>(period_ns_);
+    target_ns_ += static_cast<SimTimeNs>(std::llround(1e9 / rate));
+    if (p.frame_rate > 0 && std::llabs(std::llround(1e9 / rate) - period_ns_) > 1000 && !rate_warned_) {
+      rate_warned_ = true;
+      last_error_ = "SITL frame_rate " + std::to_string(p.frame_rate) + " Hz differs from the physics rate " +
+                    std::to_string(1e9 / static_cast<double>(period_ns_)) + " Hz (--ardupilot-rate); stepping whole periods";
+      host_->log("ardupilot: " + last_error_);
+    }
+    while (!stopped() && host_->run().state().t_ns + period_ns_ / 2 <= target_ns_) host_->step();
+  }
+
+  JsonState state() {
+    const ScenarioRun& run = host_->run();
+    const VesselState& v = run.state().vessels[opt_.vessel];
+    const double t = run.timeSeconds();
+    JsonState s;
+    s.timestamp_s = t;
+    s.position = {v.x_m, v.y_m, 0.0};
+    s.velocity = {v.vn_mps, v.ve_mps, 0.0};
+    // yaw in [-pi, pi), ArduPilot's convention for Euler angles
+    const double yaw = std::remainder(v.psi_rad, 2.0 * kPi);
+    s.attitude = {v.roll_rad, v.pitch_rad, yaw};
+    s.quaternion = quaternionFromEuler(v.roll_rad, v.pitch_rad, v.psi_rad);
+    // rates and accelerations by differences over the last frame (the yaw rate is the model's own)
+    double an = 0.0, ae = 0.0, p = 0.0, q = 0.0;
+    if (prev_valid_ && t > prev_t_) {
+      const double dt = t - prev_t_;
+      an = (v.vn_mps - prev_vn_) / dt;
+      ae = (v.ve_mps - prev_ve_) / dt;
+      p = (v.roll_rad - prev_roll_) / dt;
+      q = (v.pitch_rad - prev_pitch_) / dt;
+    }
+    if (!(prev_valid_ && t == prev_t_)) {
+      prev_an_ = an, prev_ae_ = ae, prev_p_ = p, prev_q_ = q;
+    }
+    prev_valid_ = true;
+    prev_t_ = t;
+    prev_vn_ = v.vn_mps;
+    prev_ve_ = v.ve_mps;
+    prev_roll_ = v.roll_rad;
+    prev_pitch_ = v.pitch_rad;
+    s.gyro = {prev_p_, prev_q_, v.nu_r.r};
+    // specific force f = R^T (a - g), g = (0, 0, g) in NED: at rest and level (0, 0, -g)
+    const double fn = prev_an_, fe = prev_ae_, fd = -kGravity;
+    const double cr = std::cos(v.roll_rad), sr = std::sin(v.roll_rad);
+    const double cp = std::cos(v.pitch_rad), sp = std::sin(v.pitch_rad);
+    const double cy = std::cos(v.psi_rad), sy = std::sin(v.psi_rad);
+    // rows of R^T (R = Rz(yaw) Ry(pitch) Rx(roll), body to NED)
+    s.accel_body = {cp * cy * fn + cp * sy * fe - sp * fd,
+                    (sr * sp * cy - cr * sy) * fn + (sr * sp * sy + cr * cy) * fe + sr * cp * fd,
+                    (cr * sp * cy + sr * sy) * fn + (cr * sp * sy - sr * cy) * fe + cr * cp * fd};
+    return s;
+  }
+
+  ArduPilotOptions opt_;
+  service::AdapterHost* host_ = nullptr;
+  std::unique_ptr<QUdpSocket> sock_;
+  std::string bound_, peer_, last_error_;
+  SimTimeNs period_ns_ = 0, target_ns_ = 0;
+  bool have_frame_ = false, rate_warned_ = false;
+  std::uint32_t last_frame_ = 0;
+  std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0;
+  bool prev_valid_ = false;
+  double prev_t_ = 0.0, prev_vn_ = 0.0, prev_ve_ = 0.0, prev_roll_ = 0.0, prev_pitch_ = 0.0;
+  double prev_an_ = 0.0, prev_ae_ = 0.0, prev_p_ = 0.0, prev_q_ = 0.0;
+};
+
+}  // namespace
+
+void parseArduPilotEndpoint(std::string_view text, ArduPilotOptions& o) {
+  o.text = std::string(text);
+  if (!text.starts_with("udp://")) throw ServiceError("--ardupilot " + o.text + ": expected udp://HOST:PORT");
+  const std::string_view rest = text.substr(6);
+  const std::size_t colon = rest.rfind(':');
+  if (colon == std::string_view::npos || colon == 0)
+    throw ServiceError("--ardupilot " + o.text + ": expected udp://HOST:PORT");
+  o.host = std::string(rest.substr(0, colon));
+  const std::string port(rest.substr(colon + 1));
+  char* end = nullptr;
+  const long p = std::strtol(port.c_str(), &end, 10);
+  if (port.empty() || *end != '\0' || p < 0 || p > 65535)
+    throw ServiceError("--ardupilot " + o.text + ": expected a port in [0, 65535], found \"" + port + "\"");
+  o.port = static_cast<std::uint16_t>(p);
+}
+
+void prepareScenarioForArduPilot(Scenario& scenario, double rate_hz) {
+  const double dt = nsToSeconds(secondsToNs(1.0 / rate_hz));
+  scenario.physics_step_s = dt;
+  scenario.control_period_s = dt;
+}
+
+std::shared_ptr<service::Adapter> makeArduPilotAdapter(const ArduPilotOptions& options) {
+  return std::make_shared<ArduPilotAdapter>(options);
+}
+
+}  // namespace asvsim::ardupilot

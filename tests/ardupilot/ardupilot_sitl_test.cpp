@@ -1,0 +1,199 @@
+// ArduPilot SITL's side of the JSON backend, written from ArduPilot's
+// libraries/SITL/examples/JSON/readme.md and SIM_JSON.cpp: servo packets
+// (magic 18458, frame_rate, frame_count, 16 PWM) over UDP to the service; each
+// reply is parsed the way SIM_JSON.cpp does (newlines to NUL, the text between
+// the last two NULs, strstr for each key, sscanf "[%f, %f, %f]"). The replies
+// are well formed with timestamps advancing 1/frame_rate per new frame; a
+// resent frame is answered without stepping; a frame count going back resets
+// the run; and the vessel answers left/right throttle as a skid-steer boat.
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
+#include "asvsim/io/ardupilot/sim_json.hpp"
+#include "service/service_test_support.hpp"
+
+namespace asvsim::testing {
+namespace {
+
+std::uint16_t freeUdpPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+// SIM_JSON.cpp's reading of one state line
+struct SitlState {
+  double timestamp = 0.0;
+  float gyro[3]{}, accel[3]{}, vel[3]{}, att[3]{}, quat[4]{};
+  double pos[3]{};
+  bool ok = false;
+};
+
+SitlState parseLikeSimJson(std::string buffer) {
+  SitlState s;
+  for (char& c : buffer)
+    if (c == '\n') c = '\0';
+  // the text between the last two NULs
+  const std::size_t p2 = buffer.rfind('\0');
+  if (p2 == std::string::npos || p2 == 0) return s;
+  const std::size_t p1 = buffer.rfind('\0', p2 - 1);
+  if (p1 == std::string::npos) return s;
+  const char* json = buffer.c_str() + p1 + 1;
+  const auto find = [&](const char* section, const char* key) -> const char* {
+    const char* p = std::strstr(json, section);
+    if (!p) return nullptr;
+    p += std::strlen(section) + 1;
+    p = std::strstr(p, key);
+    if (!p) return nullptr;
+    return p + std::strlen(key) + 2;  // past `key":`
+  };
+  const char* p = find("", "timestamp");
+  if (!p) return s;
+  s.timestamp = std::atof(p);
+  bool ok = true;
+  ok &= (p = find("imu", "gyro")) && std::sscanf(p, "[%f, %f, %f]", &s.gyro[0], &s.gyro[1], &s.gyro[2]) == 3;
+  ok &= (p = find("imu", "accel_body")) && std::sscanf(p, "[%f, %f, %f]", &s.accel[0], &s.accel[1], &s.accel[2]) == 3;
+  ok &= (p = find("", "position")) && std::sscanf(p, "[%lf, %lf, %lf]", &s.pos[0], &s.pos[1], &s.pos[2]) == 3;
+  ok &= (p = find("", "attitude")) && std::sscanf(p, "[%f, %f, %f]", &s.att[0], &s.att[1], &s.att[2]) == 3;
+  ok &= (p = find("", "quaternion")) &&
+        std::sscanf(p, "[%f, %f, %f, %f]", &s.quat[0], &s.quat[1], &s.quat[2], &s.quat[3]) == 4;
+  ok &= (p = find("", "velocity")) && std::sscanf(p, "[%f, %f, %f]", &s.vel[0], &s.vel[1], &s.vel[2]) == 3;
+  s.ok = ok;
+  return s;
+}
+
+class Sitl {
+ public:
+  explicit Sitl(std::uint16_t port) {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    to_.sin_family = AF_INET;
+    to_.sin_port = htons(port);
+    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  }
+  ~Sitl() { ::close(fd_); }
+  void sendRaw(const std::vector<std::uint8_t>& b) {
+    ::sendto(fd_, b.data(), b.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
+  }
+  std::optional<std::string> recv(int timeout_ms) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, timeout_ms) <= 0) return std::nullopt;
+    char buf[65000];
+    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
+    if (n <= 0) return std::nullopt;
+    return std::string(buf, static_cast<std::size_t>(n));
+  }
+  // one SITL frame: send the servos, wait for the physics (SIM_JSON.cpp's recv_fdm)
+  SitlState frame(std::uint32_t count, std::uint16_t left, std::uint16_t right) {
+    ardupilot::ServoPacket p;
+    p.frame_rate = 1200;
+    p.frame_count = count;
+    p.pwm[0] = left;
+    p.pwm[2] = right;
+    sendRaw(ardupilot::encodeServoPacket(p));
+    const auto r = recv(2000);
+    EXPECT_TRUE(r.has_value()) << "no reply to frame " << count;
+    if (!r) return {};
+    EXPECT_EQ(r->front(), '\n');
+    EXPECT_EQ(r->back(), '\n');
+    return parseLikeSimJson(*r);
+  }
+
+ private:
+  int fd_ = -1;
+  sockaddr_in to_{};
+};
+
+TEST(ArduPilotSitl, LockStepRepliesAndSkidSteering) {
+  TempDir tmp("ardupilot");
+  const std::uint16_t port = freeUdpPort();
+  Scenario sc = stillWaterScenario(120.0);
+  sc.world.map_source = "none";
+  ardupilot::prepareScenarioForArduPilot(sc, 1200.0);
+  ardupilot::ArduPilotOptions ao;
+  ardupilot::parseArduPilotEndpoint("udp://127.0.0.1:" + std::to_string(port), ao);
+  service::ServiceOptions opt;
+  opt.clock = service::ClockMode::kLockstep;
+  opt.listen.push_back(service::parseListenAddress("tcp:127.0.0.1:0"));
+  opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+  ServedScenario served(sc, opt, tmp.path / "run");
+  Sitl sitl(port);
+  const double dt = 1.0 / 1200.0;
+
+  // at rest: level, specific force (0, 0, -g), timestamps one frame apart
+  SitlState s = sitl.frame(0, 1500, 1500);
+  ASSERT_TRUE(s.ok);
+  EXPECT_NEAR(s.timestamp, dt, 1e-6);
+  EXPECT_NEAR(s.accel[2], -9.80665, 1e-4);
+  EXPECT_NEAR(s.quat[0], 1.0, 1e-6);
+  s = sitl.frame(1, 1500, 1500);
+  EXPECT_NEAR(s.timestamp, 2 * dt, 1e-6);
+  // a resend (same frame count) is answered without stepping
+  s = sitl.frame(1, 1500, 1500);
+  EXPECT_NEAR(s.timestamp, 2 * dt, 1e-6);
+
+  // both throttles forward for 5 s: straight ahead (north), no yaw
+  std::uint32_t k = 2;
+  double last_t = s.timestamp;
+  for (int i = 0; i < 6000; ++i, ++k) {
+    s = sitl.frame(k, 2000, 2000);
+    ASSERT_TRUE(s.ok) << k;
+    ASSERT_NEAR(s.timestamp - last_t, dt, 1e-6) << k;
+    last_t = s.timestamp;
+  }
+  EXPECT_GT(s.vel[0], 1.0);      // ~1.5 m/s at 1000 rpm... (hydronet)
+  EXPECT_NEAR(s.vel[1], 0.0, 1e-6);
+  EXPECT_NEAR(s.gyro[2], 0.0, 1e-9);
+  EXPECT_NEAR(s.att[2], 0.0, 1e-9);
+  EXPECT_GT(s.pos[0], 3.0);
+  // forward acceleration reads on the body x axis while speeding up, then fades
+  // left ahead, right at trim: nL > nR turns to starboard (yaw rate > 0, heading grows)
+  for (int i = 0; i < 2400; ++i, ++k) s = sitl.frame(k, 2000, 1500);
+  EXPECT_GT(s.gyro[2], 0.05);
+  const double yaw_starboard = s.att[2];
+  EXPECT_GT(yaw_starboard, 0.2);
+  // the quaternion carries the same yaw
+  EXPECT_NEAR(2.0 * std::atan2(s.quat[3], s.quat[0]), yaw_starboard, 1e-5);
+  // right ahead, left astern: turns back to port
+  for (int i = 0; i < 2400; ++i, ++k) s = sitl.frame(k, 1000, 2000);
+  EXPECT_LT(s.gyro[2], -0.05);
+  EXPECT_LT(s.att[2], yaw_starboard);
+
+  // bad datagrams: dropped, no reply
+  std::vector<std::uint8_t> bad = ardupilot::encodeServoPacket({});
+  bad[0] ^= 0xFF;
+  sitl.sendRaw(bad);
+  EXPECT_FALSE(sitl.recv(200));
+  sitl.sendRaw(std::vector<std::uint8_t>(13, 0));
+  EXPECT_FALSE(sitl.recv(200));
+
+  // SITL restarted: the frame count goes back, the run starts over
+  s = sitl.frame(0, 1500, 1500);
+  ASSERT_TRUE(s.ok);
+  EXPECT_NEAR(s.timestamp, dt, 1e-6);
+  EXPECT_NEAR(s.pos[0], 0.0, 1e-3);
+
+  // the status topic shows the peer and the counts
+  LineClient c(served.endpoint("tcp:"));
+  c.hello("gui", "observer");
+  c.send(json{{"type", "subscribe"}, {"topics", {"status"}}});
+  const auto peers = c.readType("peers");
+  ASSERT_TRUE(peers) << "no peers message";
+  const json& a = (*peers)["adapters"][0];
+  EXPECT_EQ(a["kind"], "ardupilot");
+  EXPECT_EQ(a["drops"], 2);
+  EXPECT_EQ(a["rx"].get<std::uint64_t>(), k + 2);  // every frame, the resend and the restart frame
+  EXPECT_EQ(a["peers"].size(), 1u);
+  EXPECT_TRUE(a["up"].get<bool>());
+}
+
+}  // namespace
+}  // namespace asvsim::testing
