@@ -12,6 +12,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ASVSIM_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(ASVSIM_BUILD_TESTS "Build the tests" ON)
 option(ASVSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(ASVSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; -fsanitize=fuzzer,address,undefined)" OFF)
+set(ASVSIM_SANITIZE "" CACHE STRING "Build everything with these sanitizers: address,undefined or thread (empty: none)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -35,6 +37,22 @@ if(ASVSIM_WERROR)
   target_compile_options(asvsim_warnings INTERFACE -Werror)
 endif()
 
+# sanitizer builds (the asan and tsan presets, tools/test-sanitizers.sh): every
+# target, the first report stops the program
+if(ASVSIM_SANITIZE)
+  add_compile_options(-fsanitize=${ASVSIM_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ASVSIM_SANITIZE})
+endif()
+# fuzz builds (the fuzz preset, tools/fuzz.sh): the libraries get the fuzzer's
+# coverage instrumentation, the fuzz/ programs link libFuzzer's main
+if(ASVSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ASVSIM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # where the shipped data (maps, presets) lives, for the programs run from the build tree
 set(ASVSIM_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -45,6 +63,9 @@ if(PROJECT_IS_TOP_LEVEL AND ASVSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(PROJECT_IS_TOP_LEVEL AND ASVSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(PROJECT_IS_TOP_LEVEL AND ASVSIM_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages asvsim needs to build, test and run.
 # Idempotent: installs only what is missing. Needs root (or sudo).
+# --fuzz also installs clang and its runtimes for tools/fuzz.sh (libFuzzer);
+# the normal build and CI do not need them.
 set -euo pipefail
 
 packages=(
@@ -11,6 +13,14 @@ packages=(
   gpsd gpsd-clients
   python3
 )
+# optional: the fuzz build (tools/fuzz.sh)
+fuzz_packages() { packages+=(clang libclang-rt-14-dev); }
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) fuzz_packages ;;
+    *) echo "install-deps: unknown option $arg (expected --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do

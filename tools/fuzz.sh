@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets in fuzz/ (the fuzz preset: clang with
+# -fsanitize=fuzzer,address,undefined) and runs each for the given time
+# (default 60 s), each with a corpus seeded from the repository's own files.
+# Needs clang and libclang-rt-14-dev (tools/install-deps.sh --fuzz).
+# Usage: tools/fuzz.sh [seconds] [target...]   (targets: protocol_decoder
+# scenario_loader geojson_map png_map can_layout servo_packet; default all). Crashes are written to
+# build/fuzz/crashes/<target>/; the exit code is 1 if any target crashed.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds="${1:-60}"
+shift || true
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(protocol_decoder scenario_loader geojson_map png_map can_layout servo_packet)
+
+cmake --preset fuzz >/dev/null
+build_targets=()
+for t in "${targets[@]}"; do build_targets+=("fuzz_$t"); done
+cmake --build build/fuzz -j "${JOBS:-2}" --target "${build_targets[@]}"
+
+corpus=build/fuzz/corpus
+seed() {  # seed <target>: the repository's own example inputs
+  local dir="$corpus/$1"
+  mkdir -p "$dir"
+  case "$1" in
+    protocol_decoder)
+      # every example message line in docs/protocol.md
+      grep -o '{"type"[^`]*}' docs/protocol.md | awk '{ f = sprintf("%s/doc_%03d", d, NR); print > f; close(f) }' d="$dir" ;;
+    scenario_loader)
+      find scenarios examples -name '*.yaml' 2>/dev/null | while read -r f; do cp "$f" "$dir/$(echo "$f" | tr / _)"; done ;;
+    geojson_map)
+      find data/maps -name '*.geojson' | while read -r f; do cp "$f" "$dir/$(basename "$f")"; done ;;
+    png_map)
+      # world file text, a NUL, the PNG (the fuzz target's input format)
+      for png in data/maps/livorno/*.png; do
+        { cat "${png%.png}.pgw"; printf '\0'; cat "$png"; } > "$dir/$(basename "$png").in"
+      done ;;
+    can_layout)
+      # the layout override example of docs/can.md, and it with a command frame after a NUL
+      awk '/^```yaml/{f=1; next} /^```/{f=0} f' docs/can.md > "$dir/can_md.yaml"
+      { cat "$dir/can_md.yaml"; printf '\0\x00\x01\x00\x00\x10\x27\x10\x27\x00\x00\x00\x00'; } > "$dir/can_md_frame" ;;
+    servo_packet)
+      # a 16- and a 32-channel packet as ArduPilot sends them (magic, rate, count, pwm)
+      python3 - "$dir" <<'PY'
+import struct, sys
+d = sys.argv[1]
+open(d + "/servo16", "wb").write(struct.pack("<HHI16H", 18458, 400, 7, *([1500] * 16)))
+open(d + "/servo32", "wb").write(struct.pack("<HHI32H", 29569, 1000, 123456, *([1100, 1900] * 16)))
+PY
+      ;;
+  esac
+}
+
+status=0
+for t in "${targets[@]}"; do
+  seed "$t"
+  mkdir -p "build/fuzz/crashes/$t"
+  log="build/fuzz/fuzz_$t.log"
+  echo "fuzz: $t for ${seconds}s"
+  # -rss_limit_mb: the map loaders build a coast index; a huge map is a slow input, not a bug
+  if ! "build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="build/fuzz/crashes/$t/" "$corpus/$t" >"$log" 2>&1; then
+    echo "fuzz: $t FAILED (see $log and build/fuzz/crashes/$t/)"
+    status=1
+  fi
+  grep -E '^#[0-9]+ +(DONE|INITED)' "$log" | tail -1 || true
+  grep -E 'stat::number_of_executed_units|stat::peak_rss_mb' "$log" || true
+done
+exit $status
