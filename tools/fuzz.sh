@@ -63,7 +63,7 @@ for t in "${targets[@]}"; do
     echo "fuzz: $t FAILED (see $log and build/fuzz/crashes/$t/)"
     status=1
   fi
-  grep -E '^#[0-9]+ +(DONE|INITED)' "$log" | tail -1 || true
+  grep -aE '(INITED|DONE) +cov' "$log" || true
   grep -E 'stat::number_of_executed_units|stat::peak_rss_mb' "$log" || true
 done
 exit $status

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -43,10 +44,21 @@ Box2 indexBox(const std::vector<Segment>& edges, const Box2& bounds) {
   return b;
 }
 
+// the coast index covers the map and every edge; past this many fine cells the
+// map is not a harbour or a coast but a mistake (a longitude typo, a stray vertex)
+constexpr double kMaxIndexCells = 1e9;
+
 void finish(LandMap& m, std::vector<Segment> edges, const MapOptions& opt) {
   m.coast_height_m = opt.coast_height_m;
   m.uniform_depth_m = opt.uniform_depth_m;
   const Box2 ib = indexBox(edges, m.bounds);
+  const double cells = std::ceil((ib.max_x - ib.min_x) / opt.cell_m) * std::ceil((ib.max_y - ib.min_y) / opt.cell_m);
+  if (!(cells <= kMaxIndexCells)) {
+    char extent[128];
+    std::snprintf(extent, sizeof extent, "%.0f km x %.0f km (more than 1e9 cells of %g m)", (ib.max_x - ib.min_x) / 1000.0,
+                  (ib.max_y - ib.min_y) / 1000.0, opt.cell_m);
+    throw MapLoadError(where(m.source) + "the land spans " + extent + ": is a position far outside the map?");
+  }
   m.coast = CoastIndex(std::move(edges), ib, opt.cell_m, opt.block_cells);
 }
 

@@ -215,16 +215,8 @@ void applySignals(const YAML::Node& sigs, const std::string& src, const std::str
 
 }  // namespace
 
-CanLayout parseCanLayout(std::string_view yaml_text, const std::string& src) {
-  CanLayout l = defaultCanLayout();
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(yaml_text));
-  } catch (const YAML::ParserException& e) {
-    throw CanConfigError(src + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                         ": " + e.msg);
-  }
-  if (root.IsNull()) return l;
+namespace {
+void readLayout(const YAML::Node& root, const std::string& src, CanLayout& l) {
   checkKeys(root, src, "can", {"can"});
   const YAML::Node c = root["can"];
   checkKeys(c, src, "can", {"vessel", "command_timeout_s", "frames"});
@@ -241,6 +233,27 @@ CanLayout parseCanLayout(std::string_view yaml_text, const std::string& src) {
       applyFrame(n, src, path, *frame);
       if (n["signals"]) applySignals(n["signals"], src, path + ".signals", *frame);
     }
+  }
+}
+}  // namespace
+
+CanLayout parseCanLayout(std::string_view yaml_text, const std::string& src) {
+  CanLayout l = defaultCanLayout();
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(yaml_text));
+  } catch (const YAML::ParserException& e) {
+    throw CanConfigError(src + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                         ": " + e.msg);
+  }
+  if (root.IsNull()) return l;
+  // the reads below check types; a shape they do not expect (a null or complex
+  // key, found by fuzzing) must still be a CanConfigError, never a yaml-cpp one
+  try {
+    readLayout(root, src, l);
+  } catch (const YAML::Exception& e) {
+    throw CanConfigError(src + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                         ": unexpected YAML structure: " + e.msg);
   }
   try {
     validate(l);
