@@ -31,6 +31,11 @@ find_package(Qt6 REQUIRED COMPONENTS Core Network SerialBus)
 
 add_library(asvsim_warnings INTERFACE)
 target_compile_options(asvsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 reports false -Wrestrict overlaps for "literal" + std::string temporaries at -O3
+# (GCC bug 105651); the code is correct and -O2 builds do not warn
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(asvsim_warnings INTERFACE -Wno-restrict)
+endif()
 if(ASVSIM_WERROR)
   target_compile_options(asvsim_warnings INTERFACE -Werror)
 endif()
