@@ -1,2 +1,6 @@
 add_executable(asvsim asvsim/main.cpp asvsim/serve.cpp)
 target_link_libraries(asvsim PRIVATE asvsim::core asvsim::io asvsim::service CLI11::CLI11 asvsim_warnings)
+
+# the reference navigation as its own process, a client of `asvsim serve`
+add_executable(asvsim-nav asvsim-nav/main.cpp)
+target_link_libraries(asvsim-nav PRIVATE asvsim::core asvsim::io CLI11::CLI11 nlohmann_json::nlohmann_json asvsim_warnings)

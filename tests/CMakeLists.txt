@@ -8,8 +8,9 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
   target_compile_definitions(${name} PRIVATE
     ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ASVSIM_CLI="$<TARGET_FILE:asvsim>")
-  add_dependencies(${name} asvsim)
+    ASVSIM_CLI="$<TARGET_FILE:asvsim>"
+    ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
+  add_dependencies(${name} asvsim asvsim-nav)
   # tests/service/* talk to the service (Qt transport) as a client would
   if(src MATCHES "/service/")
     target_link_libraries(${name} PRIVATE asvsim::service)

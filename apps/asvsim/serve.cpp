@@ -4,7 +4,11 @@
 
 #include "serve.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +36,34 @@ struct ServeArgs {
   bool bind_any = false;
   bool quiet = false;
   std::vector<std::string> overrides;
+  std::vector<std::string> laser_listen;
+  std::string nav;  ///< "" (the scenario's controller), "external" (--nav) or "internal"
+  std::string nav_program;
+  std::size_t nav_vessel = 0;
 };
+
+// asvsim-nav: $ASVSIM_NAV, else beside this executable, else on PATH
+std::string findNavProgram(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* env = std::getenv("ASVSIM_NAV"); env && *env) return env;
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path beside = self.parent_path() / "asvsim-nav";
+    if (std::filesystem::exists(beside, ec)) return beside.string();
+  }
+  if (const char* path = std::getenv("PATH")) {
+    std::string p = path;
+    std::size_t start = 0;
+    while (start <= p.size()) {
+      const std::size_t end = std::min(p.find(':', start), p.size());
+      const std::filesystem::path cand = std::filesystem::path(p.substr(start, end - start)) / "asvsim-nav";
+      if (::access(cand.c_str(), X_OK) == 0) return cand.string();
+      start = end + 1;
+    }
+  }
+  return "";
+}
 
 ServeArgs g_args;
 
@@ -65,6 +96,17 @@ CLI::App* addServeCommand(CLI::App& app) {
       ->type_name("KEY=VALUE")
       ->allow_extra_args(false);
   serve->add_flag("--quiet,-q", a.quiet, "No start line or event lines on stderr");
+  serve->add_option("--laser-listen", a.laser_listen,
+                    "Seed laser protocol endpoint: unix:PATH or tcp:HOST:PORT (repeatable; default "
+                    "unix:RUN_DIR/laser.sock when a vessel carries a laser)")
+      ->type_name("ENDPOINT")
+      ->allow_extra_args(false);
+  serve->add_flag("--nav{external}", a.nav,
+                  "Navigation: --nav starts asvsim-nav as a child process that drives the vessel; --nav=internal runs "
+                  "the reference navigation in-process")
+      ->check(CLI::IsMember({"external", "internal"}));
+  serve->add_option("--nav-program", a.nav_program, "The asvsim-nav executable (default: beside asvsim, or $ASVSIM_NAV)");
+  serve->add_option("--nav-vessel", a.nav_vessel, "Vessel index the navigation drives")->capture_default_str();
   return serve;
 }
 
@@ -82,9 +124,32 @@ int runServeCommand(int argc, char** argv) {
       }
       opt.listen.push_back(addr);
     }
+    for (const std::string& l : a.laser_listen) {
+      service::ListenAddress addr = service::parseListenAddress(l);
+      addr.protocol = service::ListenAddress::Protocol::kLaser;
+      opt.laser_listen.push_back(addr);
+    }
   } catch (const service::ServiceError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;
+  }
+  opt.nav_vessel = a.nav_vessel;
+  if (a.nav == "internal") opt.nav = service::NavMode::kInternal;
+  if (a.nav == "external") {
+    opt.nav = service::NavMode::kExternal;
+    const std::string program = findNavProgram(a.nav_program);
+    if (program.empty()) {
+      std::fprintf(stderr, "asvsim: error: --nav: cannot find asvsim-nav (beside asvsim, on PATH or in $ASVSIM_NAV); "
+                           "give --nav-program\n");
+      return kExitBadInput;
+    }
+    opt.child_argv = {program, "--connect", "{endpoint}", "--scenario", a.scenario,
+                      "--vessel", std::to_string(a.nav_vessel)};
+    for (const std::string& o : a.overrides) {
+      opt.child_argv.push_back("--set");
+      opt.child_argv.push_back(o);
+    }
+    if (a.quiet) opt.child_argv.push_back("--quiet");
   }
   opt.clock = a.clock == "fast"       ? service::ClockMode::kFast
               : a.clock == "lockstep" ? service::ClockMode::kLockstep

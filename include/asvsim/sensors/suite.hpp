@@ -38,6 +38,8 @@ struct SensorSuiteState {
   std::uint64_t sonar_pings = 0;    ///< pings taken
   GpsFix gps;                       ///< the latest fix
   SimTimeNs gps_next_ns = 0;
+  SimTimeNs gps_stamp_ns = 0;       ///< when the latest fix was taken
+  std::uint64_t gps_fixes = 0;      ///< fixes taken
   double compass_rad = 0.0;         ///< the latest heading reading [rad]
   SimTimeNs compass_next_ns = 0;
   double depth_m = 0.0;             ///< the latest depth under the transducer [m]

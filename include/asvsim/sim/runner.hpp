@@ -107,6 +107,19 @@ class ScenarioRun {
   const Controller* controller(std::size_t vessel) const { return controllers_[vessel].get(); }
   Controller* mutableController(std::size_t vessel) { return controllers_[vessel].get(); }
 
+  /// Replaces a vessel's controller (e.g. a service running the reference
+  /// navigation in-process for a scenario written for another mode).
+  void setController(std::size_t vessel, std::unique_ptr<Controller> controller) {
+    controllers_.at(vessel) = std::move(controller);
+  }
+
+  /// Queue every laser scan / sonar ping and sweep in SimState::sensors for a
+  /// reader to drain (SimModel::record_laser / record_sonar).
+  void setRecording(bool laser, bool sonar) {
+    model_.record_laser = laser;
+    model_.record_sonar = sonar;
+  }
+
   /// The current sample of a vessel.
   Sample sample(std::size_t vessel) const;
 

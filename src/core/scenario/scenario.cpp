@@ -160,8 +160,8 @@ PointNed readPosition(const MapView& m, const Georef& georef, const std::string&
     return georef.toNed({m.requiredNumber("lat_deg", Range::closed(-90.0, 90.0), "with lon_deg"),
                          m.requiredNumber("lon_deg", Range::closed(-180.0, 180.0), "with lat_deg")});
   }
-  return {m.requiredNumber("x_m", Range::closed(-1e7, 1e7), "(the " + what + "'s position, or lat_deg/lon_deg)"),
-          m.requiredNumber("y_m", Range::closed(-1e7, 1e7), "(the " + what + "'s position, or lat_deg/lon_deg)")};
+  return {m.requiredNumber("x_m", Range::closed(-kMaxPositionM, kMaxPositionM), "(the " + what + "'s position, or lat_deg/lon_deg)"),
+          m.requiredNumber("y_m", Range::closed(-kMaxPositionM, kMaxPositionM), "(the " + what + "'s position, or lat_deg/lon_deg)")};
 }
 
 std::filesystem::path resolveMapFile(const Context& ctx, const std::string& given) {
@@ -214,11 +214,11 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
     d.x_m = p.x_m;
     d.y_m = p.y_m;
     d.heading_rad = optionalAngle(b, "heading_deg").value_or(0.0);
-    d.speed_mps = b.number("speed_mps", 0.0, Range::closed(0.0, 30.0));
-    d.length_m = b.number("length_m", d.length_m, Range::openClosed(0.0, 400.0));
-    d.width_m = b.number("width_m", d.width_m, Range::openClosed(0.0, 100.0));
-    d.height_m = b.number("height_m", d.height_m, Range::closed(0.0, 100.0));
-    d.draft_m = b.number("draft_m", d.draft_m, Range::closed(0.0, 30.0));
+    d.speed_mps = b.number("speed_mps", 0.0, Range::closed(0.0, kMaxBoatSpeedMps));
+    d.length_m = b.number("length_m", d.length_m, Range::openClosed(0.0, kMaxBoatLengthM));
+    d.width_m = b.number("width_m", d.width_m, Range::openClosed(0.0, kMaxBoatWidthM));
+    d.height_m = b.number("height_m", d.height_m, Range::closed(0.0, kMaxBoatHeightM));
+    d.draft_m = b.number("draft_m", d.draft_m, Range::closed(0.0, kMaxBoatDraftM));
     rejectLand(b, *w.map, p, b.has("x_m") ? "x_m" : "lat_deg", "the boat");
     w.boats.push_back(d);
   }
@@ -232,13 +232,13 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
     d.x_m = p.x_m;
     d.y_m = p.y_m;
     d.axis_rad = optionalAngle(sh, "axis_deg").value_or(0.0);
-    d.length_m = sh.number("length_m", d.length_m, Range::openClosed(0.0, 1e4));
-    d.width_m = sh.number("width_m", d.width_m, Range::openClosed(0.0, 1e4));
+    d.length_m = sh.number("length_m", d.length_m, Range::openClosed(0.0, kMaxShallowSizeM));
+    d.width_m = sh.number("width_m", d.width_m, Range::openClosed(0.0, kMaxShallowSizeM));
     if (d.width_m > d.length_m) {
       sh.fail("width_m", "expected width_m <= length_m (the length is the long axis), found " + formatNumber(d.width_m) +
                              " > " + formatNumber(d.length_m));
     }
-    d.depth_m = sh.number("depth_m", d.depth_m, Range::closed(0.0, 11000.0));
+    d.depth_m = sh.number("depth_m", d.depth_m, Range::closed(0.0, kMaxShallowDepthM));
     w.shallows.push_back(d);
   }
   return w;
@@ -472,8 +472,8 @@ Waypoint readWaypoint(const MapView& m) {
     return LatLon{m.requiredNumber("lat_deg", Range::closed(-90.0, 90.0), "with lon_deg"),
                   m.requiredNumber("lon_deg", Range::closed(-180.0, 180.0), "with lat_deg")};
   }
-  return PointNed{m.requiredNumber("x_m", Range::closed(-1e7, 1e7), "with y_m"),
-                  m.requiredNumber("y_m", Range::closed(-1e7, 1e7), "with x_m")};
+  return PointNed{m.requiredNumber("x_m", Range::closed(-kMaxPositionM, kMaxPositionM), "with y_m"),
+                  m.requiredNumber("y_m", Range::closed(-kMaxPositionM, kMaxPositionM), "with x_m")};
 }
 
 const std::vector<std::string_view> kMoveToParamKeys{"cruise_speed_mps", "min_speed_mps", "speed_reference",

@@ -50,6 +50,8 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
   if (p.gps && now_ns >= s.gps_next_ns) {
     s.gps = readGps(*p.gps, world.map().georef, pose, p.gps->position_std_m > 0 || p.gps->sog_std_mps > 0 || p.gps->cog_std_rad > 0 ? &s.gps_rng : nullptr);
     s.gps_next_ns = now_ns + periodNs(p.gps->rate_hz);
+    s.gps_stamp_ns = now_ns;
+    ++s.gps_fixes;
   }
   if (p.compass && now_ns >= s.compass_next_ns) {
     s.compass_rad = readCompass(*p.compass, pose, p.compass->heading_std_rad > 0 ? &s.compass_rng : nullptr);

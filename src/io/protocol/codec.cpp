@@ -1,7 +1,11 @@
 #include "asvsim/io/protocol/codec.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
+
+#include "asvsim/core/units.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -30,9 +34,19 @@ struct Bad {
 };
 
 // field readers: throw Bad naming the field
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // shortest form for round numbers
+  char shortbuf[32];
+  std::snprintf(shortbuf, sizeof shortbuf, "%g", v);
+  return std::strtod(shortbuf, nullptr) == v ? shortbuf : buf;
+}
+
 class Fields {
  public:
-  Fields(const json& obj, std::string type) : obj_(obj), type_(std::move(type)) {}
+  Fields(const json& obj, std::string type, std::string prefix = {})
+      : obj_(obj), type_(std::move(type)), prefix_(std::move(prefix)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& message) const {
     throw Bad{DecodeError{field, message, type_}};
@@ -103,6 +117,49 @@ class Fields {
     return number("toward_deg");
   }
 
+  // a number in a range; open ends as in the scenario's Range::openClosed
+  std::optional<double> ranged(const char* key, double lo, double hi, bool lo_open = false) const {
+    const auto d = number(key);
+    if (!d) return d;
+    if ((lo_open ? !(*d > lo) : !(*d >= lo)) || !(*d <= hi))
+      fail(key, std::string("expected a number in ") + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "], found " +
+                    num(*d));
+    return d;
+  }
+  std::uint64_t requiredId(const char* key) const {
+    const json* v = find(key);
+    if (!v) fail(key, "required field missing: expected an integer id (from the add reply)");
+    if (!v->is_number_unsigned() && !(v->is_number_integer() && v->get<std::int64_t>() >= 0))
+      fail(key, std::string("expected a non-negative integer id, found ") + kindOf(*v));
+    return v->get<std::uint64_t>();
+  }
+  // {x_m, y_m} or {lat_deg, lon_deg} in this object (not both); nothing: nullopt
+  std::optional<Waypoint> position(const std::string& prefix, bool required) const {
+    const bool geo = find("lat_deg") || find("lon_deg");
+    const bool ned = find("x_m") || find("y_m");
+    if (geo && ned) fail(prefix + (find("lat_deg") ? "lat_deg" : "lon_deg"), "expected either x_m/y_m or lat_deg/lon_deg, found both");
+    auto need = [&](const char* k, double lo, double hi, const char* with) {
+      const auto d = Fields(obj_, type_, prefix).rangedP(k, lo, hi);
+      if (!d) fail(prefix + k, std::string("required field missing: expected a number (with ") + with + ")");
+      return *d;
+    };
+    if (geo) return Waypoint{LatLon{need("lat_deg", -90.0, 90.0, "lon_deg"), need("lon_deg", -180.0, 180.0, "lat_deg")}};
+    if (ned) return Waypoint{PointNed{need("x_m", -kMaxPositionM, kMaxPositionM, "y_m"), need("y_m", -kMaxPositionM, kMaxPositionM, "x_m")}};
+    if (required) fail(prefix.empty() ? "x_m" : prefix.substr(0, prefix.size() - 1), "required: expected {x_m, y_m} or {lat_deg, lon_deg}");
+    return std::nullopt;
+  }
+  std::optional<double> rangedP(const char* key, double lo, double hi) const {
+    const json* v = find(key);
+    if (!v) return std::nullopt;
+    if (!v->is_number()) fail(prefix_ + key, std::string("expected a number, found ") + kindOf(*v));
+    const double d = v->get<double>();
+    if (!std::isfinite(d) || d < lo || d > hi)
+      fail(prefix_ + key, "expected a number in [" + num(lo) + ", " + num(hi) + "], found " + v->dump());
+    return d;
+  }
+  const json& object() const { return obj_; }
+  const std::string& type() const { return type_; }
+
   bool manualMode() const {
     const auto mode = string("mode");
     if (!mode) fail("mode", "required field missing: expected \"auto\" or \"manual\"");
@@ -114,7 +171,69 @@ class Fields {
  private:
   const json& obj_;
   std::string type_;
+  std::string prefix_;  ///< "wp2." for a nested waypoint
 };
+
+// a nested waypoint object: {x_m, y_m} or {lat_deg, lon_deg}
+Waypoint waypointField(const Fields& f, const char* key) {
+  const json* v = f.find(key);
+  if (!v) f.fail(key, "required field missing: expected {x_m, y_m} or {lat_deg, lon_deg}");
+  if (!v->is_object()) f.fail(key, std::string("expected an object {x_m, y_m} or {lat_deg, lon_deg}, found ") + kindOf(*v));
+  const Fields w(*v, f.type(), std::string(key) + ".");
+  return *w.position(std::string(key) + ".", true);
+}
+
+MoveToMsg decodeMoveTo(const Fields& f) {
+  MoveToMsg m;
+  m.vessel = static_cast<std::size_t>(f.integer("vessel", 0, 1'000'000).value_or(0));
+  const std::string mode = f.string("mode").value_or("waypoint");
+  if (mode == "waypoint") m.mode = MoveToMode::kWaypoint;
+  else if (mode == "follow_line") m.mode = MoveToMode::kFollowLine;
+  else f.fail("mode", "expected \"waypoint\" or \"follow_line\", found \"" + mode + "\"");
+  const std::string flag = f.string("flag").value_or("add_wp");
+  if (flag == "add_wp") m.flag = MoveToFlag::kAddWp;
+  else if (flag == "new_wp") m.flag = MoveToFlag::kNewWp;
+  else f.fail("flag", "expected \"add_wp\" or \"new_wp\", found \"" + flag + "\"");
+  m.wp2 = waypointField(f, "wp2");
+  if (m.mode == MoveToMode::kFollowLine) m.wp1 = waypointField(f, "wp1");
+  else if (f.find("wp1")) f.fail("wp1", "expected no wp1 in mode waypoint (the leg starts where the vessel is), found one");
+  MoveToParamFields& p = m.params;
+  p.cruise_speed_mps = f.ranged("cruise_speed_mps", 0.0, 10.0, true);
+  p.min_speed_mps = f.ranged("min_speed_mps", 0.0, 10.0);
+  if (const auto ref = f.string("speed_reference")) {
+    if (*ref == "water") p.speed_reference = SpeedReference::kWater;
+    else if (*ref == "ground") p.speed_reference = SpeedReference::kGround;
+    else f.fail("speed_reference", "expected \"water\" or \"ground\", found \"" + *ref + "\"");
+  }
+  p.max_yaw_rate_dps = f.ranged("max_yaw_rate_dps", 0.0, 180.0);
+  p.tolerance_m = f.ranged("tolerance_m", 0.0, 1e4, true);
+  p.arrival_heading_deg = f.number("arrival_heading_deg");
+  p.arrival_heading_tolerance_deg = f.ranged("arrival_heading_tolerance_deg", 0.0, 180.0);
+  return m;
+}
+
+// position of an add_*: x_m/y_m or lat_deg/lon_deg
+void readAddPosition(const Fields& f, double& x_m, double& y_m, std::optional<LatLon>& at) {
+  const Waypoint w = *f.position("", true);
+  if (const auto* p = std::get_if<PointNed>(&w)) {
+    x_m = p->x_m;
+    y_m = p->y_m;
+  } else {
+    at = std::get<LatLon>(w);
+  }
+}
+
+template <class T>
+void readMovePosition(const Fields& f, T& m) {
+  if (const auto w = f.position("", false)) {
+    if (const auto* p = std::get_if<PointNed>(&*w)) {
+      m.x_m = p->x_m;
+      m.y_m = p->y_m;
+    } else {
+      m.at = std::get<LatLon>(*w);
+    }
+  }
+}
 
 ClientMessage decodeObject(const json& obj, const std::string& type) {
   const Fields f(obj, type);
@@ -133,7 +252,10 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
   if (type == "actuators") {
     Actuators a;
     a.vessel = static_cast<std::size_t>(f.integer("vessel", 0, 1'000'000).value_or(0));
-    a.rudder_deg = f.requiredNumber("rudder_deg");
+    if (f.find("rudder_rad") && f.find("rudder_deg")) f.fail("rudder_rad", "expected either rudder_deg or rudder_rad, found both");
+    a.rudder_rad = f.number("rudder_rad");
+    if (a.rudder_rad) a.rudder_deg = *a.rudder_rad * 57.29577951308232;
+    else a.rudder_deg = f.requiredNumber("rudder_deg");
     a.nl_rpm = f.requiredNumber("nl_rpm");
     a.nr_rpm = f.requiredNumber("nr_rpm");
     a.source = f.string("source").value_or("");
@@ -171,9 +293,90 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     if (const json* id = f.find("id")) p.id = id->is_string() ? id->get<std::string>() : id->dump();
     return p;
   }
+  if (type == "move_to") return decodeMoveTo(f);
+  if (type == "add_boat") {
+    AddBoat a;
+    BoatDef& d = a.def;
+    readAddPosition(f, d.x_m, d.y_m, a.at);
+    d.heading_rad = f.number("heading_deg").value_or(0.0);  // degrees here; converted below
+    d.speed_mps = f.number("speed_mps").value_or(0.0);
+    d.length_m = f.number("length_m").value_or(d.length_m);
+    d.width_m = f.number("width_m").value_or(d.width_m);
+    d.height_m = f.number("height_m").value_or(d.height_m);
+    d.draft_m = f.number("draft_m").value_or(d.draft_m);
+    d.heading_rad = degToRad(wrap360(d.heading_rad));
+    return a;
+  }
+  if (type == "move_boat") {
+    MoveBoat m;
+    m.id = f.requiredId("id");
+    readMovePosition(f, m);
+    m.heading_deg = f.number("heading_deg");
+    return m;
+  }
+  if (type == "remove_boat") return RemoveBoat{f.requiredId("id")};
+  if (type == "set_boat_speed") {
+    SetBoatSpeed m;
+    m.id = f.requiredId("id");
+    const auto speed = f.ranged("speed_mps", 0.0, kMaxBoatSpeedMps);
+    if (!speed) f.fail("speed_mps", "required field missing: expected a number");
+    m.speed_mps = *speed;
+    return m;
+  }
+  if (type == "add_shallow") {
+    AddShallow a;
+    ShallowDef& d = a.def;
+    readAddPosition(f, d.x_m, d.y_m, a.at);
+    d.axis_rad = degToRad(wrap360(f.number("axis_deg").value_or(0.0)));
+    d.length_m = f.number("length_m").value_or(d.length_m);
+    d.width_m = f.number("width_m").value_or(d.width_m);
+    d.depth_m = f.number("depth_m").value_or(d.depth_m);
+    return a;
+  }
+  if (type == "move_shallow") {
+    MoveShallow m;
+    m.id = f.requiredId("id");
+    readMovePosition(f, m);
+    m.axis_deg = f.number("axis_deg");
+    return m;
+  }
+  if (type == "remove_shallow") return RemoveShallow{f.requiredId("id")};
   f.fail("type", "unknown message type \"" + type +
-                     "\"; expected hello, actuators, subscribe, unsubscribe, set_current, set_wind, set_waves, step "
-                     "or ping");
+                     "\"; expected hello, actuators, subscribe, unsubscribe, set_current, set_wind, set_waves, step, "
+                     "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow or "
+                     "remove_shallow");
+}
+
+json waypointJson(const Waypoint& w) {
+  if (const auto* p = std::get_if<PointNed>(&w)) return {{"x_m", p->x_m}, {"y_m", p->y_m}};
+  const LatLon& ll = std::get<LatLon>(w);
+  return {{"lat_deg", ll.lat_deg}, {"lon_deg", ll.lon_deg}};
+}
+
+void putPosition(json& j, double x_m, double y_m, const std::optional<LatLon>& at) {
+  if (at) {
+    j["lat_deg"] = at->lat_deg;
+    j["lon_deg"] = at->lon_deg;
+  } else {
+    j["x_m"] = x_m;
+    j["y_m"] = y_m;
+  }
+}
+
+void encodeMoveToFields(json& j, const MoveToMsg& m) {
+  j["vessel"] = m.vessel;
+  j["mode"] = m.mode == MoveToMode::kWaypoint ? "waypoint" : "follow_line";
+  j["flag"] = m.flag == MoveToFlag::kAddWp ? "add_wp" : "new_wp";
+  if (m.wp1) j["wp1"] = waypointJson(*m.wp1);
+  j["wp2"] = waypointJson(m.wp2);
+  const MoveToParamFields& p = m.params;
+  if (p.cruise_speed_mps) j["cruise_speed_mps"] = *p.cruise_speed_mps;
+  if (p.min_speed_mps) j["min_speed_mps"] = *p.min_speed_mps;
+  if (p.speed_reference) j["speed_reference"] = *p.speed_reference == SpeedReference::kWater ? "water" : "ground";
+  if (p.max_yaw_rate_dps) j["max_yaw_rate_dps"] = *p.max_yaw_rate_dps;
+  if (p.tolerance_m) j["tolerance_m"] = *p.tolerance_m;
+  if (p.arrival_heading_deg) j["arrival_heading_deg"] = *p.arrival_heading_deg;
+  if (p.arrival_heading_tolerance_deg) j["arrival_heading_tolerance_deg"] = *p.arrival_heading_tolerance_deg;
 }
 
 std::string line(const json& j) {
@@ -185,8 +388,10 @@ std::string line(const json& j) {
 }  // namespace
 
 const char* typeName(const ClientMessage& m) {
-  static const char* const names[] = {"hello",    "actuators", "subscribe", "unsubscribe", "set_current",
-                                      "set_wind", "set_waves", "step",      "ping"};
+  static const char* const names[] = {"hello",       "actuators",  "subscribe",      "unsubscribe", "set_current",
+                                      "set_wind",    "set_waves",  "step",           "ping",        "move_to",
+                                      "add_boat",    "move_boat",  "remove_boat",    "set_boat_speed", "add_shallow",
+                                      "move_shallow", "remove_shallow"};
   return names[m.index()];
 }
 
@@ -220,7 +425,8 @@ std::string encodeClientMessage(const ClientMessage& m) {
           j["role"] = msg.role == Role::kController ? "controller" : "observer";
         } else if constexpr (std::is_same_v<T, Actuators>) {
           j["vessel"] = msg.vessel;
-          j["rudder_deg"] = msg.rudder_deg;
+          if (msg.rudder_rad) j["rudder_rad"] = *msg.rudder_rad;
+          else j["rudder_deg"] = msg.rudder_deg;
           j["nl_rpm"] = msg.nl_rpm;
           j["nr_rpm"] = msg.nr_rpm;
           if (!msg.source.empty()) j["source"] = msg.source;
@@ -244,6 +450,40 @@ std::string encodeClientMessage(const ClientMessage& m) {
           j["count"] = msg.count;
         } else if constexpr (std::is_same_v<T, Ping>) {
           j["id"] = msg.id;
+        } else if constexpr (std::is_same_v<T, MoveToMsg>) {
+          encodeMoveToFields(j, msg);
+        } else if constexpr (std::is_same_v<T, AddBoat>) {
+          putPosition(j, msg.def.x_m, msg.def.y_m, msg.at);
+          j["heading_deg"] = radToDeg(msg.def.heading_rad);
+          j["speed_mps"] = msg.def.speed_mps;
+          j["length_m"] = msg.def.length_m;
+          j["width_m"] = msg.def.width_m;
+          j["height_m"] = msg.def.height_m;
+          j["draft_m"] = msg.def.draft_m;
+        } else if constexpr (std::is_same_v<T, MoveBoat> || std::is_same_v<T, MoveShallow>) {
+          j["id"] = msg.id;
+          if (msg.at) {
+            j["lat_deg"] = msg.at->lat_deg;
+            j["lon_deg"] = msg.at->lon_deg;
+          }
+          if (msg.x_m) j["x_m"] = *msg.x_m;
+          if (msg.y_m) j["y_m"] = *msg.y_m;
+          if constexpr (std::is_same_v<T, MoveBoat>) {
+            if (msg.heading_deg) j["heading_deg"] = *msg.heading_deg;
+          } else {
+            if (msg.axis_deg) j["axis_deg"] = *msg.axis_deg;
+          }
+        } else if constexpr (std::is_same_v<T, RemoveBoat> || std::is_same_v<T, RemoveShallow>) {
+          j["id"] = msg.id;
+        } else if constexpr (std::is_same_v<T, SetBoatSpeed>) {
+          j["id"] = msg.id;
+          j["speed_mps"] = msg.speed_mps;
+        } else if constexpr (std::is_same_v<T, AddShallow>) {
+          putPosition(j, msg.def.x_m, msg.def.y_m, msg.at);
+          j["axis_deg"] = radToDeg(msg.def.axis_rad);
+          j["length_m"] = msg.def.length_m;
+          j["width_m"] = msg.def.width_m;
+          j["depth_m"] = msg.def.depth_m;
         }
       },
       m);
@@ -280,6 +520,155 @@ std::string encodeState(std::size_t vessel, const std::string& name, const Sampl
   const std::vector<double> vals = sampleValues(s);
   for (std::size_t i = 0; i < cols.size(); ++i) j[cols[i]] = vals[i];
   return line(j);
+}
+
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw) {
+  json j;
+  j["type"] = "state";
+  j["vessel"] = vessel;
+  j["name"] = name;
+  const auto& cols = sampleColumns();
+  const std::vector<double> vals = sampleValues(s);
+  for (std::size_t i = 0; i < cols.size(); ++i) j[cols[i]] = vals[i];
+  j["psi_rad"] = raw.psi_rad;
+  j["r_radps"] = raw.nu_r.r;
+  j["vn_mps"] = raw.vn_mps;
+  j["ve_mps"] = raw.ve_mps;
+  j["rudder_rad"] = raw.actuators.rudder_rad;
+  return line(j);
+}
+
+std::optional<StateView> decodeStateView(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (!j.is_object() || j.value("type", "") != "state") return std::nullopt;
+  auto get = [&j](const char* k, double& out) {
+    auto it = j.find(k);
+    if (it == j.end() || !it->is_number()) return false;
+    out = it->get<double>();
+    return true;
+  };
+  StateView v;
+  double vessel = 0.0, r_dps = 0.0, heading_deg = 0.0, rudder_deg = 0.0;
+  VesselState& s = v.state;
+  if (!get("vessel", vessel) || !get("t_s", v.t_s) || !get("x_m", s.x_m) || !get("y_m", s.y_m) ||
+      !get("u_mps", s.nu_r.u) || !get("v_mps", s.nu_r.v) || !get("nl_rpm", s.actuators.nL_rpm) ||
+      !get("nr_rpm", s.actuators.nR_rpm) || !get("uflow_mps", s.uflow_mps))
+    return std::nullopt;
+  v.vessel = static_cast<std::size_t>(vessel);
+  // the exact fields when the server sends them, else from the display units
+  if (!get("psi_rad", s.psi_rad)) {
+    if (!get("heading_deg", heading_deg)) return std::nullopt;
+    s.psi_rad = degToRad(heading_deg);
+  }
+  if (!get("r_radps", s.nu_r.r)) {
+    if (!get("r_dps", r_dps)) return std::nullopt;
+    s.nu_r.r = degToRad(r_dps);
+  }
+  if (!get("vn_mps", s.vn_mps) || !get("ve_mps", s.ve_mps)) {
+    double sog = 0.0, course = 0.0;
+    if (!get("sog_mps", sog) || !get("course_deg", course)) return std::nullopt;
+    s.vn_mps = sog * std::cos(degToRad(course));
+    s.ve_mps = sog * std::sin(degToRad(course));
+  }
+  if (!get("rudder_rad", s.actuators.rudder_rad)) {
+    if (get("rudder_deg", rudder_deg)) s.actuators.rudder_rad = degToRad(rudder_deg);
+  }
+  return v;
+}
+
+std::string encodeLaser(std::size_t vessel, const LaserScan& scan) {
+  std::string s = "{\"type\":\"laser\",\"vessel\":" + std::to_string(vessel) + ",\"t_s\":" +
+                  json(nsToSeconds(scan.stamp_ns)).dump() + ",\"ranges_mm\":[";
+  for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
+    if (i) s.push_back(',');
+    s += std::to_string(scan.ranges_mm[i]);
+  }
+  s += "],\"hits\":[";
+  for (std::size_t i = 0; i < scan.hits.size(); ++i) {
+    if (i) s.push_back(',');
+    s.push_back(static_cast<char>('0' + static_cast<int>(scan.hits[i])));
+  }
+  s += "]}\n";
+  return s;
+}
+
+std::string encodeSonarPing(std::size_t vessel, double t_s, const SonarPing& ping) {
+  json j{{"type", "sonar_ping"},      {"vessel", vessel},       {"t_s", t_s},
+         {"line", ping.line},          {"bearing_deg", radToDeg(ping.bearing_rad)},
+         {"range_m", ping.range_m},    {"duration_s", nsToSeconds(ping.duration_ns)},
+         {"bins", ping.bins}};
+  return line(j);
+}
+
+std::string encodeSonarSweep(std::size_t vessel, double t_s, int scanlines, int bins,
+                             const std::vector<std::uint8_t>& matrix) {
+  json j{{"type", "sonar_sweep"}, {"vessel", vessel}, {"t_s", t_s}, {"scanlines", scanlines}, {"bins", bins},
+         {"matrix", matrix}};
+  return line(j);
+}
+
+std::string encodeGps(std::size_t vessel, double t_s, const GpsFix& fix) {
+  json j{{"type", "gps"},
+         {"vessel", vessel},
+         {"t_s", t_s},
+         {"lat_deg", fix.position.lat_deg},
+         {"lon_deg", fix.position.lon_deg},
+         {"sog_mps", fix.sog_mps},
+         {"cog_deg", radToDeg(fix.cog_rad)}};
+  return line(j);
+}
+
+std::string messageType(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (!j.is_object()) return "";
+  auto it = j.find("type");
+  return it != j.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
+std::variant<MoveTo, DecodeError> toMoveTo(const MoveToMsg& m, const MoveToParams& defaults) {
+  MoveTo mv;
+  mv.mode = m.mode;
+  mv.flag = m.flag;
+  if (m.wp1) mv.wp1 = *m.wp1;
+  mv.wp2 = m.wp2;
+  const MoveToParamFields& f = m.params;
+  if (f.any()) {
+    MoveToParams p = defaults;
+    if (f.cruise_speed_mps) p.cruise_speed_mps = *f.cruise_speed_mps;
+    if (f.min_speed_mps) p.min_speed_mps = *f.min_speed_mps;
+    if (p.min_speed_mps > p.cruise_speed_mps)
+      return DecodeError{f.min_speed_mps ? "min_speed_mps" : "cruise_speed_mps",
+                         "expected min_speed_mps <= cruise_speed_mps, found min " + num(p.min_speed_mps) +
+                             " > cruise " + num(p.cruise_speed_mps),
+                         "move_to"};
+    if (f.speed_reference) p.speed_reference = *f.speed_reference;
+    if (f.max_yaw_rate_dps) p.max_yaw_rate_radps = degToRad(*f.max_yaw_rate_dps);
+    if (f.tolerance_m) p.tolerance_m = *f.tolerance_m;
+    if (f.arrival_heading_deg) p.arrival_heading_rad = degToRad(wrap360(*f.arrival_heading_deg));
+    if (f.arrival_heading_tolerance_deg) p.arrival_heading_tolerance_rad = degToRad(*f.arrival_heading_tolerance_deg);
+    mv.params = p;
+  }
+  return mv;
+}
+
+MoveToMsg fromMoveTo(const MoveTo& m, std::size_t vessel) {
+  MoveToMsg w;
+  w.vessel = vessel;
+  w.mode = m.mode;
+  w.flag = m.flag;
+  if (m.mode == MoveToMode::kFollowLine) w.wp1 = m.wp1;
+  w.wp2 = m.wp2;
+  if (m.params) {
+    const MoveToParams& p = *m.params;
+    w.params.cruise_speed_mps = p.cruise_speed_mps;
+    w.params.min_speed_mps = p.min_speed_mps;
+    w.params.speed_reference = p.speed_reference;
+    w.params.max_yaw_rate_dps = radToDeg(p.max_yaw_rate_radps);
+    w.params.tolerance_m = p.tolerance_m;
+    if (p.arrival_heading_rad) w.params.arrival_heading_deg = radToDeg(*p.arrival_heading_rad);
+    w.params.arrival_heading_tolerance_deg = radToDeg(p.arrival_heading_tolerance_rad);
+  }
+  return w;
 }
 
 std::string encodeEnvironment(const EnvironmentReport& e) {
@@ -325,8 +714,12 @@ std::string encodePong(std::string_view id, double t_s) {
   return line(json{{"type", "pong"}, {"id", std::string(id)}, {"t_s", t_s}});
 }
 
-std::string encodeAck(std::string_view in_reply_to, double t_s) {
-  return line(json{{"type", "ack"}, {"in_reply_to", std::string(in_reply_to)}, {"t_s", t_s}});
+std::string encodeAck(std::string_view in_reply_to, double t_s, std::optional<std::uint64_t> id,
+                      std::string_view detail) {
+  json j{{"type", "ack"}, {"in_reply_to", std::string(in_reply_to)}, {"t_s", t_s}};
+  if (id) j["id"] = *id;
+  if (!detail.empty()) j["detail"] = std::string(detail);
+  return line(j);
 }
 
 }  // namespace asvsim::protocol

@@ -7,6 +7,8 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
@@ -36,6 +38,7 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/protocol/laser_codec.hpp"
 #include "asvsim/io/recorder.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
@@ -70,8 +73,8 @@ struct TopicInfo {
   bool available;
 };
 constexpr TopicInfo kTopics[] = {
-    {"state", true},  {"environment", true}, {"events", true},
-    {"laser", false}, {"sonar_ping", false}, {"sonar_sweep", false}, {"gps", false},
+    {"state", true}, {"environment", true}, {"events", true},    {"laser", true},
+    {"sonar_ping", true}, {"sonar_sweep", true}, {"gps", true}, {"move_to", true},
 };
 
 const TopicInfo* findTopic(const std::string& name) {
@@ -144,6 +147,29 @@ class Server {
   Server(const Scenario& scenario, const ServiceOptions& options)
       : scenario_(scenario), opt_(options), run_(withDuration(scenario, options)) {
     drivers_.resize(run_.state().vessels.size());
+    gps_fixes_seen_.resize(run_.state().vessels.size());
+    bool any_laser = false, any_sonar = false;
+    for (std::size_t v = 0; v < run_.model().sensors.size(); ++v) {
+      const SensorSuiteParams& sp = run_.model().sensors[v];
+      if (sp.laser && !laser_vessel_) laser_vessel_ = v;
+      any_laser = any_laser || sp.laser.has_value();
+      any_sonar = any_sonar || sp.sonar.has_value();
+      gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
+    }
+    // every reading is queued for the sensor topics and drained each tick, as runScenario's recorder does
+    run_.setRecording(any_laser, any_sonar);
+    if (options.nav_vessel >= run_.state().vessels.size())
+      throw ServiceError("--nav: the scenario has no vessel " + std::to_string(options.nav_vessel));
+    if (options.nav == NavMode::kExternal) {
+      // the navigation program drives; until it connects the vessel waits with motors at 0
+      run_.setCommandOverride(options.nav_vessel, ActuatorCommand{});
+    } else if (options.nav == NavMode::kInternal &&
+               !dynamic_cast<const NavigationController*>(run_.controller(options.nav_vessel))) {
+      const ControlConfig& cc = scenario.vessels[options.nav_vessel].control;
+      run_.setController(options.nav_vessel,
+                         std::make_unique<NavigationController>(cc.navigation, cc.gains, std::vector<MoveTo>{},
+                                                                run_.model().georef));
+    }
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
   }
@@ -157,6 +183,7 @@ class Server {
   }
 
   void listenAll();
+  void adoptLaser(QIODevice* dev, std::function<void()> disconnect);
   void adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint);
   void markGone(std::uint64_t id);
   void reap();
@@ -171,6 +198,18 @@ class Server {
   void handle(Client& c, const proto::SetWaves& m);
   void handle(Client& c, const proto::Step& m);
   void handle(Client& c, const proto::Ping& m);
+  void handle(Client& c, const proto::MoveToMsg& m);
+  void handle(Client& c, const proto::AddBoat& m);
+  void handle(Client& c, const proto::MoveBoat& m);
+  void handle(Client& c, const proto::RemoveBoat& m);
+  void handle(Client& c, const proto::SetBoatSpeed& m);
+  void handle(Client& c, const proto::AddShallow& m);
+  void handle(Client& c, const proto::MoveShallow& m);
+  void handle(Client& c, const proto::RemoveShallow& m);
+  void worldObjectEdited(Client& c, const char* type, std::uint64_t id);
+  void publishSensors();
+  void startChild();
+  void stopChild();
   void worldEditDone(Client& c, const std::optional<WorldEditError>& err, const char* type);
 
   bool send(Client& c, const std::string& line, bool droppable = false);
@@ -201,6 +240,16 @@ class Server {
   ServiceReport report_;
   std::vector<std::optional<Driver>> drivers_;
   std::uint64_t env_every_ = 20;
+  std::optional<std::size_t> laser_vessel_;  ///< the vessel the laser protocol serves (the first with a laser)
+  std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
+  struct LaserClient {
+    QIODevice* dev = nullptr;
+    std::function<void()> disconnect;
+    laser_protocol::LaserSession session;
+  };
+  std::map<std::uint64_t, std::unique_ptr<LaserClient>> laser_clients_;
+  std::uint64_t next_laser_id_ = 1;
+  pid_t child_pid_ = -1;
 
   QEventLoop loop_;
   QObject context_;  ///< receiver of posted ticks
@@ -231,14 +280,25 @@ class Server {
 
 void Server::listenAll() {
   std::vector<ListenAddress> addrs = opt_.listen;
-  if (addrs.empty()) {
+  auto inRunDir = [this](const char* name) {
     ListenAddress a;
     a.kind = ListenAddress::Kind::kUnix;
-    a.path = (fs::path(report_.run_dir) / "asvsim.sock").string();
+    a.path = (fs::path(report_.run_dir) / name).string();
     if (a.path.size() > 107) throw ServiceError("socket path " + a.path + " is longer than 107 bytes; use --listen");
-    addrs.push_back(a);
-  }
+    return a;
+  };
+  if (addrs.empty()) addrs.push_back(inRunDir("asvsim.sock"));
+  for (ListenAddress& a : addrs) a.protocol = ListenAddress::Protocol::kNative;
+  std::vector<ListenAddress> laser = opt_.laser_listen;
+  if (!laser.empty() && !laser_vessel_)
+    throw ServiceError("--laser-listen: no vessel of scenario " + scenario_.name + " carries a laser");
+  if (laser.empty() && laser_vessel_) laser.push_back(inRunDir("laser.sock"));
+  for (ListenAddress& a : laser) a.protocol = ListenAddress::Protocol::kLaser;
+  addrs.insert(addrs.end(), laser.begin(), laser.end());
+
   for (const ListenAddress& a : addrs) {
+    const bool is_laser = a.protocol == ListenAddress::Protocol::kLaser;
+    const char* option = is_laser ? "--laser-listen " : "--listen ";
     if (a.kind == ListenAddress::Kind::kUnix) {
       auto server = std::make_unique<QLocalServer>();
       server->setSocketOptions(QLocalServer::UserAccessOption);
@@ -249,23 +309,24 @@ void Server::listenAll() {
       socket_files_.push_back(a.path);
       const std::string endpoint = a.text();
       QLocalServer* raw = server.get();
-      QObject::connect(raw, &QLocalServer::newConnection, &context_, [this, raw, endpoint] {
+      QObject::connect(raw, &QLocalServer::newConnection, &context_, [this, raw, endpoint, is_laser] {
         while (raw->hasPendingConnections()) {
           QLocalSocket* s = raw->nextPendingConnection();
-          adopt(s, [s] { s->disconnectFromServer(); }, [s] { s->abort(); }, endpoint);
+          if (is_laser) adoptLaser(s, [s] { s->disconnectFromServer(); });
+          else adopt(s, [s] { s->disconnectFromServer(); }, [s] { s->abort(); }, endpoint);
         }
       });
-      report_.endpoints.push_back(endpoint);
+      (is_laser ? report_.laser_endpoints : report_.endpoints).push_back(endpoint);
       local_servers_.push_back(std::move(server));
     } else {
       if (!isLoopbackHost(a.host) && !opt_.bind_any)
-        throw ServiceError("--listen " + a.text() + ": " + a.host +
+        throw ServiceError(option + a.text() + ": " + a.host +
                            " is not a loopback address; pass --bind-any to listen on it (anyone who can reach it can "
                            "drive the vessel)");
       QHostAddress host;
       if (a.host == "localhost") host = QHostAddress(QHostAddress::LocalHost);
       else if (!host.setAddress(QString::fromStdString(a.host)))
-        throw ServiceError("--listen " + a.text() + ": \"" + a.host + "\" is not an IP address");
+        throw ServiceError(option + a.text() + ": \"" + a.host + "\" is not an IP address");
       auto server = std::make_unique<QTcpServer>();
       if (!server->listen(host, a.port))
         throw ServiceError("cannot listen on " + a.text() + ": " + server->errorString().toStdString());
@@ -274,17 +335,52 @@ void Server::listenAll() {
       bound.port = server->serverPort();
       const std::string endpoint = bound.text();
       QTcpServer* raw = server.get();
-      QObject::connect(raw, &QTcpServer::newConnection, &context_, [this, raw, endpoint] {
+      QObject::connect(raw, &QTcpServer::newConnection, &context_, [this, raw, endpoint, is_laser] {
         while (raw->hasPendingConnections()) {
           QTcpSocket* s = raw->nextPendingConnection();
           s->setSocketOption(QAbstractSocket::LowDelayOption, 1);
-          adopt(s, [s] { s->disconnectFromHost(); }, [s] { s->abort(); }, endpoint);
+          if (is_laser) adoptLaser(s, [s] { s->disconnectFromHost(); });
+          else adopt(s, [s] { s->disconnectFromHost(); }, [s] { s->abort(); }, endpoint);
         }
       });
-      report_.endpoints.push_back(endpoint);
+      (is_laser ? report_.laser_endpoints : report_.endpoints).push_back(endpoint);
       tcp_servers_.push_back(std::move(server));
     }
   }
+}
+
+// a connection of the seed laser protocol: bytes in, the session's replies out
+void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
+  const std::uint64_t id = next_laser_id_++;
+  auto lc = std::make_unique<LaserClient>(LaserClient{
+      dev, std::move(disconnect),
+      laser_protocol::LaserSession(laser_protocol::laserParamsWire(*run_.model().sensors[*laser_vessel_].laser))});
+  dev->setParent(nullptr);
+  auto onBytes = [this, id] {
+    auto it = laser_clients_.find(id);
+    if (it == laser_clients_.end()) return;
+    LaserClient& c = *it->second;
+    const QByteArray in = c.dev->readAll();
+    const SensorSuiteState& ss = run_.state().sensors[*laser_vessel_];
+    const std::string out = c.session.feed(std::string_view(in.constData(), static_cast<std::size_t>(in.size())),
+                                           ss.laser_scans > 0 ? &ss.laser : nullptr);
+    if (!out.empty()) c.dev->write(out.data(), static_cast<qint64>(out.size()));
+    if (c.session.closeAfterReply()) c.disconnect();
+  };
+  QObject::connect(dev, &QIODevice::readyRead, &context_, onBytes);
+  auto gone = [this, id] {
+    auto it = laser_clients_.find(id);
+    if (it == laser_clients_.end()) return;
+    QObject::disconnect(it->second->dev, nullptr, &context_, nullptr);
+    it->second->dev->deleteLater();
+    laser_clients_.erase(it);
+  };
+  if (auto* l = qobject_cast<QLocalSocket*>(dev))
+    QObject::connect(l, &QLocalSocket::disconnected, &context_, [gone] { QMetaObject::invokeMethod(QCoreApplication::instance(), gone, Qt::QueuedConnection); });
+  else if (auto* t = qobject_cast<QTcpSocket*>(dev))
+    QObject::connect(t, &QTcpSocket::disconnected, &context_, [gone] { QMetaObject::invokeMethod(QCoreApplication::instance(), gone, Qt::QueuedConnection); });
+  laser_clients_.emplace(id, std::move(lc));
+  QMetaObject::invokeMethod(&context_, onBytes, Qt::QueuedConnection);
 }
 
 void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint) {
@@ -480,7 +576,8 @@ void Server::handle(Client& c, const proto::Actuators& m) {
   } else {
     d->priority = m.priority;
   }
-  run_.setCommandOverride(m.vessel, ActuatorCommand{degToRad(m.rudder_deg), m.nl_rpm, m.nr_rpm});
+  run_.setCommandOverride(m.vessel,
+                          ActuatorCommand{m.rudder_rad ? *m.rudder_rad : degToRad(m.rudder_deg), m.nl_rpm, m.nr_rpm});
   if (opt_.clock == ClockMode::kLockstep && m.step) stepOnce();
 }
 
@@ -490,7 +587,10 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     const std::string field = "topics[" + std::to_string(i) + "]";
     const TopicInfo* t = findTopic(m.topics[i]);
     if (!t) {
-      sendError(c, field, "unknown topic \"" + m.topics[i] + "\"; expected state, environment or events", "subscribe");
+      sendError(c, field,
+                "unknown topic \"" + m.topics[i] +
+                    "\"; expected state, environment, events, laser, sonar_ping, sonar_sweep, gps or move_to",
+                "subscribe");
     } else if (!t->available) {
       sendError(c, field, "topic not available yet: \"" + m.topics[i] + "\" needs the world/sensors", "subscribe");
     } else if (c.topics.insert(t->name).second) {
@@ -544,6 +644,276 @@ void Server::handle(Client& c, const proto::Step& m) {
 
 void Server::handle(Client& c, const proto::Ping& m) { send(c, proto::encodePong(m.id, run_.timeSeconds())); }
 
+// ---- move_to: to the navigation programs subscribed to it, else the in-process navigation ----
+
+void Server::handle(Client& c, const proto::MoveToMsg& m) {
+  if (m.vessel >= drivers_.size()) {
+    sendError(c, "vessel",
+              "expected a vessel index in [0, " + std::to_string(drivers_.size() - 1) + "], found " +
+                  std::to_string(m.vessel),
+              "move_to");
+    return;
+  }
+  const auto resolved = proto::toMoveTo(m, scenario_.vessels[m.vessel].control.navigation.defaults);
+  if (const auto* err = std::get_if<proto::DecodeError>(&resolved)) {
+    sendError(c, err->field, err->message, "move_to");
+    return;
+  }
+  const MoveTo& mv = std::get<MoveTo>(resolved);
+  // the scenario's checks: waypoints on water of the map, follow-line points apart, ...
+  const LandMap& map = run_.state().world.map();
+  const IsWater is_water = [&map](double x_m, double y_m) { return !map.isLand({x_m, y_m}); };
+  if (const std::string err = validateMoveTo(mv, is_water, &run_.model().georef); !err.empty()) {
+    // "moveTo.params.min_speed_mps: expected ..." -> field min_speed_mps; "moveTo.wp2: ..." -> wp2
+    std::string field = "wp2";
+    if (const auto colon = err.find(':'); err.starts_with("moveTo.") && colon != std::string::npos) {
+      field = err.substr(7, colon - 7);
+      if (field.starts_with("params.")) field = field.substr(7);
+    }
+    sendError(c, field, err, "move_to");
+    return;
+  }
+  std::size_t forwarded = 0;
+  const std::string line = proto::encodeClientMessage(proto::fromMoveTo(mv, m.vessel));
+  for (auto& [id, other] : clients_) {
+    if (other->gone || !other->topics.count("move_to")) continue;
+    send(*other, line);
+    ++forwarded;
+  }
+  std::string detail;
+  if (forwarded > 0) {
+    detail = "forwarded to " + std::to_string(forwarded) + " navigation client(s)";
+  } else if (auto* nav = dynamic_cast<NavigationController*>(run_.mutableController(m.vessel))) {
+    try {
+      nav->send(mv);
+    } catch (const std::invalid_argument& e) {
+      sendError(c, "wp2", e.what(), "move_to");
+      return;
+    }
+    detail = "given to the in-process navigation";
+    if (run_.commandOverride(m.vessel))
+      detail += " (note: a client drives vessel " + std::to_string(m.vessel) + ", so it takes effect when that client lets go)";
+  } else {
+    sendError(c, "vessel",
+              "no navigation runs for vessel " + std::to_string(m.vessel) +
+                  ": start the service with --nav (asvsim-nav) or --nav=internal, or connect a navigation client "
+                  "subscribed to topic move_to",
+              "move_to");
+    return;
+  }
+  send(c, proto::encodeAck("move_to", run_.timeSeconds(), std::nullopt, detail));
+}
+
+// ---- world edits with value ids ----------------------------------------------------
+
+void Server::worldObjectEdited(Client& c, const char* type, std::uint64_t id) {
+  send(c, proto::encodeAck(type, run_.timeSeconds(), id));
+  proto::Event e;
+  e.kind = "world_edit";
+  e.t_s = run_.timeSeconds();
+  e.client = c.name;
+  e.detail = std::string(type) + " id " + std::to_string(id);
+  publishEvent(e);
+}
+
+namespace {
+std::string staleBoat(std::uint64_t id) {
+  return "expected the id of a boat in the world, found " + std::to_string(id) +
+         " (removed, or never added; ids come from the add_boat reply)";
+}
+std::string staleShallow(std::uint64_t id) {
+  return "expected the id of a shallow in the world, found " + std::to_string(id) +
+         " (removed, or never added; ids come from the add_shallow reply)";
+}
+}  // namespace
+
+void Server::handle(Client& c, const proto::AddBoat& m) {
+  World& world = run_.mutableState().world;
+  if (world.boatCount() >= kMaxBoats) {
+    sendError(c, "type", "the world holds " + std::to_string(kMaxBoats) + " boats, the most allowed; remove one first",
+              "add_boat");
+    return;
+  }
+  BoatDef d = m.def;
+  if (m.at) {
+    const PointNed p = run_.model().georef.toNed(*m.at);
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+  }
+  if (const auto err = validateBoatDef(d, world.map())) {
+    sendError(c, m.at && (err->field == "x_m" || err->field == "y_m") ? "lat_deg" : err->field, err->message, "add_boat");
+    return;
+  }
+  BoatId id;
+  try {
+    id = world.addBoat(d);
+  } catch (const std::invalid_argument& e) {
+    sendError(c, "x_m", e.what(), "add_boat");
+    return;
+  }
+  worldObjectEdited(c, "add_boat", proto::boatWireId(id));
+}
+
+void Server::handle(Client& c, const proto::MoveBoat& m) {
+  World& world = run_.mutableState().world;
+  const BoatId id = proto::boatFromWireId(m.id);
+  if (!world.contains(id)) {
+    sendError(c, "id", staleBoat(m.id), "move_boat");
+    return;
+  }
+  const Boat& b = world.boat(id);
+  BoatDef d = b.def;
+  d.x_m = m.x_m.value_or(b.state.x_m);
+  d.y_m = m.y_m.value_or(b.state.y_m);
+  if (m.at) {
+    const PointNed p = run_.model().georef.toNed(*m.at);
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+  }
+  d.heading_rad = m.heading_deg ? degToRad(wrap360(*m.heading_deg)) : b.state.heading_rad;
+  d.speed_mps = b.state.speed_mps;
+  if (const auto err = validateBoatDef(d, world.map())) {
+    sendError(c, err->field, err->message, "move_boat");
+    return;
+  }
+  world.moveBoat(id, d.x_m, d.y_m, d.heading_rad);
+  worldObjectEdited(c, "move_boat", m.id);
+}
+
+void Server::handle(Client& c, const proto::RemoveBoat& m) {
+  if (!run_.mutableState().world.removeBoat(proto::boatFromWireId(m.id))) {
+    sendError(c, "id", staleBoat(m.id), "remove_boat");
+    return;
+  }
+  worldObjectEdited(c, "remove_boat", m.id);
+}
+
+void Server::handle(Client& c, const proto::SetBoatSpeed& m) {
+  World& world = run_.mutableState().world;
+  const BoatId id = proto::boatFromWireId(m.id);
+  if (!world.contains(id)) {
+    sendError(c, "id", staleBoat(m.id), "set_boat_speed");
+    return;
+  }
+  world.setBoatSpeed(id, m.speed_mps);
+  worldObjectEdited(c, "set_boat_speed", m.id);
+}
+
+void Server::handle(Client& c, const proto::AddShallow& m) {
+  World& world = run_.mutableState().world;
+  if (world.shallowIds().size() >= kMaxShallows) {
+    sendError(c, "type",
+              "the world holds " + std::to_string(kMaxShallows) + " shallows, the most allowed; remove one first",
+              "add_shallow");
+    return;
+  }
+  ShallowDef d = m.def;
+  if (m.at) {
+    const PointNed p = run_.model().georef.toNed(*m.at);
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+  }
+  if (const auto err = validateShallowDef(d)) {
+    sendError(c, err->field, err->message, "add_shallow");
+    return;
+  }
+  worldObjectEdited(c, "add_shallow", proto::shallowWireId(world.addShallow(d)));
+}
+
+void Server::handle(Client& c, const proto::MoveShallow& m) {
+  World& world = run_.mutableState().world;
+  const ShallowId id = proto::shallowFromWireId(m.id);
+  if (!world.contains(id)) {
+    sendError(c, "id", staleShallow(m.id), "move_shallow");
+    return;
+  }
+  ShallowDef d = world.shallow(id);
+  if (m.x_m) d.x_m = *m.x_m;
+  if (m.y_m) d.y_m = *m.y_m;
+  if (m.at) {
+    const PointNed p = run_.model().georef.toNed(*m.at);
+    d.x_m = p.x_m;
+    d.y_m = p.y_m;
+  }
+  if (m.axis_deg) d.axis_rad = degToRad(wrap360(*m.axis_deg));
+  if (const auto err = validateShallowDef(d)) {
+    sendError(c, err->field, err->message, "move_shallow");
+    return;
+  }
+  world.setShallow(id, d);
+  worldObjectEdited(c, "move_shallow", m.id);
+}
+
+void Server::handle(Client& c, const proto::RemoveShallow& m) {
+  if (!run_.mutableState().world.removeShallow(proto::shallowFromWireId(m.id))) {
+    sendError(c, "id", staleShallow(m.id), "remove_shallow");
+    return;
+  }
+  worldObjectEdited(c, "remove_shallow", m.id);
+}
+
+// ---- sensor topics: every reading queued during the tick, then the queues are cleared ----
+
+void Server::publishSensors() {
+  for (std::size_t v = 0; v < run_.state().sensors.size(); ++v) {
+    SensorSuiteState& ss = run_.mutableState().sensors[v];
+    const SensorSuiteParams& sp = run_.model().sensors[v];
+    const bool new_fix = ss.gps_fixes != gps_fixes_seen_[v];
+    gps_fixes_seen_[v] = ss.gps_fixes;
+    if (ss.laser_pending.empty() && ss.sonar_pending.empty() && ss.sweeps_pending.empty() && !new_fix) continue;
+    for (auto& [id, c] : clients_) {
+      if (c->gone) continue;
+      if (c->topics.count("laser"))
+        for (const LaserScan& scan : ss.laser_pending) send(*c, proto::encodeLaser(v, scan), true);
+      if (c->topics.count("sonar_ping"))
+        for (const auto& p : ss.sonar_pending) send(*c, proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping), true);
+      if (c->topics.count("sonar_sweep") && sp.sonar)
+        for (const auto& w : ss.sweeps_pending)
+          send(*c, proto::encodeSonarSweep(v, nsToSeconds(w.t_ns), sp.sonar->scanlines, sp.sonar->bins, w.matrix), true);
+      if (new_fix && c->topics.count("gps")) send(*c, proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps), true);
+    }
+    ss.laser_pending.clear();
+    ss.sonar_pending.clear();
+    ss.sweeps_pending.clear();
+  }
+}
+
+// ---- the helper program (asvsim-nav) ---------------------------------------------------
+
+void Server::startChild() {
+  if (opt_.child_argv.empty()) return;
+  const std::string endpoint = report_.endpoints.empty() ? "" : report_.endpoints.front();
+  std::vector<std::string> args = opt_.child_argv;
+  for (std::string& a : args)
+    if (const auto pos = a.find("{endpoint}"); pos != std::string::npos) a.replace(pos, 10, endpoint);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  if (::posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
+    throw ServiceError("cannot start " + args[0]);
+  child_pid_ = pid;
+  if (!opt_.quiet) std::fprintf(stderr, "asvsim: serve: started %s (pid %d)\n", args[0].c_str(), static_cast<int>(pid));
+}
+
+void Server::stopChild() {
+  if (child_pid_ <= 0) return;
+  int status = 0;
+  if (::waitpid(child_pid_, &status, WNOHANG) == 0) {
+    ::kill(child_pid_, SIGTERM);
+    const std::int64_t until = monotonicNs() + 2'000'000'000;
+    while (::waitpid(child_pid_, &status, WNOHANG) == 0) {
+      if (monotonicNs() > until) {
+        ::kill(child_pid_, SIGKILL);
+        ::waitpid(child_pid_, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  child_pid_ = -1;
+}
+
 // ---- output ---------------------------------------------------------------------
 
 bool Server::send(Client& c, const std::string& line, bool droppable) {
@@ -577,7 +947,8 @@ void Server::sendError(Client& c, std::string_view field, std::string_view messa
 
 void Server::sendState(Client& c) {
   for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
-    if (send(c, proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v)), true)) ++report_.states_sent;
+    if (send(c, proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]), true))
+      ++report_.states_sent;
   }
 }
 
@@ -587,7 +958,7 @@ void Server::publishStates() {
     if (c->gone || !c->topics.count("state")) continue;
     if (lines.empty())
       for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
-        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v)));
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]));
     for (const std::string& l : lines)
       if (send(*c, l, true)) ++report_.states_sent;
   }
@@ -659,6 +1030,7 @@ void Server::stepOnce() {
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
+  publishSensors();
   publishStates();
   if (run_.controlPeriods() % env_every_ == 0) publishEnvironment();
   flushAll();
@@ -753,6 +1125,7 @@ void Server::writeEndpoints() {
   json j;
   j["pid"] = ::getpid();
   j["endpoints"] = report_.endpoints;
+  j["laser_endpoints"] = report_.laser_endpoints;
   j["clock"] = clockName(opt_.clock);
   j["scenario"] = scenario_.name;
   writeFileAtomically((fs::path(report_.run_dir) / "endpoints.json").string(), j.dump(2) + "\n");
@@ -852,6 +1225,7 @@ ServiceReport Server::run() {
                  clockName(opt_.clock), report_.run_dir.c_str());
   }
 
+  startChild();
   // a run with nothing to do ends at once
   if (run_.done()) stop("duration");
   else startClock();
@@ -867,6 +1241,11 @@ ServiceReport Server::run() {
     c->dev->waitForBytesWritten(100);
     c->abort();
   }
+  for (auto& [id, lc] : laser_clients_) {
+    QObject::disconnect(lc->dev, nullptr, &context_, nullptr);
+    delete lc->dev;
+  }
+  laser_clients_.clear();
   for (auto& s : local_servers_) s->close();
   for (auto& s : tcp_servers_) s->close();
   for (const std::string& f : socket_files_) ::unlink(f.c_str());
@@ -876,6 +1255,7 @@ ServiceReport Server::run() {
   }
   clients_.clear();
   QCoreApplication::processEvents();  // run the deleteLater of reaped sockets
+  stopChild();
 
   ::sigaction(SIGINT, &old_int, nullptr);
   ::sigaction(SIGTERM, &old_term, nullptr);

@@ -15,6 +15,7 @@
 #include <variant>
 #include <vector>
 
+#include "asvsim/navigation/mission.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/sim/world_edit.hpp"
 
@@ -41,6 +42,9 @@ struct Hello {
 struct Actuators {
   std::size_t vessel = 0;
   double rudder_deg = 0.0;       ///< commanded rudder [deg], > 0 turns to starboard
+  /// The same in radians, when the client sent `rudder_rad` instead (used
+  /// as is, so a command crosses the wire bit for bit).
+  std::optional<double> rudder_rad;
   double nl_rpm = 0.0;           ///< commanded left propeller [rpm]
   double nr_rpm = 0.0;           ///< commanded right propeller [rpm]
   std::string source;            ///< who commands (empty: the client's name)
@@ -77,8 +81,80 @@ struct Ping {
   std::string id;  ///< echoed in the `pong`
 };
 
+/// The parameters a `move_to` gave (the scenario's mission keys); each unset
+/// one takes the navigation's default.
+struct MoveToParamFields {
+  std::optional<double> cruise_speed_mps;               ///< (0, 10] [m/s]
+  std::optional<double> min_speed_mps;                  ///< [0, 10] [m/s]
+  std::optional<SpeedReference> speed_reference;        ///< water | ground
+  std::optional<double> max_yaw_rate_dps;               ///< [0, 180] [deg/s]
+  std::optional<double> tolerance_m;                    ///< (0, 1e4] [m]
+  std::optional<double> arrival_heading_deg;            ///< any finite [deg]
+  std::optional<double> arrival_heading_tolerance_deg;  ///< [0, 180] [deg]
+  bool any() const {
+    return cruise_speed_mps || min_speed_mps || speed_reference || max_yaw_rate_dps || tolerance_m ||
+           arrival_heading_deg || arrival_heading_tolerance_deg;
+  }
+};
+
+/// `move_to`: the seed's moveTo (3.3.2.2, 3.3.2.8) for a vessel's navigation.
+struct MoveToMsg {
+  std::size_t vessel = 0;
+  MoveToMode mode = MoveToMode::kWaypoint;
+  MoveToFlag flag = MoveToFlag::kAddWp;
+  std::optional<Waypoint> wp1;  ///< follow_line only
+  Waypoint wp2 = PointNed{};
+  MoveToParamFields params;
+};
+
+/// The wire form of a MoveTo (all parameters given when it carries params).
+MoveToMsg fromMoveTo(const MoveTo& m, std::size_t vessel);
+
+/// World edits with value ids. An id on the wire is one integer,
+/// generation * 2^32 + slot index (boatWireId / shallowWireId).
+struct AddBoat {
+  BoatDef def;  ///< position in x_m/y_m (lat_deg/lon_deg converted by the server)
+  std::optional<LatLon> at;  ///< given as lat_deg/lon_deg instead of x_m/y_m
+};
+struct MoveBoat {
+  std::uint64_t id = 0;
+  std::optional<double> x_m, y_m;  ///< [m]
+  std::optional<LatLon> at;
+  std::optional<double> heading_deg;  ///< unset: keep
+};
+struct RemoveBoat {
+  std::uint64_t id = 0;
+};
+struct SetBoatSpeed {
+  std::uint64_t id = 0;
+  double speed_mps = 0.0;
+};
+struct AddShallow {
+  ShallowDef def;
+  std::optional<LatLon> at;
+};
+struct MoveShallow {
+  std::uint64_t id = 0;
+  std::optional<double> x_m, y_m;
+  std::optional<LatLon> at;
+  std::optional<double> axis_deg;  ///< unset: keep
+};
+struct RemoveShallow {
+  std::uint64_t id = 0;
+};
+
+inline std::uint64_t boatWireId(BoatId id) { return (std::uint64_t{id.generation} << 32) | id.index; }
+inline BoatId boatFromWireId(std::uint64_t w) {
+  return BoatId{static_cast<std::uint32_t>(w & 0xFFFFFFFFu), static_cast<std::uint32_t>(w >> 32)};
+}
+inline std::uint64_t shallowWireId(ShallowId id) { return (std::uint64_t{id.generation} << 32) | id.index; }
+inline ShallowId shallowFromWireId(std::uint64_t w) {
+  return ShallowId{static_cast<std::uint32_t>(w & 0xFFFFFFFFu), static_cast<std::uint32_t>(w >> 32)};
+}
+
 using ClientMessage =
-    std::variant<Hello, Actuators, Subscribe, Unsubscribe, SetCurrent, SetWind, SetWaves, Step, Ping>;
+    std::variant<Hello, Actuators, Subscribe, Unsubscribe, SetCurrent, SetWind, SetWaves, Step, Ping, MoveToMsg,
+                 AddBoat, MoveBoat, RemoveBoat, SetBoatSpeed, AddShallow, MoveShallow, RemoveShallow>;
 
 /// The wire name of a client message ("hello", "actuators", ...).
 const char* typeName(const ClientMessage& m);
@@ -95,6 +171,12 @@ struct DecodeError {
 /// Decodes one line (without its newline). Unknown fields are ignored (a newer
 /// client may send more); missing required fields and wrong types are errors.
 std::variant<ClientMessage, DecodeError> decodeClientMessage(std::string_view line);
+
+/// The navigation's MoveTo: with any parameter given, `defaults` with the
+/// given ones replaced (as a scenario mission entry); none given: no params
+/// (the navigation's defaults when the leg starts). A DecodeError when
+/// min_speed_mps > cruise_speed_mps.
+std::variant<MoveTo, DecodeError> toMoveTo(const MoveToMsg& m, const MoveToParams& defaults);
 
 /// Encodes a client message as one line, newline included (clients, tests, tools).
 std::string encodeClientMessage(const ClientMessage& m);
@@ -126,6 +208,30 @@ std::string encodeWelcome(const Welcome& w);
 
 /// `state` of one vessel: every column of sampleColumns() plus vessel and name.
 std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s);
+/// The same plus the state in the core's own units (psi_rad, r_radps,
+/// vn_mps, ve_mps), so a controller in another process sees the numbers an
+/// in-process one sees, bit for bit.
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw);
+
+/// A controller's view of a `state` line: the VesselState fields the
+/// reference navigation and autopilots read (x, y, psi, nu_r, vn, ve, and
+/// the actual actuators), plus time and vessel. nullopt: not a state line or
+/// fields missing.
+struct StateView {
+  std::size_t vessel = 0;
+  double t_s = 0.0;
+  VesselState state;
+};
+std::optional<StateView> decodeStateView(std::string_view line);
+
+/// Sensor topics: one message per reading.
+std::string encodeLaser(std::size_t vessel, const LaserScan& scan);
+std::string encodeSonarPing(std::size_t vessel, double t_s, const SonarPing& ping);
+std::string encodeSonarSweep(std::size_t vessel, double t_s, int scanlines, int bins, const std::vector<std::uint8_t>& matrix);
+std::string encodeGps(std::size_t vessel, double t_s, const GpsFix& fix);
+
+/// The `type` of a server line ("" when it has none or is not JSON).
+std::string messageType(std::string_view line);
 
 /// `environment` at one vessel, with the modes of the fields.
 struct EnvironmentReport {
@@ -156,7 +262,9 @@ std::string encodeError(std::string_view field, std::string_view message, std::s
 
 std::string encodePong(std::string_view id, double t_s);
 
-/// An `ack`: a world edit or subscription was applied.
-std::string encodeAck(std::string_view in_reply_to, double t_s);
+/// An `ack`: a world edit or subscription was applied. `id`: the value id
+/// of an object added or edited; `detail`: free text.
+std::string encodeAck(std::string_view in_reply_to, double t_s, std::optional<std::uint64_t> id = std::nullopt,
+                      std::string_view detail = {});
 
 }  // namespace asvsim::protocol

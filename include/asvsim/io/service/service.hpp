@@ -34,7 +34,7 @@ class ServiceError : public std::runtime_error {
 /// "localhost" or "[::1]"; PORT 0 picks a free port).
 struct ListenAddress {
   enum class Kind { kUnix, kTcp };
-  enum class Protocol { kNative };  ///< what the endpoint speaks (the seed laser protocol comes next)
+  enum class Protocol { kNative, kLaser };  ///< what the endpoint speaks: the native protocol or the seed's laser protocol
   Kind kind = Kind::kUnix;
   Protocol protocol = Protocol::kNative;
   std::string path;        ///< kUnix
@@ -49,6 +49,11 @@ ListenAddress parseListenAddress(std::string_view text);
 bool isLoopbackHost(const std::string& host);
 
 enum class ClockMode { kRealtime, kFast, kLockstep };
+/// Who navigates the navigation vessel: the scenario's own controller (until
+/// a client claims the vessel), the reference navigation in-process, or an
+/// external navigation program (asvsim-nav) that connects as a controller:
+/// the vessel waits with motors at 0 until it does.
+enum class NavMode { kScenario, kInternal, kExternal };
 /// How realtime ticks are timed: a thread sleeping to absolute deadlines
 /// (clock_nanosleep TIMER_ABSTIME) posting to the event loop, or a precise
 /// QTimer that wakes early and sleeps the rest of the way.
@@ -68,6 +73,15 @@ struct ServiceOptions {
   bool quiet = false;                 ///< no start line on stderr (the closing line is always printed)
   std::size_t skip_state_bytes = 256 * 1024;   ///< a client with more unsent bytes skips `state` messages
   std::size_t drop_client_bytes = 4 * 1024 * 1024;  ///< ... and is dropped beyond this
+  /// Endpoints of the seed's laser protocol (docs/protocol.md section 10);
+  /// empty: unix:RUN_DIR/laser.sock when a vessel carries a laser.
+  std::vector<ListenAddress> laser_listen;
+  NavMode nav = NavMode::kScenario;
+  std::size_t nav_vessel = 0;         ///< the vessel `nav` applies to
+  /// A helper program started once the service listens (e.g. asvsim-nav):
+  /// argv, with "{endpoint}" replaced by the first native endpoint. It is
+  /// sent SIGTERM (then SIGKILL after 2 s) when the service stops.
+  std::vector<std::string> child_argv;
 };
 
 /// Running mean, standard deviation, min and max (Welford).
@@ -99,6 +113,7 @@ struct TimingReport {
 struct ServiceReport {
   std::string run_dir;
   std::vector<std::string> endpoints;
+  std::vector<std::string> laser_endpoints;  ///< the seed laser protocol's
   std::string reason;           ///< why it stopped: duration, signal, max_wall
   double t_s = 0.0;
   std::uint64_t control_periods = 0;
