@@ -234,20 +234,18 @@ TEST(Arbitration, HighestPriorityDrivesOthersAreToldWho) {
   EXPECT_NE((*e2)["message"].get<std::string>().find("\"joystick\""), std::string::npos);
 }
 
-TEST(Topics, PlannedTopicsAreRefusedForNowUnknownOnesNamed) {
+TEST(Topics, SensorTopicsAreAvailableUnknownOnesNamed) {
   TempDir tmp("topics");
   ServedScenario server(stillWaterScenario(30.0), options(ClockMode::kRealtime, 30.0), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   const json w = c.hello("t", "observer");
-  EXPECT_NE(std::find(w["planned_topics"].begin(), w["planned_topics"].end(), "laser"), w["planned_topics"].end());
+  EXPECT_NE(std::find(w["topics"].begin(), w["topics"].end(), "laser"), w["topics"].end());
+  EXPECT_TRUE(w["planned_topics"].empty());
   c.send({{"type", "subscribe"}, {"topics", {"laser", "bogus", "environment"}}});
-  auto e1 = c.readType("error");
-  ASSERT_TRUE(e1);
-  EXPECT_EQ((*e1)["field"], "topics[0]");
-  EXPECT_NE((*e1)["message"].get<std::string>().find("not available yet"), std::string::npos);
   auto e2 = c.readType("error");
   ASSERT_TRUE(e2);
   EXPECT_EQ((*e2)["field"], "topics[1]");
+  EXPECT_NE((*e2)["message"].get<std::string>().find("unknown topic"), std::string::npos);
   auto env = c.readType("environment");
   ASSERT_TRUE(env);
   EXPECT_EQ((*env)["current"]["mode"], "manual");

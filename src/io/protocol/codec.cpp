@@ -223,16 +223,15 @@ void readAddPosition(const Fields& f, double& x_m, double& y_m, std::optional<La
   }
 }
 
+// a move gives x_m and/or y_m (the other is kept), or lat_deg and lon_deg
 template <class T>
 void readMovePosition(const Fields& f, T& m) {
-  if (const auto w = f.position("", false)) {
-    if (const auto* p = std::get_if<PointNed>(&*w)) {
-      m.x_m = p->x_m;
-      m.y_m = p->y_m;
-    } else {
-      m.at = std::get<LatLon>(*w);
-    }
+  if (f.find("lat_deg") || f.find("lon_deg")) {
+    m.at = std::get<LatLon>(*f.position("", true));
+    return;
   }
+  m.x_m = f.ranged("x_m", -kMaxPositionM, kMaxPositionM);
+  m.y_m = f.ranged("y_m", -kMaxPositionM, kMaxPositionM);
 }
 
 ClientMessage decodeObject(const json& obj, const std::string& type) {
