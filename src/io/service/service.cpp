@@ -1126,6 +1126,7 @@ void Server::writeEndpoints() {
   j["pid"] = ::getpid();
   j["endpoints"] = report_.endpoints;
   j["laser_endpoints"] = report_.laser_endpoints;
+  if (child_pid_ > 0) j["child_pid"] = child_pid_;
   j["clock"] = clockName(opt_.clock);
   j["scenario"] = scenario_.name;
   writeFileAtomically((fs::path(report_.run_dir) / "endpoints.json").string(), j.dump(2) + "\n");
@@ -1217,6 +1218,7 @@ ServiceReport Server::run() {
     wall_limit.start(static_cast<int>(std::min(opt_.max_wall_s * 1000.0, 2e9)));
   }
 
+  startChild();
   writeEndpoints();
   if (!opt_.quiet) {
     std::string eps;
@@ -1225,7 +1227,6 @@ ServiceReport Server::run() {
                  clockName(opt_.clock), report_.run_dir.c_str());
   }
 
-  startChild();
   // a run with nothing to do ends at once
   if (run_.done()) stop("duration");
   else startClock();
