@@ -219,5 +219,35 @@ TEST(NavProcess, KilledNavigationLetsTheVesselDriftARestartedOneTakesOver) {
   EXPECT_EQ(track.final_nr, 0.0);
 }
 
+TEST(NavProcess, NavInternalTakesMoveToInProcessAndALaserEndpointNeedsALaser) {
+  TempDir tmp("navint");
+  const fs::path run = tmp.path / "run";
+  // 4.5 drives its vessel directly; --nav=internal gives it the reference navigation
+  Process serve({ASVSIM_CLI, "serve", std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.5-sensors.yaml",
+                 "--nav=internal", "--clock", "lockstep", "--run-dir", run.string(), "--max-wall", "30", "--quiet"},
+                tmp.path / "serve.log");
+  ASSERT_TRUE(waitForFile(run / "endpoints.json", 20.0));
+  LineClient c("unix:" + (run / "asvsim.sock").string());
+  c.hello("gui", "controller");
+  c.send({{"type", "move_to"}, {"wp2", {{"x_m", -40}, {"y_m", 0}}}, {"cruise_speed_mps", 1.0}, {"min_speed_mps", 0.5}});
+  auto ack = c.readType("ack");
+  ASSERT_TRUE(ack);
+  EXPECT_NE((*ack)["detail"].get<std::string>().find("in-process"), std::string::npos);
+  c.send({{"type", "subscribe"}, {"topics", {"state"}}});
+  ASSERT_TRUE(c.readType("state"));
+  c.send({{"type", "step"}, {"count", 100}});  // 5 s: the navigation turns the vessel south and starts the motors
+  std::optional<json> last;
+  for (int k = 0; k < 100; ++k) last = c.readType("state");
+  ASSERT_TRUE(last);
+  EXPECT_GT((*last)["nl_rpm"].get<double>(), 100.0);
+
+  Process bad({ASVSIM_CLI, "serve", kWaypointScenario, "--laser-listen", "unix:" + (tmp.path / "l.sock").string(),
+               "--run-dir", (tmp.path / "run2").string(), "--max-wall", "10", "--quiet"},
+              tmp.path / "bad.log");
+  ASSERT_TRUE(bad.waitExit(20.0));
+  EXPECT_EQ(bad.exitCode(), 2);
+  EXPECT_NE(slurp(tmp.path / "bad.log").find("carries a laser"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace asvsim::testing
