@@ -1,9 +1,12 @@
 # asvsim-gui: the Qt Widgets window. Its widgets are a library (asvsim_gui_lib)
 # so the tests in tests/gui drive the same code the program runs.
-find_package(Qt6 REQUIRED COMPONENTS Widgets)
+find_package(Qt6 REQUIRED COMPONENTS Widgets Network)
 
 add_library(asvsim_gui_lib STATIC
   sim_worker.cpp sim_worker.hpp snapshot.hpp
+  sim_source.cpp sim_source.hpp
+  remote_source.cpp remote_source.hpp
+  connection_panel.cpp connection_panel.hpp
   map_view.cpp map_view.hpp
   command_panel.cpp command_panel.hpp
   dialogs.cpp dialogs.hpp
@@ -11,7 +14,7 @@ add_library(asvsim_gui_lib STATIC
   main_window.cpp main_window.hpp)
 set_target_properties(asvsim_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(asvsim_gui_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(asvsim_gui_lib PUBLIC asvsim::core asvsim::io Qt6::Widgets PRIVATE asvsim_warnings)
+target_link_libraries(asvsim_gui_lib PUBLIC asvsim::core asvsim::io Qt6::Widgets PRIVATE Qt6::Network asvsim_warnings)
 
 add_executable(asvsim-gui main.cpp)
 set_target_properties(asvsim-gui PROPERTIES AUTOMOC ON)

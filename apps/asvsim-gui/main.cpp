@@ -1,4 +1,6 @@
 // asvsim-gui [SCENARIO.yaml]: the simulator's window (seed 3.3.2.2).
+// --attach unix:PATH|tcp:HOST:PORT shows a running `asvsim serve` instead of
+// running the scenario in-process (the scenario file gives the map).
 // --screenshot out.png --after 30 runs 30 simulated seconds as fast as
 // possible, saves the window and exits (works with QT_QPA_PLATFORM=offscreen).
 // --bench-paint N [--bench-boats B] repaints the map N times and prints the
@@ -8,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -16,12 +19,15 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QPushButton>
+#include <QThread>
 #include <QTimer>
 
 #include "asvsim/scenario/scenario.hpp"
 #include "command_panel.hpp"
 #include "main_window.hpp"
 #include "map_view.hpp"
+#include "remote_source.hpp"
+#include "sim_source.hpp"
 #include "sim_worker.hpp"
 
 namespace {
@@ -56,7 +62,10 @@ int main(int argc, char** argv) {
   const QCommandLineOption start(QStringLiteral("start"), "start running at once");
   const QCommandLineOption bench(QStringLiteral("bench-paint"), "repaint the map N times, print the paint time and memory, exit", "N");
   const QCommandLineOption bench_boats(QStringLiteral("bench-boats"), "boats added around the vessel before --bench-paint", "B", "0");
-  for (const auto& o : {shot, after, size, zoom, imagery, start, bench, bench_boats}) cli.addOption(o);
+  const QCommandLineOption attach(QStringLiteral("attach"),
+                                  "attach to a running `asvsim serve` instead of running in-process; SCENARIO (the served file) gives the map",
+                                  "unix:PATH|tcp:HOST:PORT");
+  for (const auto& o : {shot, after, size, zoom, imagery, start, bench, bench_boats, attach}) cli.addOption(o);
   cli.process(app);
 
   const std::string path = cli.positionalArguments().isEmpty() ? defaultScenario() : cli.positionalArguments().first().toStdString();
@@ -73,7 +82,23 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  asvsim::gui::MainWindow w(scenario, text, path);
+  std::unique_ptr<asvsim::gui::SimSource> source;
+  if (cli.isSet(attach)) {
+    QString why;
+    if (!asvsim::gui::RemoteSource::validAddress(cli.value(attach), &why)) {
+      std::fprintf(stderr, "asvsim-gui: --attach %s\n", qPrintable(why));
+      return 2;
+    }
+    if (cli.isSet(bench)) {
+      std::fprintf(stderr, "asvsim-gui: --bench-paint runs in-process only\n");
+      return 2;
+    }
+    source = std::make_unique<asvsim::gui::RemoteSource>(cli.value(attach), scenario);
+  } else {
+    source = std::make_unique<asvsim::gui::InProcessSource>(scenario, text);
+  }
+  const bool attached = !source->inProcess();
+  asvsim::gui::MainWindow w(scenario, text, path, std::move(source));
   const QStringList wh = cli.value(size).split('x');
   w.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1600, wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 1000);
   w.mapView()->setZoomLevel(cli.value(zoom).toInt());
@@ -130,7 +155,20 @@ int main(int argc, char** argv) {
   }
 
   if (cli.isSet(shot)) {
-    w.runFor(cli.value(after).toDouble());
+    if (attached) {
+      // wait (at most 30 s) until attached and the served run is past --after
+      QElapsedTimer wall;
+      wall.start();
+      const double t = cli.value(after).toDouble();
+      while (wall.elapsed() < 30000 && (w.source().connection().state != asvsim::gui::ConnectionInfo::State::kConnected ||
+                                        w.source().latest()->t_s < t)) {
+        QApplication::processEvents(QEventLoop::AllEvents, 20);
+        QThread::msleep(5);
+      }
+      w.refresh();
+    } else {
+      w.runFor(cli.value(after).toDouble());
+    }
     for (int i = 0; i < 5; ++i) QApplication::processEvents();
     const QString out = cli.value(shot);
     if (!w.grab().save(out)) {
@@ -141,6 +179,6 @@ int main(int argc, char** argv) {
     return 0;
   }
 
-  if (cli.isSet(start)) w.startRun();
+  if (cli.isSet(start) && !attached) w.startRun();
   return QApplication::exec();
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <QAction>
 #include <QCheckBox>
@@ -26,22 +27,24 @@
 #include "asvsim/core/units.hpp"
 #include "asvsim/scenario/scenario_writer.hpp"
 #include "command_panel.hpp"
+#include "connection_panel.hpp"
 #include "dialogs.hpp"
 #include "map_view.hpp"
 #include "panels.hpp"
+#include "sim_source.hpp"
 #include "sim_worker.hpp"
 
 namespace asvsim::gui {
 
 MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string path, QWidget* parent)
-    : QMainWindow(parent), scenario_(scenario), yaml_text_(yaml_text), path_(std::move(path)) {
+    : MainWindow(scenario, yaml_text, std::move(path), std::make_unique<InProcessSource>(scenario, yaml_text), parent) {}
+
+MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string path, std::unique_ptr<SimSource> source,
+                       QWidget* parent)
+    : QMainWindow(parent), scenario_(std::move(scenario)), yaml_text_(std::move(yaml_text)), path_(std::move(path)),
+      source_(std::move(source)) {
   setObjectName("mainWindow");
-  worker_ = new SimWorker(std::move(scenario), std::move(yaml_text));
-  worker_->moveToThread(&thread_);
-  thread_.setObjectName("asvsim-sim");
-  thread_.start();
-  QMetaObject::invokeMethod(worker_, &SimWorker::init, Qt::QueuedConnection);
-  connect(worker_, &SimWorker::message, this, [this](const QString& m) {
+  connect(source_.get(), &SimSource::message, this, [this](const QString& m) {
     statusBar()->showMessage(m, 8000);
     events_->addItem(m);
     events_->scrollToBottom();
@@ -49,6 +52,9 @@ MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string pat
   buildUi();
   connectPanel();
   initPanelFrom(scenario_);
+  applyCapabilities();
+  showConnection();
+  connect(source_.get(), &SimSource::connectionChanged, this, &MainWindow::showConnection, Qt::QueuedConnection);
   refresh_timer_ = new QTimer(this);
   connect(refresh_timer_, &QTimer::timeout, this, &MainWindow::refresh);
   refresh_timer_->start(33);
@@ -56,10 +62,15 @@ MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string pat
 }
 
 MainWindow::~MainWindow() {
-  QMetaObject::invokeMethod(worker_, &SimWorker::shutdown, Qt::BlockingQueuedConnection);
-  thread_.quit();
-  thread_.wait();
-  delete worker_;
+  refresh_timer_->stop();
+  disconnect(source_.get(), nullptr, this, nullptr);
+  source_.reset();
+}
+
+SimWorker& MainWindow::worker() {
+  auto* in = dynamic_cast<InProcessSource*>(source_.get());
+  if (in == nullptr) throw std::logic_error("MainWindow::worker(): attached, there is no in-process worker");
+  return in->worker();
 }
 
 void MainWindow::buildUi() {
@@ -113,6 +124,13 @@ void MainWindow::buildUi() {
   bottom_box->setMinimumHeight(190);
   addDockWidget(Qt::BottomDockWidgetArea, bottom);
 
+  conn_ = new ConnectionPanel;
+  auto* conn = new QDockWidget("Connection", this);
+  conn->setObjectName("connectionDock");
+  conn->setWidget(conn_);
+  conn->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, conn);
+
   auto* tb = addToolBar("Run");
   tb->setObjectName("runToolBar");
   QAction* open = tb->addAction("Open…");
@@ -155,6 +173,49 @@ void MainWindow::buildUi() {
   status_ = new QLabel;
   status_->setObjectName("runStatus");
   statusBar()->addPermanentWidget(status_);
+  conn_status_ = new QLabel;
+  conn_status_->setObjectName("connStatus");
+  statusBar()->addPermanentWidget(conn_status_);
+}
+
+void MainWindow::applyCapabilities() {
+  const SourceCapabilities c = source_->capabilities();
+  // a control the source cannot serve is disabled, its tooltip says why; enabled again, its own tooltip returns
+  const auto gate = [](QWidget* w, bool on, const QString& why) {
+    if (!w->property("asvsimTip").isValid()) w->setProperty("asvsimTip", w->toolTip());
+    w->setEnabled(on);
+    w->setToolTip(on ? w->property("asvsimTip").toString() : why);
+  };
+  const auto gateAction = [](QAction* a, bool on, const QString& why) {
+    if (!a->property("asvsimTip").isValid()) a->setProperty("asvsimTip", a->toolTip());
+    a->setEnabled(on);
+    a->setToolTip(on ? a->property("asvsimTip").toString() : why);
+  };
+  applied_caps_ = {c.move_to, c.boats, c.shallows};
+  QToolBar* tb = findChild<QToolBar*>("runToolBar");
+  for (QAction* a : tb->actions()) {
+    const QString n = a->objectName();
+    if (n == "startAction" || n == "pauseAction" || n == "stepAction") gateAction(a, c.run_controls, c.why_run);
+    else if (n == "resetAction") gateAction(a, c.reset, c.why_run);
+    else if (n == "recordAction") gateAction(a, c.recording, c.why_recording);
+    else if (n == "openAction" || n == "saveAction") gateAction(a, c.open_scenario, c.why_open);
+  }
+  gate(speed_, c.run_controls, c.why_run);
+  gate(panel_->move_to, c.move_to, c.why_move_to);
+  gate(panel_->boat_icon, c.boats, c.why_boats);
+  gate(panel_->shallow_icon, c.shallows, c.why_shallows);
+  map_->setAcceptDrops(c.boats || c.shallows);
+  for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->current_manual, panel_->waves_manual})
+    if (!c.world_edits) gate(w, false, "the source takes no world edits");
+}
+
+void MainWindow::showConnection() {
+  const SourceCapabilities caps = source_->capabilities();
+  if (applied_caps_ != std::array<bool, 3>{caps.move_to, caps.boats, caps.shallows}) applyCapabilities();  // learnt from `welcome`
+  const ConnectionInfo c = source_->connection();
+  conn_->setInfo(c);
+  conn_status_->setText(c.state == ConnectionInfo::State::kInProcess ? QString("in-process")
+                                                                      : QString("%1 %2").arg(c.address, stateText(c)));
 }
 
 void MainWindow::connectPanel() {
@@ -208,7 +269,7 @@ void MainWindow::connectPanel() {
   connect(p, &CommandPanel::wavesChanged, this, &MainWindow::sendWaves);
   connect(map_, &MapView::moveToPlaced, this, &MainWindow::onMoveToPlaced);
   connect(map_, &MapView::iconDropped, this, &MainWindow::onIconDropped);
-  connect(map_, &MapView::boatDragged, this, [this](BoatId id, double x, double y) { worker_->moveBoat(id, x, y); });
+  connect(map_, &MapView::boatDragged, this, [this](BoatId id, double x, double y) { source_->moveBoat(id, x, y); });
 }
 
 void MainWindow::initPanelFrom(const Scenario& s) {
@@ -257,7 +318,7 @@ void MainWindow::sendWind() {
     e.speed_kn = panel_->wind_speed_kn->value();
     e.toward_deg = wrap360(panel_->wind_from_deg->value() + 180.0);
   }
-  worker_->setWind(e);
+  source_->setWind(e);
 }
 
 void MainWindow::sendCurrent() {
@@ -267,7 +328,7 @@ void MainWindow::sendCurrent() {
     e.speed_kn = panel_->current_speed_kn->value();
     e.toward_deg = panel_->current_toward_deg->value();
   }
-  worker_->setCurrent(e);
+  source_->setCurrent(e);
 }
 
 void MainWindow::sendWaves() {
@@ -281,7 +342,7 @@ void MainWindow::sendWaves() {
   } else {
     e.mode = WaveParams::Mode::kFromWind;
   }
-  worker_->setWaves(e);
+  source_->setWaves(e);
 }
 
 void MainWindow::onMoveToPlaced(double x_m, double y_m) {
@@ -293,7 +354,7 @@ void MainWindow::onMoveToPlaced(double x_m, double y_m) {
       scenario_.vessels.empty() ? MoveToParams{} : scenario_.vessels[0].control.navigation.defaults;
   MoveToDialog d(panel_->moveToMode(), panel_->moveToFlag(), wp1, PointNed{x_m, y_m}, defaults, this);
   if (d.exec() == QDialog::Accepted) {
-    worker_->sendMoveTo(0, d.moveTo());
+    source_->sendMoveTo(0, d.moveTo());
     statusBar()->showMessage(QString("moveTo sent: x %1 m, y %2 m").arg(x_m, 0, 'f', 1).arg(y_m, 0, 'f', 1), 5000);
   }
 }
@@ -301,15 +362,16 @@ void MainWindow::onMoveToPlaced(double x_m, double y_m) {
 void MainWindow::onIconDropped(QChar kind, double x_m, double y_m) {
   if (kind == 'B') {
     BoatDialog d(x_m, y_m, this);
-    if (d.exec() == QDialog::Accepted) worker_->addBoat(d.boat());
+    if (d.exec() == QDialog::Accepted) source_->addBoat(d.boat());
   } else if (kind == 'S') {
     ShallowDialog d(x_m, y_m, this);
-    if (d.exec() == QDialog::Accepted) worker_->addShallow(d.shallow());
+    if (d.exec() == QDialog::Accepted) source_->addShallow(d.shallow());
   }
 }
 
 void MainWindow::refresh() {
-  SnapshotPtr s = worker_->latest();
+  if (source_->inProcess()) showConnection();  // the recording state
+  SnapshotPtr s = source_->latest();
   if (!s || s == snap_) return;
   snap_ = s;
   map_->setSnapshot(s);
@@ -332,8 +394,11 @@ void MainWindow::showEvents() {
   if (snap_->events.size() < events_shown_) events_shown_ = 0;  // a reset
   for (std::size_t i = events_shown_; i < snap_->events.size(); ++i) {
     const SimEvent& e = snap_->events[i];
+    const bool contact = e.kind == "grounding" || e.kind == "collision";
     const QString text = e.kind == "waypoint"
                              ? QString("t %1 s: %2").arg(e.t_s, 0, 'f', 1).arg(QString::fromStdString(e.other))
+                         : !contact  // a served run's events (controller_claimed, world_edit, stopped, ...)
+                             ? QString("t %1 s: %2 %3").arg(e.t_s, 0, 'f', 1).arg(QString::fromStdString(e.kind), QString::fromStdString(e.other))
                              : QString("t %1 s: %2 of vessel %3 with %4 at x %5 m, y %6 m")
                                    .arg(e.t_s, 0, 'f', 1)
                                    .arg(QString::fromStdString(e.kind))
@@ -357,7 +422,7 @@ bool MainWindow::openScenarioFile(const QString& path, QString* error) {
     scenario_ = s;
     yaml_text_ = ss.str();
     path_ = path.toStdString();
-    worker_->load(std::move(s), yaml_text_);
+    source_->load(std::move(s), yaml_text_);
     events_shown_ = 0;
     events_->clear();
     initPanelFrom(scenario_);
@@ -372,7 +437,7 @@ bool MainWindow::openScenarioFile(const QString& path, QString* error) {
 
 bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
   refresh();
-  const SnapshotPtr s = worker_->latest();
+  const SnapshotPtr s = source_->latest();
   ScenarioEdits e;
   for (const BoatView& b : s->boats) {
     BoatDef d = b.def;
@@ -407,19 +472,18 @@ bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
   }
 }
 
-void MainWindow::startRun() { QMetaObject::invokeMethod(worker_, &SimWorker::start, Qt::QueuedConnection); }
-void MainWindow::pauseRun() { QMetaObject::invokeMethod(worker_, &SimWorker::pause, Qt::QueuedConnection); }
-void MainWindow::stepRun() { QMetaObject::invokeMethod(worker_, &SimWorker::stepOnce, Qt::QueuedConnection); }
+void MainWindow::startRun() { source_->start(); }
+void MainWindow::pauseRun() { source_->pause(); }
+void MainWindow::stepRun() { source_->stepOnce(); }
 void MainWindow::resetRun() {
+  if (!source_->capabilities().reset) return;
   events_shown_ = 0;
   events_->clear();
-  QMetaObject::invokeMethod(worker_, &SimWorker::reset, Qt::QueuedConnection);
+  source_->reset();
 }
-void MainWindow::setSpeed(double factor) {
-  QMetaObject::invokeMethod(worker_, [w = worker_, factor] { w->setSpeed(factor); }, Qt::QueuedConnection);
-}
+void MainWindow::setSpeed(double factor) { source_->setSpeed(factor); }
 void MainWindow::runFor(double seconds) {
-  QMetaObject::invokeMethod(worker_, [w = worker_, seconds] { w->runFor(seconds); }, Qt::BlockingQueuedConnection);
+  source_->runFor(seconds);
   refresh();
 }
 
@@ -429,7 +493,7 @@ void MainWindow::setRecording(bool on, const QString& csv_path) {
     path = QString("timeseries-%1-%2.csv")
                .arg(QString::fromStdString(scenario_.name))
                .arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
-  worker_->setRecording(on ? path.toStdString() : std::string());
+  source_->setRecording(on ? path.toStdString() : std::string());
   if (record_->isChecked() != on) {
     const QSignalBlocker b(record_);
     record_->setChecked(on);

@@ -2,12 +2,15 @@
 /// \file
 /// The main window: the map in the middle, the Command panel on the left, the
 /// Properties panel and the event list on the right, the laser, wave, sonar
-/// and plot views along the bottom, run controls in the tool bar. The
-/// simulation runs in a SimWorker in its own thread; the window draws the
-/// worker's latest snapshot about 30 times a second.
+/// and plot views along the bottom, run controls in the tool bar, the
+/// connection panel. The snapshots come from a SimSource: in-process (a
+/// SimWorker in its own thread) or attached to a running `asvsim serve`
+/// (RemoteSource); the window draws the latest one about 30 times a second.
+
+#include <array>
+#include <memory>
 
 #include <QMainWindow>
-#include <QThread>
 
 #include "asvsim/scenario/scenario.hpp"
 #include "snapshot.hpp"
@@ -21,10 +24,12 @@ class QTimer;
 namespace asvsim::gui {
 
 class CommandPanel;
+class ConnectionPanel;
 class LaserView;
 class MapView;
 class PlotsView;
 class PropertiesPanel;
+class SimSource;
 class SimWorker;
 class SonarView;
 class WaveView;
@@ -33,10 +38,17 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   /// `path` is the scenario file (for saving, relative maps); may be empty.
+  /// The simulation in-process.
   MainWindow(Scenario scenario, std::string yaml_text, std::string path, QWidget* parent = nullptr);
+  /// The snapshots from `source` (e.g. a RemoteSource); `scenario` gives the panel's initial values.
+  MainWindow(Scenario scenario, std::string yaml_text, std::string path, std::unique_ptr<SimSource> source,
+             QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  SimWorker& worker() { return *worker_; }
+  /// The in-process worker (in-process mode only).
+  SimWorker& worker();
+  SimSource& source() { return *source_; }
+  ConnectionPanel* connectionPanel() const { return conn_; }
   MapView* mapView() const { return map_; }
   CommandPanel* commandPanel() const { return panel_; }
   PropertiesPanel* properties() const { return props_; }
@@ -73,12 +85,13 @@ class MainWindow : public QMainWindow {
   void sendCurrent();
   void sendWaves();
   void showEvents();
+  void applyCapabilities();
+  void showConnection();
 
   Scenario scenario_;
   std::string yaml_text_;
   std::string path_;
-  SimWorker* worker_ = nullptr;
-  QThread thread_;
+  std::unique_ptr<SimSource> source_;
   SnapshotPtr snap_;
   std::size_t events_shown_ = 0;
 
@@ -89,6 +102,9 @@ class MainWindow : public QMainWindow {
   SonarView* sonar_ = nullptr;
   WaveView* wave_ = nullptr;
   PlotsView* plots_ = nullptr;
+  ConnectionPanel* conn_ = nullptr;
+  QLabel* conn_status_ = nullptr;
+  std::array<bool, 3> applied_caps_{};  ///< move_to, boats, shallows as last applied
   QListWidget* events_ = nullptr;
   QLabel* status_ = nullptr;
   QComboBox* speed_ = nullptr;

@@ -1,0 +1,68 @@
+#pragma once
+/// \file
+/// Attach mode: the window's snapshots come from a running `asvsim serve`
+/// over the native protocol (docs/protocol.md). A client object in its own
+/// QThread owns the socket (QLocalSocket for unix:PATH, QTcpSocket for
+/// tcp:HOST:PORT), says hello as an observer, subscribes to the topics it can
+/// draw that the server offers, parses the lines and publishes a Snapshot like
+/// the in-process worker does (at most about 30 times a second). The land map,
+/// georeference, hull sizes, field grids, sensor geometry and shallows come
+/// from the scenario file given on the command line (version 1's `welcome`
+/// does not name the scenario or its map). World edits go out as protocol
+/// messages; the rest is disabled (capabilities()).
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "sim_source.hpp"
+
+namespace asvsim::gui {
+
+class RemoteClient;
+
+class RemoteSource : public SimSource {
+  Q_OBJECT
+ public:
+  /// `address`: "unix:PATH" or "tcp:HOST:PORT". `scenario`: the served scenario's
+  /// file (for the map and the static world); a default open-sea scenario works too.
+  RemoteSource(QString address, const Scenario& scenario, QObject* parent = nullptr);
+  ~RemoteSource() override;
+
+  /// Parses an --attach value; false (and why) when it is neither form.
+  static bool validAddress(const QString& address, QString* why = nullptr);
+
+  SnapshotPtr latest() const override;
+  SourceCapabilities capabilities() const override;
+  ConnectionInfo connection() const override;
+  bool inProcess() const override { return false; }
+
+  void addBoat(const BoatDef& def) override;
+  void moveBoat(BoatId id, double x_m, double y_m) override;
+  void addShallow(const ShallowDef& def) override;
+  void setWind(const FieldEdit& e) override;
+  void setCurrent(const FieldEdit& e) override;
+  void setWaves(const WaveEdit& e) override;
+  void sendMoveTo(std::size_t vessel, const MoveTo& m) override;
+  void setRecording(const std::string& csv_path) override;
+  void load(Scenario scenario, std::string yaml_text) override;
+  void start() override {}
+  void pause() override {}
+  void stepOnce() override {}
+  void setSpeed(double) override {}
+  void reset() override {}
+  void runFor(double seconds) override;
+
+ private:
+  friend class RemoteClient;
+  void sendLine(std::string line);
+
+  QThread thread_;
+  RemoteClient* client_ = nullptr;
+  mutable std::mutex mutex_;  ///< guards snapshot_ and info_ (written by the client thread)
+  SnapshotPtr snapshot_;
+  ConnectionInfo info_;
+  bool extended_ = false;  ///< the server speaks move_to / add_boat / add_shallow (it offers topic move_to)
+};
+
+}  // namespace asvsim::gui

@@ -1,0 +1,136 @@
+#pragma once
+/// \file
+/// Where the window's snapshots come from: the small interface the main
+/// window talks to. Two implementations: InProcessSource (a SimWorker in its
+/// own thread owning the ScenarioRun) and RemoteSource (remote_source.hpp: a
+/// native-protocol client attached to a running `asvsim serve`). The panels
+/// only ever see Snapshots, so they do not care which one runs.
+
+#include <memory>
+#include <string>
+
+#include <QObject>
+#include <QString>
+#include <QStringList>
+#include <QThread>
+
+#include "asvsim/navigation/mission.hpp"
+#include "asvsim/scenario/scenario.hpp"
+#include "asvsim/sim/world_edit.hpp"
+#include "snapshot.hpp"
+
+namespace asvsim::gui {
+
+class SimWorker;
+
+/// What a source can do; a control the source cannot serve is disabled with `why` as its tooltip.
+struct SourceCapabilities {
+  bool run_controls = true;   ///< start, pause, step, speed
+  bool reset = true;
+  bool recording = true;
+  bool open_scenario = true;  ///< Open… and Save…
+  bool world_edits = true;    ///< wind, current, waves
+  bool move_to = true;
+  bool boats = true;          ///< add (drop) and drag boats
+  bool shallows = true;
+  QString why_run, why_move_to, why_boats, why_shallows, why_recording, why_open;
+};
+
+/// The connection as the connection panel shows it.
+struct ConnectionInfo {
+  enum class State { kInProcess, kConnecting, kConnected, kLost };
+  State state = State::kInProcess;
+  QString address;             ///< unix:PATH or tcp:HOST:PORT ("" in-process)
+  QString server;              ///< welcome.server, clock and speed
+  double messages_per_s = 0.0; ///< received lines per second (last full second)
+  std::uint64_t messages = 0;  ///< received lines since the first connection
+  int reconnects = 0;          ///< connections after the first
+  QStringList topics;          ///< subscribed
+  QStringList unavailable;     ///< wanted but not offered (or refused) by the server
+  QStringList peers;           ///< clients and hardware peers the server reports (`status` topic)
+  QString detail;              ///< last socket error or note
+  bool recording = false;
+  QString recording_path;
+};
+
+/// "connecting", "connected", "lost — reconnecting", "in-process".
+QString stateText(const ConnectionInfo& c);
+
+class SimSource : public QObject {
+  Q_OBJECT
+ public:
+  using QObject::QObject;
+  ~SimSource() override = default;
+
+  /// Thread-safe: the latest snapshot (never null).
+  virtual SnapshotPtr latest() const = 0;
+  virtual SourceCapabilities capabilities() const = 0;
+  virtual ConnectionInfo connection() const = 0;
+  virtual bool inProcess() const = 0;
+
+  // edits
+  virtual void addBoat(const BoatDef& def) = 0;
+  virtual void moveBoat(BoatId id, double x_m, double y_m) = 0;
+  virtual void addShallow(const ShallowDef& def) = 0;
+  virtual void setWind(const FieldEdit& e) = 0;
+  virtual void setCurrent(const FieldEdit& e) = 0;
+  virtual void setWaves(const WaveEdit& e) = 0;
+  virtual void sendMoveTo(std::size_t vessel, const MoveTo& m) = 0;
+  /// Starts (non-empty path) or stops recording vessel 0's time series.
+  virtual void setRecording(const std::string& csv_path) = 0;
+  /// Replaces the run by a new scenario (in-process only).
+  virtual void load(Scenario scenario, std::string yaml_text) = 0;
+
+  // run controls
+  virtual void start() = 0;
+  virtual void pause() = 0;
+  virtual void stepOnce() = 0;
+  virtual void setSpeed(double factor) = 0;
+  virtual void reset() = 0;
+  /// In-process: runs `seconds` as fast as possible (blocking). Attached: waits
+  /// (processing events) until the served time advanced by `seconds` or a wall limit.
+  virtual void runFor(double seconds) = 0;
+
+ signals:
+  /// A message for the status bar and the event list.
+  void message(QString text);
+  /// The connection info changed (state, peers, rate).
+  void connectionChanged();
+};
+
+/// The simulation in this process: a SimWorker in its own QThread.
+class InProcessSource : public SimSource {
+  Q_OBJECT
+ public:
+  InProcessSource(Scenario scenario, std::string yaml_text, QObject* parent = nullptr);
+  ~InProcessSource() override;
+
+  SimWorker& worker() { return *worker_; }
+
+  SnapshotPtr latest() const override;
+  SourceCapabilities capabilities() const override { return {}; }
+  ConnectionInfo connection() const override;
+  bool inProcess() const override { return true; }
+
+  void addBoat(const BoatDef& def) override;
+  void moveBoat(BoatId id, double x_m, double y_m) override;
+  void addShallow(const ShallowDef& def) override;
+  void setWind(const FieldEdit& e) override;
+  void setCurrent(const FieldEdit& e) override;
+  void setWaves(const WaveEdit& e) override;
+  void sendMoveTo(std::size_t vessel, const MoveTo& m) override;
+  void setRecording(const std::string& csv_path) override;
+  void load(Scenario scenario, std::string yaml_text) override;
+  void start() override;
+  void pause() override;
+  void stepOnce() override;
+  void setSpeed(double factor) override;
+  void reset() override;
+  void runFor(double seconds) override;
+
+ private:
+  SimWorker* worker_ = nullptr;
+  QThread thread_;
+};
+
+}  // namespace asvsim::gui
