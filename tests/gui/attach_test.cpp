@@ -1,0 +1,201 @@
+// Attach mode: the window attached to a real `asvsim serve` (a child process
+// on a Unix socket in a temporary directory) over the native protocol. Every
+// server is started with --duration and --max-wall, so it ends by itself; the
+// test kills it on teardown. Every wait is bounded.
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QProcess>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QToolBar>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QStatusBar>
+
+#include "asvsim/core/units.hpp"
+#include "asvsim/scenario/scenario.hpp"
+#include "command_panel.hpp"
+#include "connection_panel.hpp"
+#include "main_window.hpp"
+#include "panels.hpp"
+#include "remote_source.hpp"
+
+using namespace asvsim;
+using namespace asvsim::gui;
+
+namespace {
+
+const QString kScenario = QString(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.2-autopilot-current.yaml";
+
+std::string slurp(const QString& path) {
+  std::ifstream in(path.toStdString());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// `asvsim serve` in a child process; killed (and reaped) by the destructor.
+class Server {
+ public:
+  /// Realtime at 5x: the 4.2 run's 280 s take 56 s of wall time, --max-wall 45 ends it sooner.
+  Server(const QString& socket, const QString& run_dir) {
+    proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    proc_.start(ASVSIM_CLI, {"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock", "realtime",
+                             "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"});
+    ready_ = proc_.waitForStarted(10000);
+    QElapsedTimer t;
+    t.start();
+    while (ready_ && !QFile::exists(run_dir + "/endpoints.json") && t.elapsed() < 20000) {
+      if (proc_.state() != QProcess::Running) {
+        ready_ = false;
+        break;
+      }
+      QTest::qWait(20);
+    }
+    ready_ = ready_ && QFile::exists(run_dir + "/endpoints.json");
+  }
+  ~Server() { kill(); }
+  bool ready() const { return ready_; }
+  void kill() {
+    if (proc_.state() != QProcess::NotRunning) {
+      proc_.kill();
+      proc_.waitForFinished(5000);
+    }
+  }
+
+ private:
+  QProcess proc_;
+  bool ready_ = false;
+};
+
+}  // namespace
+
+class AttachTest : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir dir_{QDir::tempPath() + "/asvsim_attach_XXXXXX"};
+  std::unique_ptr<Server> server_;
+  std::unique_ptr<MainWindow> w_;
+  int runs_ = 0;
+
+  QString socket() const { return dir_.path() + "/s.sock"; }
+  QString startServer() {
+    const QString run = dir_.path() + QString("/run%1").arg(++runs_);
+    server_ = std::make_unique<Server>(socket(), run);
+    return run;
+  }
+  void attach() {
+    const std::string text = slurp(kScenario);
+    Scenario sc = loadScenario(kScenario.toStdString());
+    w_ = std::make_unique<MainWindow>(sc, text, kScenario.toStdString(),
+                                      std::make_unique<RemoteSource>("unix:" + socket(), sc));
+    w_->resize(1400, 900);
+    w_->show();
+  }
+  QString state() {
+    w_->refresh();
+    return w_->connectionPanel()->stateText();
+  }
+  double shownT() {
+    w_->refresh();
+    return w_->properties()->valueText("t").toDouble();
+  }
+
+ private slots:
+  void init() {
+    QVERIFY(dir_.isValid());
+    startServer();
+    QVERIFY2(server_->ready(), "asvsim serve did not start listening");
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+  }
+
+  void cleanup() {
+    w_.reset();
+    server_.reset();
+  }
+
+  void propertiesShowTheServedVesselAdvancing() {
+    // wait for states (t > 0.5 s simulated)
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.5, 10000);
+    const double t0 = shownT();
+    const double x0 = w_->properties()->valueText("x").toDouble();
+    const double y0 = w_->properties()->valueText("y").toDouble();
+    // 4.2: 1.5 m/s north through a 2 kn current toward the east, heading held at 0 deg
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > t0 + 5.0, 10000);
+    const SnapshotPtr s = w_->snapshot();
+    const Sample& v = s->vessels.at(0).sample;
+    QCOMPARE(w_->properties()->valueText("psi"), QString::number(v.heading_deg, 'f', 1));
+    QCOMPARE(w_->properties()->valueText("x"), QString::number(v.x_m, 'f', 2));
+    const double heading_err = std::min(v.heading_deg, 360.0 - v.heading_deg);
+    QVERIFY2(heading_err < 15.0, qPrintable(QString::number(v.heading_deg)));
+    QVERIFY2(v.x_m > x0 + 2.0, qPrintable(QString("x %1 -> %2").arg(x0).arg(v.x_m)));
+    QVERIFY2(v.y_m > y0 + 2.0, qPrintable(QString("y %1 -> %2").arg(y0).arg(v.y_m)));
+    QCOMPARE(QString::fromStdString(s->vessels[0].name), QString("hydronet"));
+    QVERIFY(s->history.size() > 10);
+    QVERIFY(s->vessels[0].track.size() > 2);
+    // the connection panel: messages flow; state, environment, events subscribed; laser & co. not offered
+    QTRY_VERIFY_WITH_TIMEOUT(w_->connectionPanel()->rateText().split(' ').value(0).toDouble() > 10.0, 5000);
+    const ConnectionInfo c = w_->source().connection();
+    QVERIFY(c.topics.contains("state") && c.topics.contains("environment") && c.topics.contains("events"));
+    QVERIFY(c.server.contains("realtime"));
+  }
+
+  void runControlsTheServerDoesNotOfferAreDisabled() {
+    auto* tb = w_->findChild<QToolBar*>("runToolBar");
+    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction"}) {
+      QAction* a = nullptr;
+      for (QAction* x : tb->actions())
+        if (x->objectName() == name) a = x;
+      QVERIFY2(a && !a->isEnabled(), name);
+      QVERIFY(a->toolTip().startsWith("attached"));
+    }
+    QVERIFY(!w_->commandPanel()->move_to->isEnabled());
+    QVERIFY(w_->commandPanel()->move_to->toolTip().contains("move_to"));
+    QVERIFY(!w_->commandPanel()->boat_icon->isEnabled());
+    QVERIFY(w_->commandPanel()->wind_manual->isEnabled());
+  }
+
+  void manualWindInThePanelChangesTheServedWorld() {
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.2, 10000);
+    QCOMPARE(w_->waveView()->shownWaves().period_s, 0.0);  // 4.2: no wind, no waves
+    CommandPanel* p = w_->commandPanel();
+    QVERIFY(p->wind_manual->isChecked());  // the scenario's manual 0 kn
+    QVERIFY(p->wind_speed_kn->isEnabled());
+    p->wind_speed_kn->setValue(20.0);
+    // the served world answers with its environment: Pierson-Moskowitz waves for 20 kn
+    const WaveState expect = wavesFromWind(knotsToMps(20.0), degToRad(180.0), 20.0);
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(w_->waveView()->shownWaves().amplitude_m - expect.amplitude_m) < 1e-9, 10000);
+    QVERIFY(std::abs(w_->waveView()->shownWaves().period_s - expect.period_s) < 1e-9);
+    const SnapshotPtr s = w_->snapshot();
+    QVERIFY(s->environment.wind.manual);
+    QVERIFY(std::abs(s->environment.wind.manual_speed_mps - knotsToMps(20.0)) < 1e-9);
+    // and the states at the vessel carry the new wind
+    QTRY_VERIFY_WITH_TIMEOUT(std::abs(w_->snapshot()->vessels.at(0).sample.wind_speed_mps - knotsToMps(20.0)) < 1e-6, 5000);
+  }
+
+  void killingTheServerShowsLostThenReconnects() {
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.2, 10000);
+    server_->kill();
+    QTRY_VERIFY_WITH_TIMEOUT(state().startsWith("lost"), 5000);
+    QVERIFY(w_->statusBar()->findChild<QLabel*>("connStatus")->text().contains("lost"));
+    // a new server on the same socket: the window attaches again by itself
+    startServer();
+    QVERIFY(server_->ready());
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    QCOMPARE(w_->source().connection().reconnects, 1);
+  }
+};
+
+QTEST_MAIN(AttachTest)
+#include "attach_test.moc"
