@@ -16,6 +16,10 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   if(src MATCHES "/service/")
     target_link_libraries(${name} PRIVATE asvsim::service)
   endif()
+  # tests/{nmea,can,ardupilot}/* run the adapters' Qt transports
+  if(src MATCHES "/(nmea|can|ardupilot)/")
+    target_link_libraries(${name} PRIVATE asvsim::service asvsim::adapters)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
