@@ -149,6 +149,9 @@ class AttachTest : public QObject {
     const ConnectionInfo c = w_->source().connection();
     QVERIFY(c.topics.contains("state") && c.topics.contains("environment") && c.topics.contains("events"));
     QVERIFY(c.server.contains("realtime"));
+    // the server's `status` topic (peers message): the GUI itself is one of its clients
+    QVERIFY(c.topics.contains("status"));
+    QTRY_VERIFY_WITH_TIMEOUT(w_->connectionPanel()->peerTexts().join("\n").contains("asvsim-gui"), 5000);
   }
 
   void runControlsTheServerDoesNotOfferAreDisabled() {
