@@ -163,9 +163,10 @@ class AttachTest : public QObject {
       QVERIFY2(a && !a->isEnabled(), name);
       QVERIFY(a->toolTip().startsWith("attached"));
     }
-    QVERIFY(!w_->commandPanel()->move_to->isEnabled());
-    QVERIFY(w_->commandPanel()->move_to->toolTip().contains("move_to"));
-    QVERIFY(!w_->commandPanel()->boat_icon->isEnabled());
+    // the server speaks move_to and the boat/shallow edits (its welcome lists the
+    // move_to topic): those controls stay on, as do the environment edits
+    QVERIFY(w_->commandPanel()->move_to->isEnabled());
+    QVERIFY(w_->commandPanel()->boat_icon->isEnabled());
     QVERIFY(w_->commandPanel()->wind_manual->isEnabled());
   }
 
