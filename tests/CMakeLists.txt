@@ -13,8 +13,9 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
   target_compile_definitions(${name} PRIVATE
     ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ASVSIM_CLI="$<TARGET_FILE:asvsim>")
-  add_dependencies(${name} asvsim)
+    ASVSIM_CLI="$<TARGET_FILE:asvsim>"
+    ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
+  add_dependencies(${name} asvsim asvsim-nav)
   # tests/service/* talk to the service (Qt transport) as a client would
   if(src MATCHES "/service/")
     target_link_libraries(${name} PRIVATE asvsim::service)
@@ -35,7 +36,9 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   add_executable(${name} ${src})
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE asvsim_gui_lib Qt6::Widgets Qt6::Test asvsim_warnings)
-  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # ASVSIM_CLI: the attach tests serve a scenario with `asvsim serve` in a child process
+  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>")
+  add_dependencies(${name} asvsim)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300 LABELS gui)
 endforeach()

@@ -61,8 +61,9 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
       g.position_std_m = std::hypot(g.position_std_m, faults.gps_extra_std_m);
       s.gps = readGps(g, world.map().georef, pose, g.position_std_m > 0 || g.sog_std_mps > 0 || g.cog_std_rad > 0 ? &s.gps_rng : nullptr);
     }
-    ++s.gps_fixes;
     s.gps_next_ns = now_ns + periodNs(p.gps->rate_hz);
+    s.gps_stamp_ns = now_ns;
+    ++s.gps_fixes;
   }
   if (p.compass && now_ns >= s.compass_next_ns && !faults.compass.dropout) {
     if (!faults.compass.frozen || s.compass_readings == 0) {
