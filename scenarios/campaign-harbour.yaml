@@ -43,7 +43,7 @@ vessel:
     mode: navigation
     mission:
       - {mode: follow_line, flag: new_wp, wp1: {x_m: 200, y_m: 200}, wp2: {x_m: 600, y_m: 500}, cruise_speed_mps: 1.5, min_speed_mps: 1.0}
-      - {mode: follow_line, flag: add_wp, wp1: {x_m: 600, y_m: 500}, wp2: {x_m: 800, y_m: 900}, cruise_speed_mps: 1.5, min_speed_mps: 1.0}
+      - {mode: follow_line, flag: add_wp, wp1: {x_m: 600, y_m: 500}, wp2: {x_m: 650, y_m: 650}, cruise_speed_mps: 1.5, min_speed_mps: 1.0}
 environment:
   current: {mode: manual, speed_kn: {uniform: [0, 1.5]}, toward_deg: {uniform: [0, 360]}}
   wind: {mode: manual, speed_kn: {uniform: [0, 20]}, from_deg: {normal: {mean: 270, std: 30}}}
