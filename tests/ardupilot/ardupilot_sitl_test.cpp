@@ -18,17 +18,6 @@
 namespace asvsim::testing {
 namespace {
 
-std::uint16_t freeUdpPort() {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
 
 // SIM_JSON.cpp's reading of one state line
 struct SitlState {
@@ -114,7 +103,7 @@ class Sitl {
 
 TEST(ArduPilotSitl, LockStepRepliesAndSkidSteering) {
   TempDir tmp("ardupilot");
-  const std::uint16_t port = freeUdpPort();
+  const std::uint16_t port = freeLoopbackPort(SOCK_DGRAM);
   Scenario sc = stillWaterScenario(120.0);
   sc.world.map_source = "none";
   ardupilot::prepareScenarioForArduPilot(sc, 1200.0);

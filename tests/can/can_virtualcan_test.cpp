@@ -25,36 +25,6 @@
 namespace asvsim::testing {
 namespace {
 
-std::uint16_t freeTcpPort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-std::map<long long, std::map<std::string, double>> readCsv(const fs::path& p) {
-  std::map<long long, std::map<std::string, double>> rows;
-  std::istringstream in(slurp(p));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ',') && i < cols.size(); ++i) row[cols[i]] = std::stod(c);
-    rows[std::llround(row["t_s"] * 1000.0)] = row;
-  }
-  return rows;
-}
-
 void pump(double seconds) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
@@ -81,7 +51,7 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   const can::FrameLayout* att = findFrame(dbc, 0x202);
   ASSERT_TRUE(cmd && pos && mot && att);
 
-  const std::string url = "tcp://127.0.0.1:" + std::to_string(freeTcpPort()) + "/can0";
+  const std::string url = "tcp://127.0.0.1:" + std::to_string(freeLoopbackPort(SOCK_STREAM)) + "/can0";
   QString err;
   std::unique_ptr<QCanBusDevice> bus(QCanBus::instance()->createDevice("virtualcan", QString::fromStdString(url), &err));
   ASSERT_TRUE(bus) << err.toStdString();
@@ -141,7 +111,7 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   pump(0.05);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
 
-  const auto rows = readCsv(run / "timeseries.csv");
+  const auto rows = readTimeseriesByMs(run / "timeseries.csv");
   const json sum = json::parse(slurp(run / "summary.json"));
   ASSERT_TRUE(sum.contains("adapters")) << sum.dump();
   const json& ad = sum["adapters"][0];

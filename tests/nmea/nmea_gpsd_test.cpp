@@ -84,24 +84,6 @@ Scenario cruising(double duration_s) {
 }
 
 // timeseries.csv keyed by t in milliseconds
-std::map<long long, std::map<std::string, double>> readCsv(const fs::path& p) {
-  std::map<long long, std::map<std::string, double>> rows;
-  std::istringstream in(slurp(p));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ',') && i < cols.size(); ++i) row[cols[i]] = std::stod(c);
-    rows[std::llround(row["t_s"] * 1000.0)] = row;
-  }
-  return rows;
-}
-
 double isoToUnix(const std::string& iso) {
   std::tm tm{};
   double frac = 0.0;
@@ -151,7 +133,7 @@ TEST(NmeaGpsd, GpspipeReportsTheSimulatedFix) {
   ASSERT_TRUE(served.waitExit(20.0));
   ASSERT_GE(tpv.size(), 5u) << "gpsd log:\n" << slurp(tmp.path / "gpsd.log");
 
-  const auto rows = readCsv(run / "timeseries.csv");
+  const auto rows = readTimeseriesByMs(run / "timeseries.csv");
   int compared = 0;
   for (const json& j : tpv) {
     const double t_sim = isoToUnix(j["time"].get<std::string>()) - kEpoch;

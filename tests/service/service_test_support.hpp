@@ -17,6 +17,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdint>
+#include <cmath>
+#include <vector>
+#include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -42,6 +46,38 @@ inline std::string slurp(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// A loopback port that was free a moment ago (SOCK_STREAM or SOCK_DGRAM).
+inline std::uint16_t freeLoopbackPort(int socket_type) {
+  const int fd = ::socket(AF_INET, socket_type, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  socklen_t len = sizeof a;
+  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+/// The rows of a timeseries.csv keyed by their time in whole milliseconds.
+inline std::map<long long, std::map<std::string, double>> readTimeseriesByMs(const fs::path& p) {
+  std::map<long long, std::map<std::string, double>> rows;
+  std::istringstream in(slurp(p));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> cols;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::map<std::string, double> row;
+    std::size_t i = 0;
+    for (std::string c; std::getline(ls, c, ',') && i < cols.size(); ++i) row[cols[i]] = std::stod(c);
+    rows[std::llround(row["t_s"] * 1000.0)] = row;
+  }
+  return rows;
 }
 
 /// A private temporary directory (0700), removed at the end.
