@@ -2,7 +2,7 @@
 # Service timing measurements for docs/performance-service.md (run by hand,
 # not part of the test suite: the pacing run takes two minutes of wall time).
 #
-#   tools/service_timing.sh [BUILD_DIR] [pacer]
+#   tools/service_timing.sh [BUILD_DIR] [pacer] [more serve options, e.g. --rt-priority 50]
 #
 # 1. realtime pacing: 120 s at the 50 ms control period with two clients
 #    connected (the Python square controller and a state observer);
@@ -11,6 +11,7 @@
 set -eu
 BUILD=${1:-build/ci}
 PACER=${2:-thread}
+shift 2 2>/dev/null || shift $#
 ASVSIM=$BUILD/apps/asvsim
 SRC=$(cd "$(dirname "$0")/.." && pwd)
 CLIENT=$SRC/examples/python/asvsim_client.py
@@ -31,9 +32,9 @@ print("# observer received %d states" % n, file=sys.stderr)
 PY
 }
 
-echo "== realtime pacing, 120 s, pacer $PACER" >&2
+echo "== realtime pacing, 120 s, pacer $PACER $*" >&2
 "$ASVSIM" serve "$SRC/scenarios/validation/4.1-autopilot.yaml" --clock realtime --duration 120 \
-  --pacer "$PACER" --run-dir "$WORK/rt" --quiet &
+  --pacer "$PACER" --run-dir "$WORK/rt" --quiet "$@" &
 SERVER=$!
 python3 "$CLIENT" --run-dir "$WORK/rt" --leg-s 30 > "$WORK/rt-track.csv" &
 CTL=$!
@@ -46,8 +47,8 @@ wait $OBS || true
 python3 -c "
 import json,sys; j=json.load(open('$WORK/rt/summary.json')); t=j['timing']
 p=t['period_ms']; l=t['lateness_ms']; s=t['step_ms']
-print('realtime: %d periods, period mean %.4f ms, sd %.4f ms, min %.3f ms, max %.3f ms; lateness mean %.4f ms, max %.3f ms; late ticks (> %.0f ms) %d; step mean %.3f ms, max %.3f ms; clients max %d' % (
-  p['count'], p['mean'], p['sd'], p['min'], p['max'], l['mean'], l['max'], t['late_threshold_ms'], t['late_ticks'], s['mean'], s['max'], j['clients']['max_concurrent']))"
+print('realtime: %d periods, period mean %.4f ms, sd %.4f ms, min %.3f ms, max %.3f ms; lateness mean %.4f ms, max %.3f ms; late ticks (> %.0f ms) %d; step mean %.3f ms, max %.3f ms; clients max %d; %s priority %d' % (
+  p['count'], p['mean'], p['sd'], p['min'], p['max'], l['mean'], l['max'], t['late_threshold_ms'], t['late_ticks'], s['mean'], s['max'], j['clients']['max_concurrent'], t['scheduling']['policy'], t['scheduling']['priority']))"
 
 echo "== lockstep throughput, 600 s simulated, Python client over UDS" >&2
 "$ASVSIM" serve "$SRC/scenarios/validation/4.1-autopilot.yaml" --clock lockstep --duration 600 \

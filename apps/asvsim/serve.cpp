@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -32,6 +33,8 @@ struct ServeArgs {
   std::vector<std::string> listen;
   std::string clock = "realtime";
   std::string pacer = "thread";
+  int rt_priority = 0;
+  double spin_us = 200.0;
   double speed = 1.0;
   std::string run_dir;
   double duration_s = -1.0;
@@ -109,6 +112,14 @@ CLI::App* addServeCommand(CLI::App& app) {
   serve->add_flag("--bind-any", a.bind_any, "Allow TCP on a non-loopback address");
   serve->add_option("--pacer", a.pacer, "Realtime tick timing: thread (clock_nanosleep) | qtimer")
       ->check(CLI::IsMember({"thread", "qtimer"}))
+      ->capture_default_str();
+  serve->add_option("--rt-priority", a.rt_priority,
+                    "Realtime: run the control loop SCHED_FIFO at this priority (1-99) with its memory locked; "
+                    "needs root or CAP_SYS_NICE, else the run goes on without and says so (0: off)")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+  serve->add_option("--spin-us", a.spin_us, "Realtime: spin on the clock for the last microseconds before each tick")
+      ->check(CLI::Range(0.0, 5000.0))
       ->capture_default_str();
   serve->add_option("--set", a.overrides, "Override a scenario key: key.path=value (repeatable)")
       ->type_name("KEY=VALUE")
@@ -268,6 +279,8 @@ int runServeCommand(int argc, char** argv) {
   // ArduPilot's frames are the clock
   if (!a.ardupilot.empty()) opt.clock = service::ClockMode::kLockstep;
   opt.pacer = a.pacer == "qtimer" ? service::Pacer::kQtTimer : service::Pacer::kThread;
+  opt.rt_priority = a.rt_priority;
+  opt.spin_ns = static_cast<std::int64_t>(std::llround(a.spin_us * 1e3));
   opt.speed = a.speed;
   opt.run_dir = a.run_dir;
   if (a.duration_s >= 0.0) opt.duration_s = a.duration_s;

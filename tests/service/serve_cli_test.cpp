@@ -49,5 +49,45 @@ TEST(ServeCli, FastRunOfAShippedScenarioEndsWithItsSummary) {
   EXPECT_FALSE(fs::exists(run / "asvsim.sock"));
 }
 
+// --rt-priority asks for SCHED_FIFO: granted (root or CAP_SYS_NICE) it is in
+// the summary; refused, the run goes on at normal priority and says why.
+void expectRealtimeRunReports(const json& sum, const std::string& err, bool may_grant) {
+  EXPECT_EQ(sum["reason"], "duration");
+  const json& t = sum["timing"];
+  EXPECT_EQ(t["period_ms"]["count"], 199);
+  EXPECT_NEAR(t["period_ms"]["mean"].get<double>(), 2.5, 0.05);  // 50 ms at --speed 20
+  const json& s = t["scheduling"];
+  EXPECT_EQ(s["priority_requested"], 10);
+  if (s["priority"] == 10) {
+    EXPECT_TRUE(may_grant);
+    EXPECT_EQ(s["policy"], "SCHED_FIFO");
+    EXPECT_TRUE(s["memory_locked"].get<bool>()) << s.dump();
+  } else {
+    EXPECT_EQ(s["priority"], 0);
+    EXPECT_EQ(s["policy"], "SCHED_OTHER");
+    EXPECT_NE(s["note"].get<std::string>().find("SCHED_FIFO refused"), std::string::npos) << s.dump();
+    EXPECT_NE(err.find("--rt-priority 10: SCHED_FIFO refused"), std::string::npos) << err;
+  }
+}
+
+TEST(ServeCli, RealtimePriorityIsAppliedOrRefusedWithAReason) {
+  TempDir tmp("cli_rt");
+  const fs::path err = tmp.path / "err.txt";
+  const std::string args = "serve " + scenario("validation/4.1-autopilot.yaml") +
+                           " --clock realtime --speed 20 --duration 10 --max-wall 30 --rt-priority 10 --run-dir ";
+  ASSERT_EQ(runCli(args + (tmp.path / "run").string(), err), 0) << slurp(err);
+  expectRealtimeRunReports(json::parse(slurp(tmp.path / "run" / "summary.json")), slurp(err), true);
+
+  // the same without the capability: refused, and the run still completes
+  if (std::system("setpriv --help >/dev/null 2>&1") != 0) GTEST_SKIP() << "setpriv (util-linux) not installed";
+  const std::string cmd = "setpriv --inh-caps=-sys_nice --bounding-set=-sys_nice " + std::string(ASVSIM_CLI) + " " +
+                          args + (tmp.path / "run2").string() + " 2>" + err.string() + " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(err);
+  const json sum2 = json::parse(slurp(tmp.path / "run2" / "summary.json"));
+  EXPECT_EQ(sum2["timing"]["scheduling"]["priority"], 0) << sum2["timing"].dump();
+  expectRealtimeRunReports(sum2, slurp(err), false);
+}
+
 }  // namespace
 }  // namespace asvsim::testing

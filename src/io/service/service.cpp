@@ -6,18 +6,24 @@
 #include "asvsim/io/service/service.hpp"
 
 #include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <limits>
@@ -64,6 +70,29 @@ void sleepUntilNs(std::int64_t t_ns) {
   ts.tv_nsec = static_cast<long>(t_ns % 1'000'000'000);
   while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
   }
+}
+
+/// Sleeps to spin_ns before t_ns, then spins on the clock: the kernel's
+/// wake-up latency (tens to hundreds of microseconds) is paid before the
+/// deadline instead of after it.
+void waitUntilNs(std::int64_t t_ns, std::int64_t spin_ns) {
+  if (spin_ns > 0) sleepUntilNs(t_ns - spin_ns);
+  else sleepUntilNs(t_ns);
+  while (monotonicNs() < t_ns) {
+  }
+}
+
+/// Realtime setup of the calling thread: 1 ns timer slack (the default 50 us
+/// delays every timed wake-up) and, when priority > 0, SCHED_FIFO at that
+/// priority. Returns an empty string on success, else why it was refused.
+std::string makeThreadRealtime(int priority) {
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
+  if (priority <= 0) return {};
+  sched_param p{};
+  p.sched_priority = priority;
+  const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &p);
+  if (err != 0) return std::string("SCHED_FIFO refused: ") + std::strerror(err);
+  return {};
 }
 
 // ---- topics -----------------------------------------------------------------
@@ -229,6 +258,9 @@ class Server : private AdapterHost {
   void startClock();
   void onRealtimeTick(std::uint64_t k);
   void scheduleQtTimerTick();
+  std::int64_t deadlineNs(std::uint64_t k) const;  ///< wall deadline of realtime tick k
+  void applyRealtimeScheduling();
+  void restoreScheduling();
   void onFastTimer();
   void stepOnce();
   void stop(const std::string& reason);
@@ -288,6 +320,13 @@ class Server : private AdapterHost {
   QTimer fast_timer_;
   std::thread pacer_;
   std::atomic<bool> pacer_stop_{false};
+  /// the pacer thread posts a tick this long before its deadline; the event
+  /// loop thread waits out the rest (waitUntilNs)
+  static constexpr std::int64_t kWakeLeadNs = 1'000'000;
+  static constexpr std::int64_t kQtTimerLeadNs = 2'000'000;
+  bool sched_changed_ = false;
+  int saved_policy_ = SCHED_OTHER;
+  sched_param saved_param_{};
   std::int64_t first_step_ns_ = -1, last_step_ns_ = 0;
 };
 
@@ -1059,10 +1098,17 @@ void Server::stepOnce() {
   if (run_.done()) stop("duration");
 }
 
+std::int64_t Server::deadlineNs(std::uint64_t k) const {
+  return t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * wall_period_ns_));
+}
+
 void Server::onRealtimeTick(std::uint64_t k) {
   if (stopping_) return;
+  // the tick is delivered kWakeLeadNs early; the last stretch is waited here,
+  // in the thread that steps, so no thread hop sits between deadline and step
+  const std::int64_t deadline = deadlineNs(k);
+  waitUntilNs(deadline, opt_.spin_ns);
   const std::int64_t now = monotonicNs();
-  const std::int64_t deadline = t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * wall_period_ns_));
   const double lateness_ms = static_cast<double>(now - deadline) * 1e-6;
   report_.timing.lateness_ms.add(lateness_ms);
   if (lateness_ms > report_.timing.late_threshold_ms) ++report_.timing.late_ticks;
@@ -1074,10 +1120,9 @@ void Server::onRealtimeTick(std::uint64_t k) {
 void Server::scheduleQtTimerTick() {
   if (stopping_) return;
   ++qt_k_;
-  const std::int64_t deadline =
-      t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(qt_k_) * wall_period_ns_));
-  // wake 2 ms early with the precise timer, sleep the rest to the absolute deadline
-  const std::int64_t early_ns = deadline - monotonicNs() - 2'000'000;
+  // the precise timer (1 ms resolution, wakes when the event loop is idle)
+  // brings the loop to kQtTimerLeadNs before the deadline
+  const std::int64_t early_ns = deadlineNs(qt_k_) - monotonicNs() - kQtTimerLeadNs;
   qt_timer_.start(static_cast<int>(std::max<std::int64_t>(0, early_ns / 1'000'000)));
 }
 
@@ -1092,15 +1137,42 @@ void Server::onFastTimer() {
   }
 }
 
+void Server::applyRealtimeScheduling() {
+  TimingReport& t = report_.timing;
+  t.rt_priority_requested = opt_.rt_priority;
+  pthread_getschedparam(pthread_self(), &saved_policy_, &saved_param_);
+  std::string note = makeThreadRealtime(opt_.rt_priority);
+  if (opt_.rt_priority > 0 && note.empty()) {
+    sched_changed_ = true;
+    t.rt_priority_applied = opt_.rt_priority;
+    // the pages in use now stay in memory: no page fault inside a tick
+    if (mlockall(MCL_CURRENT) == 0) t.memory_locked = true;
+    else note = std::string("mlockall refused: ") + std::strerror(errno);
+  }
+  t.scheduling_note = note;
+  if (!note.empty() && !opt_.quiet)
+    std::fprintf(stderr, "asvsim: serve: --rt-priority %d: %s (needs root or CAP_SYS_NICE; running without)\n",
+                 opt_.rt_priority, note.c_str());
+}
+
+void Server::restoreScheduling() {
+  if (!sched_changed_) return;
+  pthread_setschedparam(pthread_self(), saved_policy_, &saved_param_);
+  if (report_.timing.memory_locked) munlockall();
+  sched_changed_ = false;
+}
+
 void Server::startClock() {
   t0_ns_ = monotonicNs();
   wall_period_ns_ = static_cast<double>(run_.model().control_period_ns) / opt_.speed;
   switch (opt_.clock) {
-    case ClockMode::kRealtime:
+    case ClockMode::kRealtime: {
+      applyRealtimeScheduling();
       if (opt_.pacer == Pacer::kThread) {
         pacer_ = std::thread([this] {
+          makeThreadRealtime(opt_.rt_priority);  // its outcome is the event loop thread's, reported once
           for (std::uint64_t k = 1; !pacer_stop_.load(); ++k) {
-            sleepUntilNs(t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(k) * wall_period_ns_)));
+            sleepUntilNs(deadlineNs(k) - kWakeLeadNs);
             if (pacer_stop_.load()) break;
             QMetaObject::invokeMethod(&context_, [this, k] { onRealtimeTick(k); }, Qt::QueuedConnection);
           }
@@ -1109,13 +1181,13 @@ void Server::startClock() {
         qt_timer_.setSingleShot(true);
         qt_timer_.setTimerType(Qt::PreciseTimer);
         QObject::connect(&qt_timer_, &QTimer::timeout, &context_, [this] {
-          sleepUntilNs(t0_ns_ + static_cast<std::int64_t>(std::llround(static_cast<double>(qt_k_) * wall_period_ns_)));
           onRealtimeTick(qt_k_);
           scheduleQtTimerTick();
         });
         scheduleQtTimerTick();
       }
       break;
+    }
     case ClockMode::kFast:
       fast_timer_.setInterval(0);
       QObject::connect(&fast_timer_, &QTimer::timeout, &context_, [this] { onFastTimer(); });
@@ -1240,6 +1312,12 @@ void Server::writeSummary() {
                  {"step_ms", statsJson(t.step_ms)},
                  {"late_ticks", t.late_ticks},
                  {"late_threshold_ms", t.late_threshold_ms},
+                 {"spin_ms", static_cast<double>(opt_.spin_ns) * 1e-6},
+                 {"scheduling", {{"policy", t.rt_priority_applied > 0 ? "SCHED_FIFO" : "SCHED_OTHER"},
+                                 {"priority_requested", t.rt_priority_requested},
+                                 {"priority", t.rt_priority_applied},
+                                 {"memory_locked", t.memory_locked},
+                                 {"note", t.scheduling_note}}},
                  {"wall_s", t.wall_s},
                  {"periods_per_wall_s", t.periods_per_wall_s}};
   j["clients"] = {{"accepted", report_.clients_accepted},
@@ -1325,6 +1403,7 @@ ServiceReport Server::run() {
 
   pacer_stop_ = true;
   if (pacer_.joinable()) pacer_.join();
+  restoreScheduling();
   for (auto& a : opt_.adapters) {
     a->stop();
     report_.adapters.push_back(a->status());

@@ -67,6 +67,13 @@ struct ServiceOptions {
   std::vector<ListenAddress> listen;  ///< empty: unix:RUN_DIR/asvsim.sock
   ClockMode clock = ClockMode::kRealtime;
   Pacer pacer = Pacer::kThread;
+  /// realtime: SCHED_FIFO priority (1-99) for the stepping and pacer threads
+  /// and mlockall(MCL_CURRENT); 0 leaves the scheduling alone. Refused
+  /// without root/CAP_SYS_NICE: the run goes on, the report says why.
+  int rt_priority = 0;
+  /// realtime: the last stretch before each deadline is spun on the clock
+  /// instead of slept, so the kernel's wake-up latency falls before it
+  std::int64_t spin_ns = 200'000;
   double speed = 1.0;                 ///< realtime: simulated seconds per wall second
   std::string run_dir;                ///< empty: a fresh private directory (mkdtemp)
   std::optional<double> duration_s;   ///< simulated seconds; unset: the scenario's duration_s
@@ -111,6 +118,10 @@ struct TimingReport {
   RunningStats step_ms;      ///< wall time of one tick's work (step + publish) [ms]
   std::uint64_t late_ticks = 0;          ///< ticks starting more than late_threshold_ms after their deadline
   double late_threshold_ms = 2.0;
+  int rt_priority_requested = 0;         ///< ServiceOptions::rt_priority
+  int rt_priority_applied = 0;           ///< 0: SCHED_OTHER (not asked, or refused)
+  bool memory_locked = false;            ///< mlockall(MCL_CURRENT) succeeded
+  std::string scheduling_note;           ///< why a request was refused; empty when all went through
   double wall_s = 0.0;                   ///< from the first to the last step
   double periods_per_wall_s = 0.0;       ///< throughput
 };
