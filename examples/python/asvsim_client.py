@@ -2,13 +2,18 @@
 """Drive an asvsim vessel in a square over the native protocol (docs/protocol.md).
 
 Standard library only. Connects to `asvsim serve` (Unix-domain or TCP),
-says hello as a controller, subscribes to state and events, and steers four
-legs on headings 0, 90, 180, 270 deg with a P(D) heading controller on the
+says hello as a controller, subscribes to state, laser and events, and steers
+four legs on headings 0, 90, 180, 270 deg with a P(D) heading controller on the
 rudder at a fixed propeller speed. Works with every clock: it answers each
 state with an actuators message, which in lockstep also steps the simulation.
 
-Prints the track as CSV on stdout (one row per simulated second):
-    t_s,x_m,y_m,heading_deg,leg
+From each laser scan it takes the nearest return within --ahead-deg of the bow
+(coast or boat; no laser: none); with --stop-m D the propellers stop while that
+return is closer than D metres, and run again once it is not.
+
+Prints the track as CSV on stdout (one row per simulated second; ahead_m empty
+when nothing is in view ahead):
+    t_s,x_m,y_m,heading_deg,leg,ahead_m
 
     asvsim serve scenarios/default.yaml --clock lockstep --run-dir /tmp/asv &
     python3 examples/python/asvsim_client.py --connect unix:/tmp/asv/asvsim.sock
@@ -61,6 +66,17 @@ def wrap180(deg):
     return (deg + 180.0) % 360.0 - 180.0
 
 
+def nearest_ahead_m(scan, half_width_deg):
+    """The nearest coast or boat return within +-half_width_deg of the bow [m], or None."""
+    best = None
+    for i, (r_mm, hit) in enumerate(zip(scan["ranges_mm"], scan["hits"])):
+        angle = scan["angle_min_deg"] + i * scan["angle_increment_deg"]
+        if abs(angle) <= half_width_deg and hit in (1, 2):  # 1 coast, 2 boat
+            r = r_mm / 1000.0
+            best = r if best is None else min(best, r)
+    return best
+
+
 def endpoint_from_run_dir(run_dir, timeout_s=10.0):
     path = os.path.join(run_dir, "endpoints.json")
     deadline = time.monotonic() + timeout_s
@@ -83,6 +99,9 @@ def main():
     ap.add_argument("--kd", type=float, default=3.0, help="rudder per deg/s of yaw rate [s]")
     ap.add_argument("--rudder-max", type=float, default=30.0, help="rudder limit [deg]")
     ap.add_argument("--priority", type=int, default=0)
+    ap.add_argument("--ahead-deg", type=float, default=20.0, help="half width of the sector ahead [deg]")
+    ap.add_argument("--stop-m", type=float, default=0.0,
+                    help="stop the propellers while a return ahead is closer than this [m] (0: never)")
     args = ap.parse_args()
     if not args.connect and not args.run_dir:
         ap.error("give --connect or --run-dir")
@@ -90,14 +109,16 @@ def main():
 
     conn = Connection(endpoint)
     conn.send({"type": "hello", "version": 1, "client": "python-square", "role": "controller"})
-    conn.send({"type": "subscribe", "topics": ["state", "events"]})
+    conn.send({"type": "subscribe", "topics": ["state", "laser", "events"]})
 
     headings = [0.0, 90.0, 180.0, 270.0]
     t_start = None
     next_print = 0.0
     periods = 0
+    scans = 0
+    ahead = None  # nearest return ahead in the latest scan [m]
     wall_start = time.monotonic()
-    print("t_s,x_m,y_m,heading_deg,leg")
+    print("t_s,x_m,y_m,heading_deg,leg,ahead_m")
     for msg in conn.messages():
         kind = msg.get("type")
         if kind == "welcome":
@@ -114,13 +135,18 @@ def main():
             print("# event %s at t=%.2f s %s" % (msg["kind"], msg["t_s"], msg.get("detail", "")), file=sys.stderr)
             if msg["kind"] == "stopped":
                 break
+        elif kind == "laser" and msg["vessel"] == args.vessel:
+            # a scan arrives before the state of the same control period
+            ahead = nearest_ahead_m(msg, args.ahead_deg)
+            scans += 1
         elif kind == "state" and msg["vessel"] == args.vessel:
             t = msg["t_s"]
             if t_start is None:
                 t_start = t
             leg = int((t - t_start) // args.leg_s)
             if t >= next_print:
-                print("%.2f,%.3f,%.3f,%.2f,%d" % (t, msg["x_m"], msg["y_m"], msg["heading_deg"], min(leg, 3)))
+                print("%.2f,%.3f,%.3f,%.2f,%d,%s" % (t, msg["x_m"], msg["y_m"], msg["heading_deg"], min(leg, 3),
+                                                     "" if ahead is None else "%.3f" % ahead))
                 next_print = t + 1.0
             if leg >= len(headings):
                 break
@@ -128,16 +154,18 @@ def main():
             error = wrap180(headings[leg] - msg["heading_deg"])
             rudder = args.kp * error - args.kd * msg["r_dps"]
             rudder = max(-args.rudder_max, min(args.rudder_max, rudder))
+            blocked = args.stop_m > 0.0 and ahead is not None and ahead < args.stop_m
+            rpm = 0.0 if blocked else args.rpm
             try:
                 conn.send({"type": "actuators", "vessel": args.vessel, "rudder_deg": rudder,
-                           "nl_rpm": args.rpm, "nr_rpm": args.rpm, "priority": args.priority})
+                           "nl_rpm": rpm, "nr_rpm": rpm, "priority": args.priority})
             except (BrokenPipeError, ConnectionResetError):
                 print("# the server closed the connection", file=sys.stderr)
                 break
             periods += 1
     wall = time.monotonic() - wall_start
-    print("# %d control periods in %.3f s wall (%.0f per second)" % (periods, wall, periods / wall if wall > 0 else 0),
-          file=sys.stderr)
+    print("# %d control periods in %.3f s wall (%.0f per second), %d laser scans" % (
+        periods, wall, periods / wall if wall > 0 else 0, scans), file=sys.stderr)
 
 
 if __name__ == "__main__":

@@ -153,10 +153,14 @@ TEST(SensorCodec, LaserMessageHasEveryRangeAndHitCode) {
   scan.stamp_ns = 25'000'000;
   scan.ranges_mm = {30000, 15000, 123};
   scan.hits = {LaserHit::kNone, LaserHit::kBoat, LaserHit::kCoast};
-  const json j = json::parse(proto::encodeLaser(1, scan));
+  const json j = json::parse(proto::encodeLaser(1, hokuyoUtm30lx(), scan));
   EXPECT_EQ(j["type"], "laser");
   EXPECT_EQ(j["vessel"], 1);
   EXPECT_EQ(j["t_s"].get<double>(), 0.025);
+  // self-describing, as a ROS LaserScan: beam i looks at angle_min + i * increment
+  EXPECT_DOUBLE_EQ(j["angle_min_deg"].get<double>(), -135.0);
+  EXPECT_DOUBLE_EQ(j["angle_increment_deg"].get<double>(), 0.25);
+  EXPECT_EQ(j["range_max_m"].get<double>(), 30.0);
   EXPECT_EQ(j["ranges_mm"], json::array({30000, 15000, 123}));
   EXPECT_EQ(j["hits"], json::array({0, 2, 1}));
 }

@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -16,9 +18,37 @@ namespace {
 struct Row {
   double t_s, x_m, y_m, heading_deg;
   int leg;
+  std::optional<double> ahead_m;  ///< nearest laser return ahead; none when nothing is in view
 };
 
 double angleDiffDeg(double a, double b) { return std::remainder(a - b, 360.0); }
+
+/// The client's CSV track (header t_s,x_m,y_m,heading_deg,leg,ahead_m).
+std::vector<Row> readTrack(const fs::path& csv) {
+  std::vector<Row> rows;
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "t_s,x_m,y_m,heading_deg,leg,ahead_m");
+  while (std::getline(in, line)) {
+    Row r{};
+    double ahead = 0.0;
+    const int n = std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d,%lf", &r.t_s, &r.x_m, &r.y_m, &r.heading_deg, &r.leg, &ahead);
+    EXPECT_TRUE(n == 5 || n == 6) << line;
+    if (n == 6) r.ahead_m = ahead;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+/// Runs the client against `server`; returns its stderr.
+std::string runClient(const ServedScenario& server, const std::string& args, const fs::path& out, const fs::path& err) {
+  const std::string cmd = "timeout 120 python3 " + std::string(ASVSIM_SOURCE_DIR) +
+                          "/examples/python/asvsim_client.py --connect " + server.endpoint("unix:") + " " + args + " >" +
+                          out.string() + " 2>" + err.string();
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << slurp(err);
+  return slurp(err);
+}
 
 TEST(PythonClient, DrivesASquareThroughFourHeadings) {
   if (std::system("python3 -c 'import sys' >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
@@ -29,23 +59,10 @@ TEST(PythonClient, DrivesASquareThroughFourHeadings) {
   ServedScenario server(stillWaterScenario(130.0), o, tmp.path / "run");
   const fs::path out = tmp.path / "track.csv";
   const fs::path err = tmp.path / "client.stderr";
-  const std::string cmd = "timeout 120 python3 " + std::string(ASVSIM_SOURCE_DIR) +
-                          "/examples/python/asvsim_client.py --connect " + server.endpoint("unix:") + " --leg-s 30 >" +
-                          out.string() + " 2>" + err.string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(err);
-
-  std::vector<Row> rows;
-  std::istringstream in(slurp(out));
-  std::string line;
-  std::getline(in, line);
-  ASSERT_EQ(line, "t_s,x_m,y_m,heading_deg,leg");
-  while (std::getline(in, line)) {
-    Row r{};
-    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%d", &r.t_s, &r.x_m, &r.y_m, &r.heading_deg, &r.leg), 5)
-        << line;
-    rows.push_back(r);
-  }
-  ASSERT_GE(rows.size(), 115u) << slurp(err);
+  const std::string log = runClient(server, "--leg-s 30", out, err);
+  const std::vector<Row> rows = readTrack(out);
+  ASSERT_GE(rows.size(), 115u) << log;
+  for (const Row& r : rows) EXPECT_FALSE(r.ahead_m) << "no laser on this vessel, t " << r.t_s;
   EXPECT_NEAR(rows.back().t_s, 120.0, 1.5);
 
   // the last 10 s of each leg: on the leg's heading, and moving that way
@@ -60,6 +77,37 @@ TEST(PythonClient, DrivesASquareThroughFourHeadings) {
     const double track = std::fmod(std::atan2(dy, dx) * 180.0 / M_PI + 360.0, 360.0);
     EXPECT_NEAR(angleDiffDeg(track, want[leg]), 0.0, 5.0) << "leg " << leg;
   }
+}
+
+// The seed's chapter 4.5 scene: a boat broadside 15 m ahead (its side 13.75 m
+// from the laser). The client reads every laser scan, reports the nearest
+// return ahead and stops the propellers when it is closer than --stop-m.
+TEST(PythonClient, ReadsTheLaserAndStopsShortOfTheBoatAhead) {
+  if (std::system("python3 -c 'import sys' >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+  TempDir tmp("python_laser");
+  service::ServiceOptions o;
+  o.clock = service::ClockMode::kLockstep;
+  o.duration_s = 40.0;
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), o, tmp.path / "run");
+  const fs::path out = tmp.path / "track.csv";
+  const std::string log = runClient(server, "--leg-s 60 --rpm 600 --stop-m 6", out, tmp.path / "client.stderr");
+  EXPECT_NE(log.find("1601 laser scans"), std::string::npos) << log;  // t = 0 to 40 s at 40 Hz
+  std::vector<Row> rows = readTrack(out);
+  // the first row is the state sent on subscribe, before any scan was published
+  ASSERT_GE(rows.size(), 40u) << log;
+  EXPECT_FALSE(rows.front().ahead_m);
+  rows.erase(rows.begin());
+  double x_max = 0.0;
+  for (const Row& r : rows) {
+    ASSERT_TRUE(r.ahead_m) << "the boat stays in view, t " << r.t_s;
+    // heading north at y ~ 0: the boat's side is 13.75 m north of the start
+    EXPECT_NEAR(r.x_m + *r.ahead_m, 13.75, 0.25) << "t " << r.t_s;
+    x_max = std::max(x_max, r.x_m);
+  }
+  // it got under way, stopped the propellers at 6 m and coasted to a stop clear of the boat
+  EXPECT_GT(x_max, 13.75 - 6.0) << log;
+  EXPECT_LT(x_max, 13.75 - 2.0) << log;
+  EXPECT_NEAR(rows.back().x_m, rows[rows.size() - 6].x_m, 0.05) << "still at the end";
 }
 
 }  // namespace

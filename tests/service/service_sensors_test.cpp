@@ -17,8 +17,6 @@ using service::ClockMode;
 using service::ServiceOptions;
 namespace lp = laser_protocol;
 
-Scenario shipped(const std::string& rel) { return loadScenario(std::string(ASVSIM_SOURCE_DIR) + "/" + rel); }
-
 ServiceOptions lockstep() {
   ServiceOptions o;
   o.clock = ClockMode::kLockstep;

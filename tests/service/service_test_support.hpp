@@ -94,6 +94,9 @@ struct TempDir {
 };
 
 /// One surge/yaw vessel in still water, the scenario's own controller idle.
+/// A scenario file shipped with the project, by its path from the source root.
+inline Scenario shipped(const std::string& rel) { return loadScenario(std::string(ASVSIM_SOURCE_DIR) + "/" + rel); }
+
 inline Scenario stillWaterScenario(double duration_s) {
   Scenario sc;
   sc.name = "service-test";

@@ -55,6 +55,13 @@ struct MoveToParams {
   double arrival_heading_tolerance_rad = 0.17453292519943295;  ///< [rad] (10 deg)
 };
 
+/// The accepted ranges of the moveTo parameters where they enter the
+/// simulator (scenario files, the native protocol): both use these.
+inline constexpr double kMoveToMaxSpeedMps = 10.0;              ///< cruise in (0, max], min in [0, max]
+inline constexpr double kMoveToMaxYawRateDps = 180.0;           ///< [0, max]
+inline constexpr double kMoveToMaxToleranceM = 1e4;             ///< (0, max]
+inline constexpr double kMoveToMaxHeadingToleranceDeg = 180.0;  ///< [0, max]
+
 /// The moveTo message.
 struct MoveTo {
   MoveToMode mode = MoveToMode::kWaypoint;

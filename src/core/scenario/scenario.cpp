@@ -508,8 +508,8 @@ const std::vector<std::string_view> kMoveToParamKeys{"cruise_speed_mps", "min_sp
 
 /// The moveTo parameters present in `m`, each absent one keeping its value in `p`.
 MoveToParams readMoveToParams(const MapView& m, MoveToParams p) {
-  p.cruise_speed_mps = m.number("cruise_speed_mps", p.cruise_speed_mps, Range::openClosed(0.0, kMaxAutopilotSpeedMps));
-  p.min_speed_mps = m.number("min_speed_mps", p.min_speed_mps, Range::closed(0.0, kMaxAutopilotSpeedMps));
+  p.cruise_speed_mps = m.number("cruise_speed_mps", p.cruise_speed_mps, Range::openClosed(0.0, kMoveToMaxSpeedMps));
+  p.min_speed_mps = m.number("min_speed_mps", p.min_speed_mps, Range::closed(0.0, kMoveToMaxSpeedMps));
   if (p.min_speed_mps > p.cruise_speed_mps) {
     m.fail(m.has("min_speed_mps") ? "min_speed_mps" : "cruise_speed_mps",
            "expected min_speed_mps <= cruise_speed_mps, found min " + formatNumber(p.min_speed_mps) + " > cruise " +
@@ -517,10 +517,11 @@ MoveToParams readMoveToParams(const MapView& m, MoveToParams p) {
   }
   p.speed_reference = m.choice("speed_reference", p.speed_reference,
                                {{"water", SpeedReference::kWater}, {"ground", SpeedReference::kGround}});
-  if (const auto dps = m.optionalNumber("max_yaw_rate_dps", Range::closed(0.0, 180.0))) p.max_yaw_rate_radps = degToRad(*dps);
-  p.tolerance_m = m.number("tolerance_m", p.tolerance_m, Range::openClosed(0.0, 1e4));
+  if (const auto dps = m.optionalNumber("max_yaw_rate_dps", Range::closed(0.0, kMoveToMaxYawRateDps)))
+    p.max_yaw_rate_radps = degToRad(*dps);
+  p.tolerance_m = m.number("tolerance_m", p.tolerance_m, Range::openClosed(0.0, kMoveToMaxToleranceM));
   if (const auto h = optionalAngle(m, "arrival_heading_deg")) p.arrival_heading_rad = *h;
-  if (const auto tol = m.optionalNumber("arrival_heading_tolerance_deg", Range::closed(0.0, 180.0))) {
+  if (const auto tol = m.optionalNumber("arrival_heading_tolerance_deg", Range::closed(0.0, kMoveToMaxHeadingToleranceDeg))) {
     p.arrival_heading_tolerance_rad = degToRad(*tol);
   }
   return p;

@@ -198,17 +198,17 @@ MoveToMsg decodeMoveTo(const Fields& f) {
   if (m.mode == MoveToMode::kFollowLine) m.wp1 = waypointField(f, "wp1");
   else if (f.find("wp1")) f.fail("wp1", "expected no wp1 in mode waypoint (the leg starts where the vessel is), found one");
   MoveToParamFields& p = m.params;
-  p.cruise_speed_mps = f.ranged("cruise_speed_mps", 0.0, 10.0, true);
-  p.min_speed_mps = f.ranged("min_speed_mps", 0.0, 10.0);
+  p.cruise_speed_mps = f.ranged("cruise_speed_mps", 0.0, kMoveToMaxSpeedMps, true);
+  p.min_speed_mps = f.ranged("min_speed_mps", 0.0, kMoveToMaxSpeedMps);
   if (const auto ref = f.string("speed_reference")) {
     if (*ref == "water") p.speed_reference = SpeedReference::kWater;
     else if (*ref == "ground") p.speed_reference = SpeedReference::kGround;
     else f.fail("speed_reference", "expected \"water\" or \"ground\", found \"" + *ref + "\"");
   }
-  p.max_yaw_rate_dps = f.ranged("max_yaw_rate_dps", 0.0, 180.0);
-  p.tolerance_m = f.ranged("tolerance_m", 0.0, 1e4, true);
+  p.max_yaw_rate_dps = f.ranged("max_yaw_rate_dps", 0.0, kMoveToMaxYawRateDps);
+  p.tolerance_m = f.ranged("tolerance_m", 0.0, kMoveToMaxToleranceM, true);
   p.arrival_heading_deg = f.number("arrival_heading_deg");
-  p.arrival_heading_tolerance_deg = f.ranged("arrival_heading_tolerance_deg", 0.0, 180.0);
+  p.arrival_heading_tolerance_deg = f.ranged("arrival_heading_tolerance_deg", 0.0, kMoveToMaxHeadingToleranceDeg);
   return m;
 }
 
@@ -575,9 +575,13 @@ std::optional<StateView> decodeStateView(std::string_view text) {
   return v;
 }
 
-std::string encodeLaser(std::size_t vessel, const LaserScan& scan) {
-  std::string s = "{\"type\":\"laser\",\"vessel\":" + std::to_string(vessel) + ",\"t_s\":" +
-                  json(nsToSeconds(scan.stamp_ns)).dump() + ",\"ranges_mm\":[";
+std::string encodeLaser(std::size_t vessel, const LaserParams& laser, const LaserScan& scan) {
+  const double increment_deg = laser.beam_count > 1 ? radToDeg(laser.fov_rad) / (laser.beam_count - 1) : 0.0;
+  std::string s = "{\"type\":\"laser\",\"vessel\":" + std::to_string(vessel) +
+                  ",\"t_s\":" + json(nsToSeconds(scan.stamp_ns)).dump() +
+                  ",\"angle_min_deg\":" + json(-0.5 * radToDeg(laser.fov_rad)).dump() +
+                  ",\"angle_increment_deg\":" + json(increment_deg).dump() +
+                  ",\"range_max_m\":" + json(laser.max_range_m).dump() + ",\"ranges_mm\":[";
   for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
     if (i) s.push_back(',');
     s += std::to_string(scan.ranges_mm[i]);

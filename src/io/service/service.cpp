@@ -916,10 +916,14 @@ void Server::publishSensors() {
     const bool new_fix = ss.gps_fixes != gps_fixes_seen_[v];
     gps_fixes_seen_[v] = ss.gps_fixes;
     if (ss.laser_pending.empty() && ss.sonar_pending.empty() && ss.sweeps_pending.empty() && !new_fix) continue;
+    std::vector<std::string> laser_lines;  // encoded once, for the first subscriber that needs them
     for (auto& [id, c] : clients_) {
       if (c->gone) continue;
-      if (c->topics.count("laser"))
-        for (const LaserScan& scan : ss.laser_pending) send(*c, proto::encodeLaser(v, scan), true);
+      if (c->topics.count("laser") && sp.laser) {
+        if (laser_lines.empty())
+          for (const LaserScan& scan : ss.laser_pending) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, scan));
+        for (const std::string& l : laser_lines) send(*c, l, true);
+      }
       if (c->topics.count("sonar_ping"))
         for (const auto& p : ss.sonar_pending) send(*c, proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping), true);
       if (c->topics.count("sonar_sweep") && sp.sonar)

@@ -225,7 +225,7 @@ struct StateView {
 std::optional<StateView> decodeStateView(std::string_view line);
 
 /// Sensor topics: one message per reading.
-std::string encodeLaser(std::size_t vessel, const LaserScan& scan);
+std::string encodeLaser(std::size_t vessel, const LaserParams& laser, const LaserScan& scan);
 std::string encodeSonarPing(std::size_t vessel, double t_s, const SonarPing& ping);
 std::string encodeSonarSweep(std::size_t vessel, double t_s, int scanlines, int bins, const std::vector<std::uint8_t>& matrix);
 std::string encodeGps(std::size_t vessel, double t_s, const GpsFix& fix);
