@@ -27,6 +27,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(GDAL CONFIG REQUIRED)  # imagery (src/io/imagery)
 find_package(Threads REQUIRED)
 # the service adapters only (src/io/service); the core stays Qt-free
 find_package(Qt6 REQUIRED COMPONENTS Core Network SerialBus)

@@ -13,12 +13,20 @@ target_compile_definitions(asvsim_core PRIVATE ASVSIM_SOURCE_DATA_DIR="${ASVSIM_
 # Qt transports in src/io/service and the adapters' *_adapter.cpp (their own libraries below).
 file(GLOB_RECURSE ASVSIM_IO_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp")
 list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "/io/service/")
+list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "/io/imagery/")
 list(FILTER ASVSIM_IO_SOURCES EXCLUDE REGEX "_adapter\\.cpp$")
 list(REMOVE_ITEM ASVSIM_IO_SOURCES "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim_io STATIC ${ASVSIM_IO_SOURCES} "${CMAKE_CURRENT_SOURCE_DIR}/io/version.cpp")
 add_library(asvsim::io ALIAS asvsim_io)
 target_include_directories(asvsim_io PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(asvsim_io PUBLIC asvsim_core PRIVATE nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)
+
+# imagery: georeferenced rasters (GeoTIFF in any CRS, PNG/JPEG + world file) through GDAL,
+# for the GUI's imagery layer; its own library so only what draws imagery links GDAL.
+add_library(asvsim_imagery STATIC "${CMAKE_CURRENT_SOURCE_DIR}/io/imagery/imagery.cpp")
+add_library(asvsim::imagery ALIAS asvsim_imagery)
+target_include_directories(asvsim_imagery PUBLIC "${PROJECT_SOURCE_DIR}/include")
+target_link_libraries(asvsim_imagery PUBLIC asvsim_core PRIVATE GDAL::GDAL asvsim_warnings)
 
 # service: the simulator as a service over Unix-domain and TCP sockets (Qt Network).
 file(GLOB_RECURSE ASVSIM_SERVICE_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/service/*.cpp")

@@ -24,6 +24,11 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   if(src MATCHES "/(nmea|can|ardupilot)/")
     target_link_libraries(${name} PRIVATE asvsim::service asvsim::adapters)
   endif()
+  # tests/imagery/* write their GeoTIFFs with GDAL itself
+  if(src MATCHES "/imagery/")
+    target_link_libraries(${name} PRIVATE asvsim::imagery GDAL::GDAL ${GeographicLib_LIBRARIES})
+    target_include_directories(${name} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${domain})
 endforeach()
 
@@ -39,6 +44,10 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   # ASVSIM_CLI: the attach tests serve a scenario with `asvsim serve` in a child process
   target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>")
   add_dependencies(${name} asvsim)
+  # the imagery tests write their GeoTIFFs with GDAL
+  if(name MATCHES "imagery")
+    target_link_libraries(${name} PRIVATE GDAL::GDAL)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300 LABELS gui)
 endforeach()

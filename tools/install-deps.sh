@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libgeographiclib-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev
+  libeigen3-dev libgeographiclib-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpng-dev libgdal-dev
   qt6-base-dev qt6-serialbus-dev libqt6serialbus6-bin
   libgtest-dev libgmock-dev libbenchmark-dev
   gpsd gpsd-clients

@@ -14,7 +14,7 @@ add_library(asvsim_gui_lib STATIC
   main_window.cpp main_window.hpp)
 set_target_properties(asvsim_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(asvsim_gui_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(asvsim_gui_lib PUBLIC asvsim::core asvsim::io Qt6::Widgets PRIVATE Qt6::Network asvsim_warnings)
+target_link_libraries(asvsim_gui_lib PUBLIC asvsim::core asvsim::io Qt6::Widgets PRIVATE asvsim::imagery Qt6::Network asvsim_warnings)
 
 add_executable(asvsim-gui main.cpp)
 set_target_properties(asvsim-gui PROPERTIES AUTOMOC ON)

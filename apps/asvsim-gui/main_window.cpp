@@ -12,6 +12,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -246,23 +247,14 @@ void MainWindow::connectPanel() {
   });
   connect(p->chart, &QPushButton::clicked, map_, [this] { map_->setStyle(MapView::Style::kChart); });
   connect(p->imagery, &QPushButton::clicked, map_, [this] {
-    if (!map_->hasImagery()) {
-      const QString f = QFileDialog::getOpenFileName(this, "Georeferenced image (PNG + world file)", {}, "PNG (*.png)");
-      QString err;
-      if (f.isEmpty() || !map_->loadImagery(f, &err)) {
-        if (!err.isEmpty()) statusBar()->showMessage(err, 8000);
-        panel_->chart->setChecked(true);
-        return;
-      }
+    if (!map_->hasImagery() && !chooseImagery()) {
+      panel_->chart->setChecked(true);
+      return;
     }
     map_->setStyle(MapView::Style::kImagery);
   });
   connect(p->load_imagery, &QPushButton::clicked, map_, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, "Georeferenced image (PNG + world file)", {}, "PNG (*.png)");
-    QString err;
-    if (f.isEmpty()) return;
-    if (map_->loadImagery(f, &err)) panel_->imagery->setChecked(true);
-    else statusBar()->showMessage(err, 8000);
+    if (chooseImagery()) panel_->imagery->setChecked(true);
   });
   connect(p, &CommandPanel::windChanged, this, &MainWindow::sendWind);
   connect(p, &CommandPanel::currentChanged, this, &MainWindow::sendCurrent);
@@ -309,6 +301,20 @@ void MainWindow::initPanelFrom(const Scenario& s) {
   panel_->current_toward_deg->setEnabled(e.current.manual);
   const bool wm = e.waves.mode == WaveParams::Mode::kManual;
   for (QDoubleSpinBox* sp : {panel_->wave_amplitude_m, panel_->wave_period_s, panel_->wave_length_m, panel_->wave_toward_deg}) sp->setEnabled(wm);
+}
+
+bool MainWindow::chooseImagery() {
+  const QString f = QFileDialog::getOpenFileName(
+      this, "Georeferenced imagery", {},
+      "Georeferenced images (*.tif *.tiff *.png *.jpg *.jpeg *.jp2 *.vrt);;All files (*)");
+  if (f.isEmpty()) return false;
+  QString err;
+  if (!map_->loadImagery(f, &err)) {
+    statusBar()->showMessage(err, 8000);
+    return false;
+  }
+  statusBar()->showMessage("Imagery " + QFileInfo(f).fileName() + " (" + map_->imageryCrs() + ")", 8000);
+  return true;
 }
 
 void MainWindow::sendWind() {

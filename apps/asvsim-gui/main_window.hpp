@@ -81,6 +81,8 @@ class MainWindow : public QMainWindow {
   void initPanelFrom(const Scenario& s);
   void onMoveToPlaced(double x_m, double y_m);
   void onIconDropped(QChar kind, double x_m, double y_m);
+  /// "Load imagery…": a file dialog, then MapView::loadImagery; false when cancelled or refused (status bar says why).
+  bool chooseImagery();
   void sendWind();
   void sendCurrent();
   void sendWaves();

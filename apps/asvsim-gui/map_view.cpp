@@ -6,19 +6,17 @@
 #include <QDragEnterEvent>
 #include <QDropEvent>
 #include <QElapsedTimer>
-#include <QFile>
-#include <QFileInfo>
 #include <QHelpEvent>
 #include <QMimeData>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QPainterPath>
-#include <QTextStream>
 #include <QToolTip>
 #include <QTransform>
 #include <QWheelEvent>
 
 #include "asvsim/core/units.hpp"
+#include "asvsim/io/imagery.hpp"
 
 namespace asvsim::gui {
 namespace {
@@ -115,49 +113,19 @@ void MapView::setStyle(Style s) {
   update();
 }
 
-bool MapView::loadImagery(const QString& png_path, QString* error) {
-  QImage img(png_path);
-  if (img.isNull()) {
-    if (error) *error = png_path + ": not a readable image";
+bool MapView::loadImagery(const QString& path, QString* error) {
+  GeoImage g;
+  try {
+    g = loadGeoImage(path.toStdString());
+  } catch (const ImageryError& e) {
+    if (error) *error = QString::fromStdString(e.what());
     return false;
   }
-  const QFileInfo fi(png_path);
-  QString world_file;
-  for (const char* ext : {".pgw", ".pngw", ".wld"}) {
-    const QString cand = fi.path() + "/" + fi.completeBaseName() + ext;
-    if (QFileInfo::exists(cand)) {
-      world_file = cand;
-      break;
-    }
-  }
-  if (world_file.isEmpty()) {
-    if (error) *error = png_path + ": no world file beside it (.pgw, .pngw or .wld)";
-    return false;
-  }
-  QFile f(world_file);
-  if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    if (error) *error = world_file + ": cannot be read";
-    return false;
-  }
-  QTextStream in(&f);
-  double v[6];
-  for (double& x : v) {
-    bool ok = false;
-    x = in.readLine().trimmed().toDouble(&ok);
-    if (!ok) {
-      if (error) *error = world_file + ": expected six numbers, one a line";
-      return false;
-    }
-  }
-  if (v[1] != 0.0 || v[2] != 0.0 || v[0] <= 0.0 || v[3] >= 0.0) {
-    if (error) *error = world_file + ": rotated or flipped world files are not supported";
-    return false;
-  }
-  imagery_ = img.convertToFormat(QImage::Format_RGB32);
-  img_dlon_deg_ = v[0];
-  img_dlat_deg_ = -v[3];
-  img_west_deg_ = v[4] - 0.5 * v[0];
-  img_north_deg_ = v[5] + 0.5 * img_dlat_deg_;
+  // the RGBA bytes are copied into the QImage's own buffer
+  imagery_ = QImage(g.rgba.data(), g.width, g.height, 4 * g.width, QImage::Format_RGBA8888)
+                 .convertToFormat(QImage::Format_ARGB32_Premultiplied);
+  img_corners_ = g.corners;
+  imagery_crs_ = QString::fromStdString(g.crs);
   style_ = Style::kImagery;
   update();
   return true;
@@ -222,17 +190,13 @@ void MapView::ensureCoast() {
 void MapView::drawImagery(QPainter& p) const {
   if (imagery_.isNull() || !snap_) return;
   const Georef& g = snap_->georef;
-  const double east = img_west_deg_ + imagery_.width() * img_dlon_deg_;
-  const double south = img_north_deg_ - imagery_.height() * img_dlat_deg_;
-  const auto corner = [&](double lat, double lon) {
-    const PointNed n = g.toNed({lat, lon});
-    return toScreen(n.x_m, n.y_m);
-  };
   QPolygonF src, dst;
   src << QPointF(0, 0) << QPointF(imagery_.width(), 0) << QPointF(imagery_.width(), imagery_.height())
       << QPointF(0, imagery_.height());
-  dst << corner(img_north_deg_, img_west_deg_) << corner(img_north_deg_, east) << corner(south, east)
-      << corner(south, img_west_deg_);
+  for (const LatLon& c : img_corners_) {
+    const PointNed n = g.toNed(c);
+    dst << toScreen(n.x_m, n.y_m);
+  }
   QTransform t;
   if (!QTransform::quadToQuad(src, dst, t)) return;
   p.save();

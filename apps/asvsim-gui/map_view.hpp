@@ -8,6 +8,7 @@
 /// vessel; tooltips on arrows, boats and shallows; boats can be dragged;
 /// boat and shallow icons can be dropped on it.
 
+#include <array>
 #include <optional>
 
 #include <QImage>
@@ -62,9 +63,13 @@ class MapView : public QWidget {
   // background
   Style style() const { return style_; }
   void setStyle(Style s);
-  /// Loads a georeferenced PNG (ESRI world file beside it, lon/lat pixels) as imagery; false + message on error.
-  bool loadImagery(const QString& png_path, QString* error = nullptr);
+  /// Loads georeferenced imagery (a GeoTIFF in any CRS, a PNG/JPEG with a
+  /// world file, anything GDAL reads: asvsim/io/imagery.hpp); false + the
+  /// message on error, keeping the imagery it had.
+  bool loadImagery(const QString& path, QString* error = nullptr);
   bool hasImagery() const { return !imagery_.isNull(); }
+  /// The loaded imagery's coordinate reference system, by name.
+  QString imageryCrs() const { return imagery_crs_; }
 
   /// The tooltip text for a point of the widget (empty: none).
   QString toolTipAt(QPointF pos) const;
@@ -122,7 +127,8 @@ class MapView : public QWidget {
   double last_coast_ms_ = 0.0;
 
   QImage imagery_;
-  double img_west_deg_ = 0.0, img_north_deg_ = 0.0, img_dlon_deg_ = 0.0, img_dlat_deg_ = 0.0;
+  std::array<LatLon, 4> img_corners_{};  ///< WGS84: top-left, top-right, bottom-right, bottom-left
+  QString imagery_crs_;
 
   // interaction
   bool panning_ = false;
