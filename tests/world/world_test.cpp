@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "asvsim/core/units.hpp"
 #include "test_maps.hpp"
 
@@ -141,4 +143,36 @@ TEST(World, BoatIndexFollowsMoves) {
   b.add({-290, 210});
   w.forEachBoatInBox(b, [&](const Boat&, BoatId) { ++in_box; });
   EXPECT_EQ(in_box, 1);
+}
+
+// a hull hanging over the map's edge: a ray that leaves the grid before it
+// reaches the hull still finds it (the map and its boat grid start at y = -500)
+TEST(World, ARayLeavingTheGridFindsAHullOverTheEdge) {
+  World w(openSeaMap());
+  BoatDef def;
+  def.x_m = 100;
+  def.y_m = -498;
+  def.heading_rad = degToRad(90.0);  // along y: the hull spans y -502 .. -494
+  const BoatId id = w.addBoat(def);
+  auto hits = [&](Vec2 o, Vec2 d) {
+    int n = 0;
+    double limit = 200;
+    w.forEachBoatAlongRay(o, d, limit, [&](const Boat& b, BoatId) {
+      double t0, t1;
+      n += lineConvexPolygon(o, d, b.hull, t0, t1) && t1 >= 0 && t0 <= 200 ? 1 : 0;
+    });
+    return n;
+  };
+  // from (0, -499) heading a little south of north: out of the grid at x = 50, at y = -501 by x = 100
+  const Vec2 d = (1.0 / std::hypot(1.0, 0.02)) * Vec2{1.0, -0.02};
+  EXPECT_EQ(hits({0, -499}, d), 1);
+  // the same once the boat moves wholly inside: an ordinary listed hull
+  w.moveBoat(id, 100, -480, degToRad(90.0));
+  EXPECT_EQ(hits({0, -499}, d), 0);
+  EXPECT_EQ(hits({0, -480}, {1, 0}), 1);
+  // and back over the edge, then removed: nothing left over
+  w.moveBoat(id, 100, -498, degToRad(90.0));
+  EXPECT_EQ(hits({0, -499}, d), 1);
+  EXPECT_TRUE(w.removeBoat(id));
+  EXPECT_EQ(hits({0, -499}, d), 0);
 }

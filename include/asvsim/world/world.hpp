@@ -170,6 +170,7 @@ class World {
     std::uint32_t generation = 0;
     bool live = false;
     int cx0 = 0, cy0 = 0, cx1 = -1, cy1 = -1;  ///< cells the boat is listed in
+    bool overhang = false;                     ///< its box reaches beyond the grid: listed in overhang_ too
     // the hull rotated to the heading, kept until the heading changes (boats
     // sail straight: no trigonometry per step)
     std::array<Vec2, 7> rotated{};
@@ -193,6 +194,8 @@ class World {
   void indexRemove(std::uint32_t slot);
   void reindex(std::uint32_t slot);
   std::vector<std::uint32_t>& cellList(int ix, int iy);
+  bool beyondGrid(const Box2& b) const;  ///< b reaches outside the boat grid's box
+  bool insideGrid(Vec2 p) const;
   const std::vector<std::uint32_t>* cellListIfAny(int ix, int iy) const;
 
   std::shared_ptr<const LandMap> map_;
@@ -202,6 +205,9 @@ class World {
   std::vector<BoatBlock> blocks_;
   std::vector<BoatSlot> boats_;
   std::vector<std::uint32_t> free_boats_;
+  /// Boats whose box reaches beyond the grid's box (their cells are clamped
+  /// to its edge): a ray that leaves the grid is offered them too.
+  std::vector<std::uint32_t> overhang_;
   std::size_t boat_count_ = 0;
   std::vector<ShallowSlot> shallows_;
   std::vector<std::uint32_t> free_shallows_;
@@ -210,6 +216,7 @@ class World {
 template <class F>
 void World::forEachBoatAlongRay(Vec2 o, Vec2 d, double& t_limit, F&& f) const {
   if (boat_count_ == 0) return;
+  const double t_end = t_limit;  // f may shorten t_limit; the segment to check is the one asked for
   std::uint32_t offered[16];
   int n_offered = 0;
   boat_grid_.traverse(
@@ -232,6 +239,15 @@ void World::forEachBoatAlongRay(Vec2 o, Vec2 d, double& t_limit, F&& f) const {
         }
         return false;
       });
+  // the traversal stops at the grid's edge: a ray that leaves it may still
+  // cross the part of a hull that hangs over the edge
+  if (!overhang_.empty() && !(insideGrid(o) && insideGrid(o + t_end * d))) {
+    for (const std::uint32_t slot : overhang_) {
+      bool seen = false;
+      for (int i = 0; i < n_offered && i < 16; ++i) seen = seen || offered[i] == slot;
+      if (!seen) f(boats_[slot].boat, BoatId{slot, boats_[slot].generation});
+    }
+  }
 }
 
 template <class F>

@@ -69,6 +69,17 @@ const std::vector<std::uint32_t>* World::cellListIfAny(int ix, int iy) const {
   return list.empty() ? nullptr : &list;
 }
 
+bool World::beyondGrid(const Box2& b) const {
+  const GridGeometry& g = boat_grid_.cells;
+  return b.min_x < g.origin.x || b.min_y < g.origin.y || b.max_x > g.origin.x + g.nx * g.cell_m ||
+         b.max_y > g.origin.y + g.ny * g.cell_m;
+}
+
+bool World::insideGrid(Vec2 p) const {
+  const GridGeometry& g = boat_grid_.cells;
+  return p.x >= g.origin.x && p.y >= g.origin.y && p.x <= g.origin.x + g.nx * g.cell_m && p.y <= g.origin.y + g.ny * g.cell_m;
+}
+
 void World::indexInsert(std::uint32_t slot) {
   BoatSlot& bs = boats_[slot];
   const GridGeometry& g = boat_grid_.cells;
@@ -82,6 +93,8 @@ void World::indexInsert(std::uint32_t slot) {
       const std::size_t b = static_cast<std::size_t>(boat_grid_.blockIndex(ix / boat_grid_.block, iy / boat_grid_.block));
       ++blocks_[static_cast<std::size_t>(block_slot_[b])].count;
     }
+  bs.overhang = beyondGrid(bs.boat.box);
+  if (bs.overhang) overhang_.push_back(slot);
 }
 
 void World::indexRemove(std::uint32_t slot) {
@@ -98,6 +111,10 @@ void World::indexRemove(std::uint32_t slot) {
       }
     }
   bs.cx1 = bs.cx0 - 1;  // listed nowhere
+  if (bs.overhang) {
+    overhang_.erase(std::find(overhang_.begin(), overhang_.end(), slot));
+    bs.overhang = false;
+  }
 }
 
 void World::reindex(std::uint32_t slot) {
@@ -105,7 +122,7 @@ void World::reindex(std::uint32_t slot) {
   const GridGeometry& g = boat_grid_.cells;
   // most steps move a boat by centimetres: its cells do not change
   if (g.cellX(bs.boat.box.min_x) == bs.cx0 && g.cellX(bs.boat.box.max_x) == bs.cx1 && g.cellY(bs.boat.box.min_y) == bs.cy0 &&
-      g.cellY(bs.boat.box.max_y) == bs.cy1)
+      g.cellY(bs.boat.box.max_y) == bs.cy1 && beyondGrid(bs.boat.box) == bs.overhang)
     return;
   indexRemove(slot);
   indexInsert(slot);
