@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
 
 #include <nlohmann/json.hpp>
@@ -110,6 +112,86 @@ TEST(WorldObjectCodec, DefinitionsAreCheckedWithTheScenarioRanges) {
   ShallowDef s;
   s.width_m = s.length_m + 1.0;
   EXPECT_EQ(validateShallowDef(s)->field, "width_m");
+}
+
+TEST(WorldCodec, TheFullestWorldSplitsIntoLinesUnderTheLimitAndComesBackWhole) {
+  // the most the service allows: 10 000 boats and 1 000 shallows, with positions that need all 17 digits
+  World world(openSeaMap(Georef({43.5, 10.3}), 10000.0));
+  for (std::size_t i = 0; i < kMaxBoats; ++i) {
+    BoatDef d;
+    d.x_m = -4000.0 + 0.8 * static_cast<double>(i) + 1.0 / 3.0;
+    d.y_m = 1234.5678901234567 - static_cast<double>(i % 97);
+    d.heading_rad = 0.1 + 1e-4 * static_cast<double>(i);
+    d.speed_mps = 2.0 / 3.0;
+    d.length_m = 8.0 + static_cast<double>(i % 5);
+    world.addBoat(d);
+  }
+  const BoatId sixth = world.boatIds()[6];
+  ASSERT_TRUE(world.removeBoat(world.boatIds()[5]));  // a gap in the slots: ids are not positions
+  for (std::size_t i = 0; i < kMaxShallows; ++i) {
+    ShallowDef s;
+    s.x_m = 100.0 + static_cast<double>(i) / 7.0;
+    s.y_m = -200.0;
+    s.axis_rad = 0.3;
+    world.addShallow(s);
+  }
+  const proto::WorldReport r = proto::worldReport(world, 12.5, 42);
+  ASSERT_EQ(r.boats.size(), kMaxBoats - 1);
+  const std::vector<std::string> lines = proto::encodeWorld(r);
+  std::size_t longest = 0;
+  for (const std::string& l : lines) {
+    ASSERT_EQ(l.back(), '\n');
+    longest = std::max(longest, l.size() - 1);
+    EXPECT_LE(l.size() - 1, proto::kMaxLineBytes);
+  }
+  // about 350 boats a line (about 185 bytes each): 31 lines for the fullest world
+  const std::size_t boats_in_first = json::parse(lines[0])["boats"].size();
+  EXPECT_GT(boats_in_first, 300u);
+  EXPECT_LT(lines.size(), 40u);
+  proto::WorldAssembler assembler;
+  std::optional<proto::WorldReport> back;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    auto part = proto::decodeWorldPart(lines[i]);
+    ASSERT_TRUE(part) << "part " << i;
+    EXPECT_EQ(part->parts, lines.size());
+    back = assembler.feed(*part);
+    EXPECT_EQ(back.has_value(), i + 1 == lines.size());
+  }
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->seq, 42u);
+  EXPECT_EQ(back->t_s, 12.5);
+  ASSERT_EQ(back->boats.size(), r.boats.size());
+  ASSERT_EQ(back->shallows.size(), kMaxShallows);
+  for (std::size_t i = 0; i < r.boats.size(); ++i) {
+    const BoatDef &a = r.boats[i].now, &b = back->boats[i].now;
+    ASSERT_EQ(back->boats[i].id, r.boats[i].id);
+    EXPECT_EQ(b.x_m, a.x_m);  // bit for bit
+    EXPECT_EQ(b.y_m, a.y_m);
+    EXPECT_NEAR(b.heading_rad, a.heading_rad, 1e-12);  // through degrees
+    EXPECT_EQ(b.speed_mps, a.speed_mps);
+    EXPECT_EQ(b.length_m, a.length_m);
+    EXPECT_EQ(b.draft_m, a.draft_m);
+  }
+  EXPECT_EQ(proto::boatFromWireId(back->boats[5].id), sixth);
+  EXPECT_EQ(back->shallows[999].def.x_m, r.shallows[999].def.x_m);
+  EXPECT_NEAR(back->shallows[999].def.axis_rad, 0.3, 1e-12);
+  std::printf("world of %zu boats and %zu shallows: %zu lines, the longest %zu bytes, %zu boats in a line\n",
+              r.boats.size(), r.shallows.size(), lines.size(), longest, boats_in_first);
+
+  // a skipped part: nothing until the next whole update
+  proto::WorldAssembler lossy;
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    if (i != 3) {
+      EXPECT_FALSE(lossy.feed(*proto::decodeWorldPart(lines[i])));
+    }
+  const proto::WorldReport small = proto::worldReport(World(openSeaMap(Georef({43.5, 10.3}), 100.0)), 13.0, 43);
+  const auto one = proto::encodeWorld(small);
+  ASSERT_EQ(one.size(), 1u);
+  const auto empty = lossy.feed(*proto::decodeWorldPart(one[0]));
+  ASSERT_TRUE(empty);
+  EXPECT_TRUE(empty->boats.empty());
+  EXPECT_FALSE(proto::decodeWorldPart(R"({"type":"world","t_s":1})"));
+  EXPECT_FALSE(proto::decodeWorldPart(R"({"type":"state"})"));
 }
 
 TEST(ActuatorsCodec, RudderInRadiansCrossesTheWireBitForBit) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "asvsim/io/protocol/laser_codec.hpp"
@@ -259,6 +260,87 @@ TEST(MoveTo, GoesToTheInProcessNavigationAndIsCheckedLikeTheScenario) {
   auto land = c.readType("error");
   ASSERT_TRUE(land);
   EXPECT_EQ((*land)["field"], "wp2");
+}
+
+// the `world` topic: the whole world on subscribe, after every edit, and each simulated second
+TEST(WorldTopic, BoatsAndShallowsOnSubscribeAfterEditsAndEverySecond) {
+  TempDir tmp("world");
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  const json w = c.hello("viewer", "controller");
+  EXPECT_NE(std::find(w["topics"].begin(), w["topics"].end(), "world"), w["topics"].end());
+  c.send({{"type", "subscribe"}, {"topics", {"world"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto first = c.readType("world");
+  ASSERT_TRUE(first);
+  EXPECT_EQ((*first)["part"], 0);
+  EXPECT_EQ((*first)["parts"], 1);
+  EXPECT_EQ((*first)["boat_count"], 3);
+  ASSERT_EQ((*first)["boats"].size(), 3u);
+  ASSERT_EQ((*first)["shallows"].size(), 1u);
+  // the scenario's boats and shallow, field by field
+  const json& b2 = (*first)["boats"][2];
+  EXPECT_EQ(b2["x_m"], 40.0);
+  EXPECT_EQ(b2["y_m"], -25.0);
+  EXPECT_EQ(b2["heading_deg"], 180.0);
+  EXPECT_EQ(b2["speed_mps"], 1.0);
+  EXPECT_EQ(b2["length_m"], 10.0);
+  EXPECT_EQ(b2["width_m"], 3.0);
+  EXPECT_EQ(b2["height_m"], 1.5);
+  EXPECT_EQ(b2["draft_m"], 0.8);
+  const json& sh = (*first)["shallows"][0];
+  EXPECT_EQ(sh["y_m"], -10.0);
+  EXPECT_EQ(sh["length_m"], 6.0);
+  EXPECT_EQ(sh["depth_m"], 0.2);
+  const std::uint64_t seq0 = (*first)["seq"];
+
+  // an edit: the update follows the ack at once, with the new boat under the ack's id
+  c.send({{"type", "add_boat"}, {"x_m", -30}, {"y_m", 0}, {"heading_deg", 45}, {"speed_mps", 0}, {"length_m", 9}});
+  auto ack = c.readType("ack");
+  ASSERT_TRUE(ack);
+  const std::uint64_t id = (*ack)["id"];
+  auto after_add = c.readType("world", 2.0);
+  ASSERT_TRUE(after_add);
+  EXPECT_GT((*after_add)["seq"].get<std::uint64_t>(), seq0);
+  ASSERT_EQ((*after_add)["boats"].size(), 4u);
+  const json& added = (*after_add)["boats"][3];
+  EXPECT_EQ(added["id"], id);
+  EXPECT_EQ(added["x_m"], -30.0);
+  EXPECT_EQ(added["heading_deg"], 45.0);
+  EXPECT_EQ(added["length_m"], 9.0);
+  c.send({{"type", "move_boat"}, {"id", id}, {"x_m", -42.5}, {"y_m", 3.25}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto after_move = c.readType("world", 2.0);
+  ASSERT_TRUE(after_move);
+  EXPECT_EQ((*after_move)["boats"][3]["x_m"], -42.5);
+  EXPECT_EQ((*after_move)["boats"][3]["y_m"], 3.25);
+  c.send({{"type", "add_shallow"}, {"x_m", -20}, {"y_m", -20}, {"axis_deg", 30}, {"length_m", 8}, {"width_m", 3}, {"depth_m", 0.3}});
+  const std::uint64_t sid = (*c.readType("ack"))["id"];
+  auto after_shallow = c.readType("world", 2.0);
+  ASSERT_TRUE(after_shallow);
+  ASSERT_EQ((*after_shallow)["shallows"].size(), 2u);
+  EXPECT_EQ((*after_shallow)["shallows"][1]["id"], sid);
+  EXPECT_NEAR((*after_shallow)["shallows"][1]["axis_deg"].get<double>(), 30.0, 1e-12);
+  c.send({{"type", "remove_boat"}, {"id", id}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto after_remove = c.readType("world", 2.0);
+  ASSERT_TRUE(after_remove);
+  EXPECT_EQ((*after_remove)["boats"].size(), 3u);
+
+  // one simulated second of lockstep (20 control periods): one periodic update; the moving boat sailed 1 m south
+  c.send({{"type", "step"}, {"count", 20}});
+  auto periodic = c.readType("world", 5.0);
+  ASSERT_TRUE(periodic);
+  EXPECT_NEAR((*periodic)["t_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR((*periodic)["boats"][2]["x_m"].get<double>(), 39.0, 1e-9);
+  EXPECT_NEAR((*periodic)["boats"][2]["y_m"].get<double>(), -25.0, 1e-9);
+  // and none in between: the next comes with the next second
+  c.send({{"type", "step"}, {"count", 19}});
+  c.send({{"type", "ping"}, {"id", "barrier"}});
+  for (auto m = c.read(); m; m = c.read()) {
+    EXPECT_NE((*m)["type"], "world");
+    if ((*m)["type"] == "pong") break;
+  }
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ struct TopicInfo {
 constexpr TopicInfo kTopics[] = {
     {"state", true},  {"environment", true}, {"events", true},      {"status", true},  {"laser", true},
     {"sonar_ping", true}, {"sonar_sweep", true}, {"gps", true}, {"move_to", true},
+    {"world", true},
 };
 
 const TopicInfo* findTopic(const std::string& name) {
@@ -219,6 +220,10 @@ class Server : private AdapterHost {
                  bool fatal = false);
   void publishStates();
   void publishEnvironment();
+  /// Sends the world (every boat and shallow) to the `world` subscribers, or to `only`.
+  void publishWorld(Client* only = nullptr);
+  /// After an edit: the world goes out once the messages handled together are done.
+  void worldChanged();
   void publishEvent(const proto::Event& e);
   void sendState(Client& c);
   void sendEnvironment(Client& c);
@@ -255,6 +260,8 @@ class Server : private AdapterHost {
   ServiceReport report_;
   std::vector<std::optional<Driver>> drivers_;
   std::uint64_t env_every_ = 20;
+  std::uint64_t world_seq_ = 0;      ///< `seq` of the latest world update
+  bool world_pending_ = false;       ///< an edit's world update is queued
   std::optional<std::size_t> laser_vessel_;  ///< the vessel the laser protocol serves (the first with a laser)
   std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
   struct LaserClient {
@@ -604,7 +611,8 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     if (!t) {
       sendError(c, field,
                 "unknown topic \"" + m.topics[i] +
-                    "\"; expected state, environment, events, laser, sonar_ping, sonar_sweep, gps or move_to",
+                    "\"; expected state, environment, events, status, laser, sonar_ping, sonar_sweep, gps, move_to "
+                    "or world",
                 "subscribe");
     } else if (!t->available) {
       sendError(c, field, "topic not available yet: \"" + m.topics[i] + "\" needs the world/sensors", "subscribe");
@@ -618,6 +626,7 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     if (t == "state") sendState(c);
     if (t == "environment") sendEnvironment(c);
     if (t == "status") send(c, peersLine());
+    if (t == "world") publishWorld(&c);
   }
 }
 
@@ -730,6 +739,41 @@ void Server::worldObjectEdited(Client& c, const char* type, std::uint64_t id) {
   e.client = c.name;
   e.detail = std::string(type) + " id " + std::to_string(id);
   publishEvent(e);
+  worldChanged();
+}
+
+void Server::worldChanged() {
+  if (world_pending_) return;
+  world_pending_ = true;
+  // edits that arrive together (a GUI drag) make one update, sent as soon as they are handled
+  QMetaObject::invokeMethod(&context_, [this] {
+    world_pending_ = false;
+    if (!stopping_) {
+      publishWorld();
+      flushAll();
+    }
+  }, Qt::QueuedConnection);
+}
+
+void Server::publishWorld(Client* only) {
+  std::vector<std::string> lines;
+  const auto sendTo = [&](Client& c) {
+    if (c.gone) return;
+    if (lines.empty()) lines = proto::encodeWorld(proto::worldReport(run_.state().world, run_.timeSeconds(), ++world_seq_));
+    // a slow client skips whole updates (the next one has everything), never a part of one
+    if (static_cast<std::size_t>(c.dev->bytesToWrite()) > opt_.skip_state_bytes) {
+      ++report_.states_skipped;
+      return;
+    }
+    for (const std::string& l : lines)
+      if (!send(c, l)) return;
+  };
+  if (only) {
+    sendTo(*only);
+    return;
+  }
+  for (auto& [id, c] : clients_)
+    if (c->topics.count("world")) sendTo(*c);
 }
 
 namespace {
@@ -1051,6 +1095,7 @@ void Server::stepOnce() {
   for (auto& a : opt_.adapters) a->afterStep();
   if (run_.controlPeriods() % env_every_ == 0) {
     publishEnvironment();
+    publishWorld();
     publishPeers();
   }
   flushAll();
@@ -1166,6 +1211,7 @@ void Server::drive(std::size_t vessel, const std::string& source, std::optional<
 
 void Server::reset() {
   run_.mutableState() = initial_state_;
+  worldChanged();
   proto::Event e;
   e.kind = "reset";
   e.t_s = run_.timeSeconds();

@@ -245,6 +245,53 @@ struct EnvironmentReport {
 };
 std::string encodeEnvironment(const EnvironmentReport& e);
 
+/// `world` (topic `world`): every boat and shallow of the world as they are
+/// at t_s (docs/protocol.md section 5). Boats carry their present pose in the
+/// BoatDef's pose fields (x_m, y_m, heading_rad, speed_mps); on the wire
+/// the heading is in degrees.
+struct WorldBoat {
+  std::uint64_t id = 0;  ///< value id (boatWireId)
+  BoatDef now;           ///< shape, and the pose and speed at t_s
+};
+struct WorldShallow {
+  std::uint64_t id = 0;  ///< value id (shallowWireId)
+  ShallowDef def;
+};
+struct WorldReport {
+  double t_s = 0.0;
+  std::uint64_t seq = 0;  ///< grows with every update the server makes
+  std::vector<WorldBoat> boats;
+  std::vector<WorldShallow> shallows;
+};
+/// The world as a report (boats and shallows in slot order).
+WorldReport worldReport(const World& world, double t_s, std::uint64_t seq);
+/// One update as one or more lines (newline included), each at most
+/// `max_line_bytes` long without its newline: `part` 0 .. `parts` - 1 of the
+/// same `seq`, boats first, then shallows. Every line carries the totals
+/// (`boat_count`, `shallow_count`) so a client can check it has them all.
+std::vector<std::string> encodeWorld(const WorldReport& r, std::size_t max_line_bytes = kMaxLineBytes);
+/// One decoded `world` line; nullopt when the line is not one or fields are missing.
+struct WorldPart {
+  double t_s = 0.0;
+  std::uint64_t seq = 0;
+  std::size_t part = 0, parts = 1;
+  std::size_t boat_count = 0, shallow_count = 0;
+  std::vector<WorldBoat> boats;
+  std::vector<WorldShallow> shallows;
+};
+std::optional<WorldPart> decodeWorldPart(std::string_view line);
+/// Puts the parts of an update back together: feed every `world` line's
+/// part in order; the whole report comes back with its last part. A part of
+/// another seq than the one being collected starts over (a skipped update).
+class WorldAssembler {
+ public:
+  std::optional<WorldReport> feed(WorldPart p);
+
+ private:
+  WorldReport pending_;
+  std::size_t next_part_ = 0;
+};
+
 /// An `events` message: kind plus optional details.
 struct Event {
   std::string kind;           ///< controller_lost, controller_changed, world_edit, stopped, ...
