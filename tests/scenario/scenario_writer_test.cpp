@@ -98,6 +98,32 @@ TEST(ScenarioWriter, AutomaticModesReadBack) {
   EXPECT_EQ(back.world.map_source, "none");
 }
 
+TEST(ScenarioWriter, VesselStartsReplaceEachInitialMap) {
+  // one vessel given by lat/lon: the saved start is in x/y (both would be an error)
+  const std::string one = "world: {map: none}\norigin: {lat_deg: 43.5, lon_deg: 10.3}\n"
+                          "vessel: {name: a, initial: {lat_deg: 43.5001, lon_deg: 10.3002, heading_deg: 10}}\n";
+  ScenarioEdits e;
+  e.vessel_starts.push_back({12.345678901234567, -7.25, degToRad(271.5), 1.4375});
+  const Scenario back = parseScenario(writeScenarioYaml(one, e), "<test>");
+  EXPECT_EQ(back.vessels[0].initial.x_m, 12.345678901234567);
+  EXPECT_EQ(back.vessels[0].initial.y_m, -7.25);
+  EXPECT_NEAR(back.vessels[0].initial.heading_rad, degToRad(271.5), 1e-12);
+  EXPECT_EQ(back.vessels[0].initial.u_mps, 1.4375);
+  // a list: each its own, in order; a count that does not match is refused
+  const std::string two = "world: {map: none}\nvessels:\n  - {name: a}\n  - {name: b, initial: {x_m: 5}}\n";
+  e.vessel_starts.push_back({-3.0, 4.0, 0.5, 0.0});
+  const Scenario both = parseScenario(writeScenarioYaml(two, e), "<test>");
+  EXPECT_EQ(both.vessels[0].initial.x_m, 12.345678901234567);
+  EXPECT_EQ(both.vessels[1].initial.x_m, -3.0);
+  EXPECT_EQ(both.vessels[1].initial.y_m, 4.0);
+  EXPECT_EQ(both.vessels[1].params.name, "b");
+  e.vessel_starts.pop_back();
+  EXPECT_THROW(writeScenarioYaml(two, e), std::invalid_argument);
+  // no starts: the file's initial is kept
+  const Scenario kept = parseScenario(writeScenarioYaml(one, ScenarioEdits{}), "<test>");
+  EXPECT_NEAR(kept.vessels[0].initial.heading_rad, degToRad(10.0), 1e-12);
+}
+
 TEST(ScenarioWriter, RejectsANonMap) { EXPECT_THROW(writeScenarioYaml("[1, 2]", {}), std::invalid_argument); }
 
 }  // namespace

@@ -12,8 +12,10 @@
 /// `environment.current` and `environment.wind` (`mode`, `speed_kn`,
 /// `toward_deg`; the automatic `field` is kept), `environment.waves` (`mode`,
 /// `depth_m`, and the manual amplitude, period, length and `toward_deg`),
-/// and optionally `world.map` (so a relative map path can be made absolute
-/// when the file is saved elsewhere). Units are converted at this edge:
+/// optionally `world.map` (so a relative map path can be made absolute
+/// when the file is saved elsewhere), and optionally each vessel's `initial`
+/// (`x_m`, `y_m`, `heading_deg`, `speed_mps`: a run's present state as the
+/// start of the saved scenario). Units are converted at this edge:
 /// radians to degrees, m/s to knots.
 
 #include <optional>
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "asvsim/environment/environment.hpp"
+#include "asvsim/scenario/scenario.hpp"
 #include "asvsim/world/world.hpp"
 
 namespace asvsim {
@@ -31,6 +34,9 @@ struct ScenarioEdits {
   std::vector<ShallowDef> shallows;    ///< every shallow
   EnvironmentParams environment;       ///< current, wind and waves as edited (the seed is not written)
   std::optional<std::string> map;      ///< replaces world.map when set
+  /// Per vessel, in the file's order (`vessel`, or each of `vessels`): replaces
+  /// its `initial` map. Empty: every `initial` is kept as it was.
+  std::vector<InitialPose> vessel_starts;
 };
 
 /// Applies `edits` to the scenario YAML text `base_yaml` (the file as loaded;

@@ -87,6 +87,33 @@ std::string writeScenarioYaml(const std::string& base_yaml, const ScenarioEdits&
   env["waves"] = wavesMap(env["waves"], edits.environment.waves);
   root["environment"] = env;
 
+  if (!edits.vessel_starts.empty()) {
+    const auto putInitial = [](YAML::Node vessel, const InitialPose& p) {
+      YAML::Node n(YAML::NodeType::Map);
+      n.SetStyle(YAML::EmitterStyle::Flow);
+      n["x_m"] = p.x_m;
+      n["y_m"] = p.y_m;
+      n["heading_deg"] = wrap360(radToDeg(p.heading_rad));
+      n["speed_mps"] = p.u_mps;
+      vessel["initial"] = n;  // replaces lat_deg/lon_deg too
+    };
+    YAML::Node one = root["vessel"];
+    YAML::Node list = root["vessels"];
+    if (one.IsMap()) {
+      putInitial(one, edits.vessel_starts.front());
+    } else if (list.IsSequence()) {
+      if (list.size() != edits.vessel_starts.size())
+        throw std::invalid_argument("writeScenarioYaml: " + std::to_string(edits.vessel_starts.size()) +
+                                    " vessel starts for a scenario with " + std::to_string(list.size()) + " vessels");
+      for (std::size_t i = 0; i < list.size(); ++i) putInitial(list[i], edits.vessel_starts[i]);
+    } else {
+      // all defaults: the one vessel
+      YAML::Node v(YAML::NodeType::Map);
+      putInitial(v, edits.vessel_starts.front());
+      root["vessel"] = v;
+    }
+  }
+
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << root;
