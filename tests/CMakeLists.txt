@@ -42,3 +42,8 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300 LABELS gui)
 endforeach()
+# the real QDrag::exec of the command panel's icons: the offscreen platform's
+# drag returns at once (QOffscreenDrag::drag is IgnoreAction), the minimal
+# platform runs Qt's own QSimpleDrag, so this one test function runs there
+add_test(NAME gui_test_real_drag COMMAND gui_test aRealDragOfTheBoatIconAddsABoat)
+set_tests_properties(gui_test_real_drag PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=minimal" TIMEOUT 60 LABELS gui)

@@ -140,13 +140,19 @@ void MainWindow::buildUi() {
     QString err;
     if (!f.isEmpty() && !openScenarioFile(f, &err)) QMessageBox::warning(this, "Open scenario", err);
   });
-  QAction* save = tb->addAction("Save…");
-  save->setObjectName("saveAction");
-  connect(save, &QAction::triggered, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, "Save scenario", {}, "Scenarios (*.yaml)");
-    QString err;
-    if (!f.isEmpty() && !saveScenarioFile(f, &err)) QMessageBox::warning(this, "Save scenario", err);
-  });
+  const auto addSave = [this, tb](const char* label, const char* name, const char* tip, SaveStart start) {
+    QAction* save = tb->addAction(label);
+    save->setObjectName(name);
+    save->setToolTip(tip);
+    connect(save, &QAction::triggered, this, [this, start] {
+      const QString f = QFileDialog::getSaveFileName(this, "Save scenario", {}, "Scenarios (*.yaml)");
+      QString err;
+      if (!f.isEmpty() && !saveScenarioFile(f, &err, start)) QMessageBox::warning(this, "Save scenario", err);
+    });
+  };
+  addSave("Save…", "saveAction", "Save the world as it is now; the vessels start where they are now", SaveStart::kPresent);
+  addSave("Save (original start)…", "saveOriginalAction",
+          "Save the world as it is now; the vessels start where the loaded scenario started them", SaveStart::kOriginal);
   tb->addSeparator();
   QAction* start = tb->addAction("▶ Start");
   start->setObjectName("startAction");
@@ -198,7 +204,7 @@ void MainWindow::applyCapabilities() {
     if (n == "startAction" || n == "pauseAction" || n == "stepAction") gateAction(a, c.run_controls, c.why_run);
     else if (n == "resetAction") gateAction(a, c.reset, c.why_run);
     else if (n == "recordAction") gateAction(a, c.recording, c.why_recording);
-    else if (n == "openAction" || n == "saveAction") gateAction(a, c.open_scenario, c.why_open);
+    else if (n == "openAction" || n == "saveAction" || n == "saveOriginalAction") gateAction(a, c.open_scenario, c.why_open);
   }
   gate(speed_, c.run_controls, c.why_run);
   gate(panel_->move_to, c.move_to, c.why_move_to);
@@ -394,7 +400,7 @@ void MainWindow::showEvents() {
   if (snap_->events.size() < events_shown_) events_shown_ = 0;  // a reset
   for (std::size_t i = events_shown_; i < snap_->events.size(); ++i) {
     const SimEvent& e = snap_->events[i];
-    const bool contact = e.kind == "grounding" || e.kind == "collision";
+    const bool contact = isContact(e);
     const QString text = e.kind == "waypoint"
                              ? QString("t %1 s: %2").arg(e.t_s, 0, 'f', 1).arg(QString::fromStdString(e.other))
                          : !contact  // a served run's events (controller_claimed, world_edit, stopped, ...)
@@ -435,10 +441,15 @@ bool MainWindow::openScenarioFile(const QString& path, QString* error) {
   }
 }
 
-bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
+bool MainWindow::saveScenarioFile(const QString& path, QString* error, SaveStart start) {
   refresh();
   const SnapshotPtr s = source_->latest();
   ScenarioEdits e;
+  if (start == SaveStart::kPresent) {
+    // the pose and the surge speed through the water: what a scenario's `initial` holds
+    for (const VesselView& v : s->vessels)
+      e.vessel_starts.push_back({v.sample.x_m, v.sample.y_m, degToRad(v.sample.heading_deg), v.sample.u_mps});
+  }
   for (const BoatView& b : s->boats) {
     BoatDef d = b.def;
     d.x_m = b.state.x_m;

@@ -62,8 +62,15 @@ class MainWindow : public QMainWindow {
   void refresh();
   /// Loads a scenario file into the worker (paused at t = 0); false and a message on error.
   bool openScenarioFile(const QString& path, QString* error = nullptr);
-  /// Writes the world as it is now as a scenario file; false and a message on error.
-  bool saveScenarioFile(const QString& path, QString* error = nullptr);
+  /// What a saved scenario starts from.
+  enum class SaveStart {
+    kPresent,   ///< each vessel's pose and surge speed now (Save…)
+    kOriginal,  ///< the loaded file's `initial` (Save with the original start…)
+  };
+  /// Writes the world as it is now (boats, shallows, current, wind, waves, and
+  /// by default the vessels' present state as their start) as a scenario
+  /// file; false and a message on error.
+  bool saveScenarioFile(const QString& path, QString* error = nullptr, SaveStart start = SaveStart::kPresent);
 
   // run controls (the worker's slots, queued to its thread)
   void startRun();

@@ -36,6 +36,8 @@ QString fmt(double v, int decimals) { return QString::number(v, 'f', decimals); 
 
 }  // namespace
 
+bool isContact(const SimEvent& e) { return e.kind == "grounding" || e.kind == "collision"; }
+
 MapView::MapView(QWidget* parent) : QWidget(parent) {
   setAcceptDrops(true);
   setMouseTracking(true);
@@ -392,10 +394,11 @@ void MapView::paintEvent(QPaintEvent*) {
     p.drawPolygon(poly);
   }
 
-  // events (groundings, collisions)
+  // contacts (groundings, collisions) where they happened; every other event
+  // (faults, bad commands, waypoints, a served run's controller and edit events) is in the list only
   p.setPen(QPen(QColor(200, 0, 0), 2));
   for (const SimEvent& e : sn.events) {
-    if (e.kind == "waypoint") continue;
+    if (!isContact(e)) continue;
     const QPointF c = toScreen(e.x_m, e.y_m);
     p.drawLine(c + QPointF(-5, -5), c + QPointF(5, 5));
     p.drawLine(c + QPointF(-5, 5), c + QPointF(5, -5));

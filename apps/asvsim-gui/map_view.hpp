@@ -19,6 +19,9 @@
 
 namespace asvsim::gui {
 
+/// A grounding or a collision: the events the map marks where they happened.
+bool isContact(const SimEvent& e);
+
 /// Mime type of the command panel's icons; the data is "B" (boat) or "S" (shallow).
 inline constexpr const char* kIconMime = "application/x-asvsim-icon";
 

@@ -55,7 +55,7 @@ constexpr StateField kStateFields[] = {
 };
 
 /// Topics the window can draw, in the order they are asked for.
-const QStringList kWantedTopics = {"state", "environment", "events", "laser", "sonar_ping", "gps", "status"};
+const QStringList kWantedTopics = {"state", "environment", "events", "laser", "sonar_ping", "gps", "status", "world"};
 
 QStringList stringList(const QJsonValue& v) {
   QStringList out;
@@ -241,6 +241,10 @@ class RemoteClient : public QObject {
       if (line.endsWith('\r')) line.chop(1);
       if (line.isEmpty()) continue;
       ++received_;
+      if (line.startsWith("{\"type\":\"world\"")) {  // the server's own encoding: parsed by the codec
+        onWorld(line);
+        continue;
+      }
       QJsonParseError err{};
       const QJsonDocument doc = QJsonDocument::fromJson(line, &err);
       if (!doc.isObject()) continue;
@@ -259,6 +263,7 @@ class RemoteClient : public QObject {
     else if (type == "ack") onAck(o);
     else if (type == "laser") onLaser(o);
     else if (type == "sonar_ping") onSonarPing(o);
+    else if (type == "world") onWorld(QJsonDocument(o).toJson(QJsonDocument::Compact));
     // pong, gps, sonar_sweep: nothing to draw (the gps positions are in `state`)
   }
 
@@ -282,6 +287,8 @@ class RemoteClient : public QObject {
     QStringList want, missing;
     for (const QString& t2 : kWantedTopics) (offered.contains(t2) ? want : missing) << t2;
     subscribed_ = want;
+    world_topic_ = want.contains("world");
+    world_ = protocol::WorldAssembler{};
     protocol::Subscribe s;
     for (const QString& t2 : want) s.topics.push_back(t2.toStdString());
     const std::string line = protocol::encodeClientMessage(s);
@@ -323,7 +330,7 @@ class RemoteClient : public QObject {
       return;
     }
     const QString in = o.value("in_reply_to").toString();
-    if (in == "add_shallow" && !pending_shallows_.empty()) pending_shallows_.erase(pending_shallows_.begin());
+    if (in == "add_shallow" && !pending_shallows_.empty() && !world_topic_) pending_shallows_.erase(pending_shallows_.begin());
     if (in == "move_to" && !pending_moves_.empty()) pending_moves_.erase(pending_moves_.begin());
     emit owner_->message(QString("server: %1%2%3").arg(o.value("in_reply_to").toString(), field.isEmpty() ? "" : " " + field + ": ", msg));
   }
@@ -427,7 +434,7 @@ class RemoteClient : public QObject {
 
   void onAck(const QJsonObject& o) {
     const QString what = o.value("in_reply_to").toString();
-    if (what == "add_shallow" && !pending_shallows_.empty()) {
+    if (what == "add_shallow" && !pending_shallows_.empty() && !world_topic_) {
       ShallowView sv{ShallowId{}, pending_shallows_.front()};
       pending_shallows_.erase(pending_shallows_.begin());
       shallows_.push_back(sv);
@@ -446,9 +453,36 @@ class RemoteClient : public QObject {
     }
   }
 
+  /// A `world` line: every boat and shallow of the served world, in one or more parts.
+  void onWorld(const QByteArray& line) {
+    auto part = protocol::decodeWorldPart(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
+    if (!part) return;
+    auto whole = world_.feed(std::move(*part));
+    if (!whole) return;
+    world_t_s_ = whole->t_s;
+    boats_.clear();
+    boats_.reserve(whole->boats.size());
+    for (const protocol::WorldBoat& b : whole->boats) {
+      BoatView v;
+      v.id = protocol::boatFromWireId(b.id);
+      v.def = b.now;
+      v.state.x_m = b.now.x_m;
+      v.state.y_m = b.now.y_m;
+      v.state.heading_rad = b.now.heading_rad;
+      v.state.speed_mps = b.now.speed_mps;
+      boats_.push_back(v);
+    }
+    shallows_.clear();
+    for (const protocol::WorldShallow& sh : whole->shallows) shallows_.push_back({protocol::shallowFromWireId(sh.id), sh.def});
+    pending_shallows_.clear();
+    dirty_ = true;
+  }
+
  public:
-  /// Remembered until the server's ack, then drawn (version 1 has no world topic).
-  void expectShallow(const ShallowDef& d) { pending_shallows_.push_back(d); }
+  /// Without the `world` topic: remembered until the server's ack, then drawn.
+  void expectShallow(const ShallowDef& d) {
+    if (!world_topic_) pending_shallows_.push_back(d);
+  }
   void expectMoveTo(const MoveTo& m) { pending_moves_.push_back(m); }
 
  private:
@@ -508,6 +542,19 @@ class RemoteClient : public QObject {
       s->vessels.push_back(std::move(vv));
     }
     s->shallows = shallows_;
+    // boats sail straight at their speed (turning only at land): between the server's
+    // world updates (one a simulated second) they are drawn where that puts them now
+    const double dt = std::clamp(t_s_ - world_t_s_, 0.0, 2.0);
+    s->boats.reserve(boats_.size());
+    for (const BoatView& b : boats_) {
+      BoatView v = b;
+      v.state.x_m += v.state.speed_mps * std::cos(v.state.heading_rad) * dt;
+      v.state.y_m += v.state.speed_mps * std::sin(v.state.heading_rad) * dt;
+      v.hull = heptagonHull(v.def.length_m, v.def.width_m);
+      const double c = std::cos(v.state.heading_rad), sn = std::sin(v.state.heading_rad);
+      for (Vec2& q : v.hull) q = {v.state.x_m + q.x * c - q.y * sn, v.state.y_m + q.x * sn + q.y * c};
+      s->boats.push_back(v);
+    }
     s->environment = environment_;
     // the fields: uniform manual values on the grid; an automatic field is only known at the vessels
     const auto fieldOrVessels = [&](const VectorFieldParams& p, bool current) {
@@ -565,8 +612,12 @@ class RemoteClient : public QObject {
   std::vector<std::pair<double, double>> hulls_;
   std::optional<LaserParams> laser_;
   std::optional<SonarParams> sonar_;
-  std::vector<ShallowView> shallows_;
+  std::vector<ShallowView> shallows_;  ///< replaced by the server's with the `world` topic
   // from the server
+  bool world_topic_ = false;          ///< subscribed to `world`
+  protocol::WorldAssembler world_;
+  std::vector<BoatView> boats_;       ///< as of world_t_s_
+  double world_t_s_ = 0.0;
   EnvironmentParams environment_;
   WaveState waves_;
   QString clock_name_;
@@ -654,14 +705,6 @@ void RemoteSource::sendLine(std::string line) {
   QMetaObject::invokeMethod(client_, [c = client_, l = std::move(line)] { c->send(l); }, Qt::QueuedConnection);
 }
 
-namespace {
-std::string jsonLine(const QJsonObject& o) { return QJsonDocument(o).toJson(QJsonDocument::Compact).toStdString() + "\n"; }
-QJsonObject waypointJson(const Waypoint& w) {
-  if (const auto* p = std::get_if<PointNed>(&w)) return {{"x_m", p->x_m}, {"y_m", p->y_m}};
-  const auto& g = std::get<LatLon>(w);
-  return {{"lat_deg", g.lat_deg}, {"lon_deg", g.lon_deg}};
-}
-}  // namespace
 
 void RemoteSource::setWind(const FieldEdit& e) { sendLine(protocol::encodeClientMessage(protocol::SetWind{e})); }
 void RemoteSource::setCurrent(const FieldEdit& e) { sendLine(protocol::encodeClientMessage(protocol::SetCurrent{e})); }
@@ -669,43 +712,28 @@ void RemoteSource::setWaves(const WaveEdit& e) { sendLine(protocol::encodeClient
 
 void RemoteSource::addBoat(const BoatDef& d) {
   if (!capabilities().boats) return emit message(capabilities().why_boats);
-  sendLine(jsonLine({{"type", "add_boat"}, {"x_m", d.x_m}, {"y_m", d.y_m}, {"heading_deg", wrap360(radToDeg(d.heading_rad))},
-                     {"speed_mps", d.speed_mps}, {"length_m", d.length_m}, {"width_m", d.width_m},
-                     {"height_m", d.height_m}, {"draft_m", d.draft_m}}));
+  sendLine(protocol::encodeClientMessage(protocol::AddBoat{d, std::nullopt}));
 }
 
-void RemoteSource::moveBoat(BoatId, double, double) {
-  // served boats are not drawn (no world topic), so there is nothing to drag
-  emit message(capabilities().why_boats);
+void RemoteSource::moveBoat(BoatId id, double x_m, double y_m) {
+  if (!capabilities().boats) return emit message(capabilities().why_boats);
+  protocol::MoveBoat m;
+  m.id = protocol::boatWireId(id);
+  m.x_m = x_m;
+  m.y_m = y_m;
+  sendLine(protocol::encodeClientMessage(m));
 }
 
 void RemoteSource::addShallow(const ShallowDef& d) {
   if (!capabilities().shallows) return emit message(capabilities().why_shallows);
   QMetaObject::invokeMethod(client_, [c = client_, d] { c->expectShallow(d); }, Qt::QueuedConnection);
-  sendLine(jsonLine({{"type", "add_shallow"}, {"x_m", d.x_m}, {"y_m", d.y_m}, {"axis_deg", wrap360(radToDeg(d.axis_rad))},
-                     {"length_m", d.length_m}, {"width_m", d.width_m}, {"depth_m", d.depth_m}}));
+  sendLine(protocol::encodeClientMessage(protocol::AddShallow{d, std::nullopt}));
 }
 
 void RemoteSource::sendMoveTo(std::size_t vessel, const MoveTo& m) {
   if (!capabilities().move_to) return emit message(capabilities().why_move_to);
-  QJsonObject o{{"type", "move_to"},
-                {"vessel", static_cast<qint64>(vessel)},
-                {"mode", m.mode == MoveToMode::kFollowLine ? "follow_line" : "waypoint"},
-                {"flag", m.flag == MoveToFlag::kNewWp ? "new_wp" : "add_wp"},
-                {"wp2", waypointJson(m.wp2)}};
-  if (m.mode == MoveToMode::kFollowLine) o["wp1"] = waypointJson(m.wp1);
-  if (m.params) {
-    const MoveToParams& p = *m.params;
-    o["cruise_speed_mps"] = p.cruise_speed_mps;
-    o["min_speed_mps"] = p.min_speed_mps;
-    o["speed_reference"] = p.speed_reference == SpeedReference::kGround ? "ground" : "water";
-    o["max_yaw_rate_dps"] = radToDeg(p.max_yaw_rate_radps);
-    o["tolerance_m"] = p.tolerance_m;
-    if (p.arrival_heading_rad) o["arrival_heading_deg"] = wrap360(radToDeg(*p.arrival_heading_rad));
-    o["arrival_heading_tolerance_deg"] = radToDeg(p.arrival_heading_tolerance_rad);
-  }
   QMetaObject::invokeMethod(client_, [c = client_, m] { c->expectMoveTo(m); }, Qt::QueuedConnection);
-  sendLine(jsonLine(o));
+  sendLine(protocol::encodeClientMessage(protocol::fromMoveTo(m, vessel)));
 }
 
 void RemoteSource::setRecording(const std::string& path) {

@@ -5,11 +5,12 @@
 /// QThread owns the socket (QLocalSocket for unix:PATH, QTcpSocket for
 /// tcp:HOST:PORT), says hello as an observer, subscribes to the topics it can
 /// draw that the server offers, parses the lines and publishes a Snapshot like
-/// the in-process worker does (at most about 30 times a second). The land map,
-/// georeference, hull sizes, field grids, sensor geometry and shallows come
-/// from the scenario file given on the command line (version 1's `welcome`
-/// does not name the scenario or its map). World edits go out as protocol
-/// messages; the rest is disabled (capabilities()).
+/// the in-process worker does (at most about 30 times a second). The boats and
+/// shallows come from the server's `world` topic; the land map, georeference,
+/// hull sizes, field grids and sensor geometry come from the scenario file
+/// given on the command line (version 1's `welcome` does not name the scenario
+/// or its map). World edits go out as protocol messages; the rest is disabled
+/// (capabilities()).
 
 #include <memory>
 #include <mutex>

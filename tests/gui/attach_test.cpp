@@ -28,10 +28,14 @@
 #include "connection_panel.hpp"
 #include "main_window.hpp"
 #include "panels.hpp"
+#include "dialogs.hpp"
+#include "gui_test_support.hpp"
+#include "map_view.hpp"
 #include "remote_source.hpp"
 
 using namespace asvsim;
 using namespace asvsim::gui;
+using namespace asvsim::gui::testing;
 
 namespace {
 
@@ -186,6 +190,73 @@ class AttachTest : public QObject {
     QVERIFY(std::abs(s->environment.wind.manual_speed_mps - knotsToMps(20.0)) < 1e-9);
     // and the states at the vessel carry the new wind
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(w_->snapshot()->vessels.at(0).sample.wind_speed_mps - knotsToMps(20.0)) < 1e-6, 5000);
+  }
+
+  void servedBoatsAndShallowsAreDrawnAndEditedFromTheMap() {
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.2, 10000);
+    QVERIFY(w_->source().connection().topics.contains("world"));
+    QVERIFY(w_->snapshot()->boats.empty());  // 4.2 has none
+    MapView* map = w_->mapView();
+    map->setZoomLevel(2);
+    map->setTool(MapView::Tool::kHand);  // the view stays put while the served vessel sails on
+    QApplication::processEvents();
+    // the boat icon dropped west of the vessel, the dialog accepted: add_boat goes to the server,
+    // and the boat comes back in its `world` messages
+    const Sample v0 = w_->snapshot()->vessels.at(0).sample;
+    const QPoint at = (map->toScreen(v0.x_m, v0.y_m) + QPointF(-120, -40)).toPoint();
+    const Vec2 expect = map->toWorld(at);
+    onDialog<BoatDialog>([](BoatDialog* d) {
+      d->findChild<QDoubleSpinBox*>("length")->setValue(12.0);
+      d->findChild<QDoubleSpinBox*>("speed")->setValue(0.0);
+      d->accept();
+    });
+    dropIcon(map, w_->commandPanel()->boat_icon, at);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->boats.size() == 1), 5000);
+    const BoatView b = w_->snapshot()->boats[0];
+    QVERIFY(b.id.valid());
+    QVERIFY2(std::abs(b.state.x_m - expect.x) < 1e-6 && std::abs(b.state.y_m - expect.y) < 1e-6,
+             qPrintable(QString("boat at %1, %2; dropped at %3, %4").arg(b.state.x_m).arg(b.state.y_m).arg(expect.x).arg(expect.y)));
+    QCOMPARE(b.def.length_m, 12.0);
+    // drawn like the in-process boats: the hull's fill under its centre
+    const QPoint c = map->toScreen(b.state.x_m, b.state.y_m).toPoint();
+    QCOMPARE(map->grab().toImage().pixelColor(c), QColor(250, 140, 30));
+    QVERIFY(map->toolTipAt(c).startsWith("boat"));
+
+    // dragged with the mouse: move_boat goes out, the server's world has it where it was dropped
+    QCOMPARE(map->boatAt(c), 0);
+    QTest::mousePress(map, Qt::LeftButton, Qt::NoModifier, c);
+    QTest::mouseMove(map, c + QPoint(30, 10));
+    QTest::mouseMove(map, c + QPoint(60, 20));
+    QTest::mouseRelease(map, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, 20));
+    const double s = map->scale();
+    const Vec2 moved{b.state.x_m - 20 / s, b.state.y_m + 60 / s};
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), std::abs(w_->snapshot()->boats.at(0).state.x_m - moved.x) < 1e-6 &&
+                                                 std::abs(w_->snapshot()->boats.at(0).state.y_m - moved.y) < 1e-6),
+                             5000);
+    QCOMPARE(w_->snapshot()->boats.size(), std::size_t{1});
+
+    // the shallow icon: add_shallow, then the served shallow (with its id) is drawn
+    const std::size_t shallows = w_->snapshot()->shallows.size();
+    const QPoint at2 = at + QPoint(0, 80);
+    const Vec2 expect2 = map->toWorld(at2);
+    onDialog<ShallowDialog>([](ShallowDialog* d) {
+      d->findChild<QDoubleSpinBox*>("depth")->setValue(0.3);
+      d->accept();
+    });
+    dropIcon(map, w_->commandPanel()->shallow_icon, at2);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->shallows.size() == shallows + 1), 5000);
+    const ShallowView sh = w_->snapshot()->shallows.back();
+    QVERIFY(sh.id.valid());
+    QCOMPARE(sh.def.depth_m, 0.3);
+    QVERIFY(std::abs(sh.def.x_m - expect2.x) < 1e-6 && std::abs(sh.def.y_m - expect2.y) < 1e-6);
+    QVERIFY(map->toolTipAt(map->toScreen(sh.def.x_m, sh.def.y_m)).startsWith("shallow"));
+    // the server reported each edit in its events
+    QTRY_VERIFY_WITH_TIMEOUT([&] {
+      w_->refresh();
+      int edits = 0;
+      for (const SimEvent& e : w_->snapshot()->events) edits += e.kind == "world_edit";
+      return edits >= 3;  // add_boat, move_boat (one or more), add_shallow
+    }(), 5000);
   }
 
   void killingTheServerShowsLostThenReconnects() {

@@ -1,11 +1,14 @@
 // The GUI driven through its real widgets on the offscreen platform: drops,
 // dialogs, mouse clicks and drags, wheel, buttons, panels, save and reopen.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
 #include <QApplication>
+#include <QListWidget>
 #include <QCheckBox>
 #include <QDialog>
+#include <QDrag>
 #include <QDoubleSpinBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
@@ -24,9 +27,11 @@
 #include "map_view.hpp"
 #include "panels.hpp"
 #include "sim_worker.hpp"
+#include "gui_test_support.hpp"
 
 using namespace asvsim;
 using namespace asvsim::gui;
+using namespace asvsim::gui::testing;
 
 namespace {
 
@@ -47,33 +52,6 @@ environment:
   wind: {mode: manual, speed_kn: 0}
   waves: {mode: from_wind}
 )";
-
-/// Runs `act` on the first modal dialog of type D as soon as it is shown.
-template <class D>
-void onDialog(std::function<void(D*)> act) {
-  auto* timer = new QTimer;
-  timer->setInterval(10);
-  QObject::connect(timer, &QTimer::timeout, [timer, act] {
-    if (auto* d = qobject_cast<D*>(QApplication::activeModalWidget())) {
-      timer->stop();
-      timer->deleteLater();
-      act(d);
-    }
-  });
-  timer->start();
-}
-
-void dropIcon(MapView* map, DragIcon* icon, QPoint at) {
-  QMimeData* mime = icon->makeMimeData();
-  QDragEnterEvent enter(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(map, &enter);
-  QVERIFY(enter.isAccepted());
-  QDragMoveEvent move(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(map, &move);
-  QDropEvent drop(QPointF(at), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
-  QApplication::sendEvent(map, &drop);
-  delete mime;
-}
 
 }  // namespace
 
@@ -110,6 +88,49 @@ class GuiTest : public QObject {
     QVERIFY(std::abs(b.state.x_m - expect.x) < 0.01);
     QVERIFY(std::abs(b.state.y_m - expect.y) < 0.01);
     QCOMPARE(b.def.length_m, 12.0);
+  }
+
+  void aRealDragOfTheBoatIconAddsABoat() {
+    // QDrag::exec with Qt's own drag (QSimpleDrag): while its event loop runs, mouse moves and
+    // the release over the map (timers) are what the user's hand would make. The offscreen
+    // platform's drag ends at once without a drop (QOffscreenDrag::drag returns IgnoreAction),
+    // so ctest runs this function again on the minimal platform (gui_test_real_drag)
+    if (QGuiApplication::platformName() == "offscreen")
+      QSKIP("the offscreen platform has no drag loop; ctest gui_test_real_drag runs this on the minimal platform");
+    auto w = window();
+    MapView* map = w->mapView();
+    DragIcon* icon = w->commandPanel()->boat_icon;
+    const std::size_t before = w->snapshot()->boats.size();
+    const QPoint at(map->width() / 2 - 90, map->height() / 2 + 70);
+    const Vec2 expect = map->toWorld(at);
+    bool dragging = false;
+    QTimer::singleShot(100, map, [&] {
+      dragging = true;  // inside QDrag::exec
+      QTest::mouseMove(map, at - QPoint(40, 0));
+      QTest::mouseMove(map, at);
+      QTimer::singleShot(50, map, [&] { QTest::mouseRelease(map, Qt::LeftButton, Qt::NoModifier, at); });
+    });
+    QTimer::singleShot(10000, map, [] { QDrag::cancel(); });  // never hang
+    onDialog<BoatDialog>([](BoatDialog* d) {
+      d->findChild<QDoubleSpinBox*>("length")->setValue(14.0);
+      d->findChild<QDoubleSpinBox*>("speed")->setValue(0.0);
+      d->accept();
+    });
+    QTest::mousePress(icon, Qt::LeftButton, Qt::NoModifier, QPoint(10, 10));
+    QTest::mouseMove(icon, QPoint(10 + 3 * QApplication::startDragDistance(), 10));  // starts the drag; returns when it ends
+    QVERIFY(dragging);
+    w->runFor(0.0);
+    const SnapshotPtr s = w->snapshot();
+    QCOMPARE(s->boats.size(), before + 1);
+    // QSimpleDrag drops at the integer native position of the cursor: within two pixels
+    const double px = 2.0 / map->scale();
+    QVERIFY2(std::abs(s->boats.back().state.x_m - expect.x) < px && std::abs(s->boats.back().state.y_m - expect.y) < px,
+             qPrintable(QString("boat at %1, %2; released at %3, %4")
+                            .arg(s->boats.back().state.x_m)
+                            .arg(s->boats.back().state.y_m)
+                            .arg(expect.x)
+                            .arg(expect.y)));
+    QCOMPARE(s->boats.back().def.length_m, 14.0);
   }
 
   void droppedBoatCancelledAddsNone() {
@@ -307,6 +328,90 @@ class GuiTest : public QObject {
     QVERIFY(std::abs(after->environment.current.manual_toward_rad - degToRad(135)) < 1e-9);
     QVERIFY(w2->commandPanel()->current_manual->isChecked());
     QCOMPARE(w2->commandPanel()->current_speed_kn->value(), 1.25);
+  }
+
+  void savingWritesTheVesselsPresentStateAsItsStart() {
+    // under way and turning: after 20 s the vessel is far from its start, heading and speed changed
+    const std::string yaml = R"(name: gui-save-state
+duration_s: 600
+world: {map: none}
+vessel:
+  name: asv
+  initial: {x_m: 5, y_m: -3, heading_deg: 300, speed_mps: 0}
+  control: {mode: direct, rudder_deg: 6, nL_rpm: 900, nR_rpm: 900}
+environment:
+  current: {mode: manual, speed_kn: 0}
+  wind: {mode: manual, speed_kn: 0}
+  waves: {mode: off}
+)";
+    auto w = window(yaml);
+    w->runFor(20.0);
+    const Sample now = w->snapshot()->vessels.at(0).sample;
+    QVERIFY2(std::hypot(now.x_m - 5.0, now.y_m + 3.0) > 10.0 && now.u_mps > 0.5,
+             qPrintable(QString("x %1 y %2 u %3").arg(now.x_m).arg(now.y_m).arg(now.u_mps)));
+    QVERIFY(std::abs(now.heading_deg - 300.0) > 20.0);
+    QTemporaryDir dir;
+    QString err;
+    // Save…: the saved scenario starts where the vessel is now, with its heading and surge speed
+    const QString path = dir.filePath("present.yaml");
+    QVERIFY2(w->saveScenarioFile(path, &err), qPrintable(err));
+    auto w2 = window();
+    QVERIFY2(w2->openScenarioFile(path, &err), qPrintable(err));
+    w2->runFor(0.0);
+    const Sample start = w2->snapshot()->vessels.at(0).sample;
+    QCOMPARE(w2->snapshot()->t_s, 0.0);
+    QCOMPARE(start.x_m, now.x_m);  // written with 17 digits: bit for bit
+    QCOMPARE(start.y_m, now.y_m);
+    QVERIFY(std::abs(start.heading_deg - now.heading_deg) < 1e-9);
+    QCOMPARE(start.u_mps, now.u_mps);
+    QCOMPARE(w2->properties()->valueText("x"), QString::number(now.x_m, 'f', 2));
+    // the reopened run goes on like the first: the same commands from the same state
+    w2->runFor(1.0);
+    QVERIFY(std::hypot(w2->snapshot()->vessels[0].sample.x_m - now.x_m, w2->snapshot()->vessels[0].sample.y_m - now.y_m) > 0.5);
+    // Save (original start)…: the loaded file's initial
+    const QString orig = dir.filePath("original.yaml");
+    QVERIFY2(w->saveScenarioFile(orig, &err, MainWindow::SaveStart::kOriginal), qPrintable(err));
+    const Scenario back = loadScenario(orig.toStdString());
+    QCOMPARE(back.vessels.at(0).initial.x_m, 5.0);
+    QCOMPARE(back.vessels[0].initial.y_m, -3.0);
+    QVERIFY(std::abs(back.vessels[0].initial.heading_rad - degToRad(300.0)) < 1e-12);
+    QCOMPARE(back.vessels[0].initial.u_mps, 0.0);
+  }
+
+  void faultsAreListedNotMarkedOnTheMap() {
+    const std::string yaml = std::string(kBase) + "faults:\n  - {kind: rudder_jammed, t_s: 0.5, duration_s: 0.5, angle_deg: 10}\n";
+    auto w = window(yaml);
+    w->runFor(2.0);
+    const SnapshotPtr s = w->snapshot();
+    std::vector<std::string> kinds;
+    for (const SimEvent& e : s->events) kinds.push_back(e.kind);
+    QVERIFY(std::count(kinds.begin(), kinds.end(), "fault_start") == 1);
+    QVERIFY(std::count(kinds.begin(), kinds.end(), "fault_end") == 1);
+    // in the event list, with the fault named
+    QStringList listed;
+    for (int i = 0; i < w->eventList()->count(); ++i) listed << w->eventList()->item(i)->text();
+    QVERIFY2(listed.filter("fault_start rudder_jammed at 10 deg").size() == 1, qPrintable(listed.join("\n")));
+    QVERIFY(listed.filter("fault_end").size() == 1);
+    // on a map of its own: the faults draw nothing; a collision at the same place draws its marker
+    MapView map;
+    map.resize(500, 400);
+    map.setZoomLevel(3);
+    map.show();
+    auto without = std::make_shared<Snapshot>(*s);
+    without->events.clear();
+    auto collided = std::make_shared<Snapshot>(*without);
+    SimEvent hit = s->events.front();
+    hit.kind = "collision";
+    hit.x_m += 5.0;  // off the vessel's hull
+    collided->events.push_back(hit);
+    const auto image = [&map](SnapshotPtr snap) {
+      map.setSnapshot(std::move(snap));
+      return map.grab().toImage();
+    };
+    const QImage plain = image(without), faults = image(s), contact = image(collided);
+    QVERIFY(s->events.front().kind.starts_with("fault"));
+    QVERIFY(faults == plain);
+    QVERIFY(contact != plain);
   }
 
   void runControlsStepAndReset() {
