@@ -15,6 +15,9 @@
 #include <QRadioButton>
 #include <QVBoxLayout>
 
+#include <utility>
+#include <vector>
+
 #include "map_view.hpp"
 
 namespace asvsim::gui {
@@ -49,6 +52,20 @@ QDoubleSpinBox* spin(QWidget* parent, const char* name, double lo, double hi, do
   s->setSuffix(suffix);
   s->setKeyboardTracking(false);
   return s;
+}
+
+/// A spin box's range, value, decimals and unit.
+struct SpinSpec {
+  const char* name;
+  double lo, hi, value;
+  int decimals;
+  const char* suffix;
+};
+
+/// Widgets two a row from `first_row` on.
+void inTwoColumns(QGridLayout* g, int first_row, const std::vector<QWidget*>& widgets) {
+  for (std::size_t i = 0; i < widgets.size(); ++i)
+    g->addWidget(widgets[i], first_row + static_cast<int>(i / 2), static_cast<int>(i % 2));
 }
 
 QCheckBox* check(QWidget* parent, const char* name, const QString& text, bool on) {
@@ -116,47 +133,31 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   show_track = check(show, "showTrack", "track", true);
   show_laser = check(show, "showLaser", "laser", true);
   show_sonar = check(show, "showSonar", "sonar", true);
-  sg->addWidget(show_currents, 0, 0);
-  sg->addWidget(show_winds, 0, 1);
-  sg->addWidget(show_grid, 1, 0);
-  sg->addWidget(show_track, 1, 1);
-  sg->addWidget(show_laser, 2, 0);
-  sg->addWidget(show_sonar, 2, 1);
+  inTwoColumns(sg, 0, {show_currents, show_winds, show_grid, show_track, show_laser, show_sonar});
   top->addWidget(show);
 
-  auto* wind = new QGroupBox("Wind", this);
-  auto* wg = new QGridLayout(wind);
-  wind_manual = check(wind, "windManual", "manual", false);
-  wind_speed_kn = spin(wind, "windSpeed", 0, 30, 10, 1, " kn");
-  wind_from_deg = spin(wind, "windFrom", 0, 359.9, 270, 0, " ° from");
-  wg->addWidget(wind_manual, 0, 0, 1, 2);
-  wg->addWidget(wind_speed_kn, 1, 0);
-  wg->addWidget(wind_from_deg, 1, 1);
-  top->addWidget(wind);
-
-  auto* current = new QGroupBox("Current", this);
-  auto* cg = new QGridLayout(current);
-  current_manual = check(current, "currentManual", "manual", false);
-  current_speed_kn = spin(current, "currentSpeed", 0, 4, 0.5, 2, " kn");
-  current_toward_deg = spin(current, "currentToward", 0, 359.9, 90, 0, " ° toward");
-  cg->addWidget(current_manual, 0, 0, 1, 2);
-  cg->addWidget(current_speed_kn, 1, 0);
-  cg->addWidget(current_toward_deg, 1, 1);
-  top->addWidget(current);
-
-  auto* waves = new QGroupBox("Waves", this);
-  auto* vg = new QGridLayout(waves);
-  waves_manual = check(waves, "wavesManual", "manual", false);
-  wave_amplitude_m = spin(waves, "waveAmplitude", 0, 20, 0.3, 2, " m");
-  wave_period_s = spin(waves, "wavePeriod", 0.1, 60, 4, 1, " s");
-  wave_length_m = spin(waves, "waveLength", 0.1, 5000, 25, 1, " m");
-  wave_toward_deg = spin(waves, "waveToward", 0, 359.9, 90, 0, " ° toward");
-  vg->addWidget(waves_manual, 0, 0, 1, 2);
-  vg->addWidget(wave_amplitude_m, 1, 0);
-  vg->addWidget(wave_period_s, 1, 1);
-  vg->addWidget(wave_length_m, 2, 0);
-  vg->addWidget(wave_toward_deg, 2, 1);
-  top->addWidget(waves);
+  // the seed's manual frames: a "manual" checkbox above the values, two a row
+  const auto manualFrame = [&](const char* title, const char* name, QCheckBox*& manual,
+                               std::initializer_list<std::pair<QDoubleSpinBox**, SpinSpec>> values) {
+    auto* box = new QGroupBox(title, this);
+    auto* g = new QGridLayout(box);
+    manual = check(box, name, "manual", false);
+    g->addWidget(manual, 0, 0, 1, 2);
+    std::vector<QWidget*> spins;
+    for (const auto& [field, sp] : values) spins.push_back(*field = spin(box, sp.name, sp.lo, sp.hi, sp.value, sp.decimals, sp.suffix));
+    inTwoColumns(g, 1, spins);
+    top->addWidget(box);
+  };
+  manualFrame("Wind", "windManual", wind_manual,
+              {{&wind_speed_kn, {"windSpeed", 0, 30, 10, 1, " kn"}}, {&wind_from_deg, {"windFrom", 0, 359.9, 270, 0, " ° from"}}});
+  manualFrame("Current", "currentManual", current_manual,
+              {{&current_speed_kn, {"currentSpeed", 0, 4, 0.5, 2, " kn"}},
+               {&current_toward_deg, {"currentToward", 0, 359.9, 90, 0, " ° toward"}}});
+  manualFrame("Waves", "wavesManual", waves_manual,
+              {{&wave_amplitude_m, {"waveAmplitude", 0, 20, 0.3, 2, " m"}},
+               {&wave_period_s, {"wavePeriod", 0.1, 60, 4, 1, " s"}},
+               {&wave_length_m, {"waveLength", 0.1, 5000, 25, 1, " m"}},
+               {&wave_toward_deg, {"waveToward", 0, 359.9, 90, 0, " ° toward"}}});
   top->addStretch(1);
 
   auto* view = new QGroupBox("View", this);
@@ -176,12 +177,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   auto* style_group = new QButtonGroup(this);
   style_group->addButton(chart);
   style_group->addButton(imagery);
-  view_g->addWidget(zoom_in, 0, 0);
-  view_g->addWidget(zoom_out, 0, 1);
-  view_g->addWidget(follow, 1, 0);
-  view_g->addWidget(hand, 1, 1);
-  view_g->addWidget(chart, 2, 0);
-  view_g->addWidget(imagery, 2, 1);
+  inTwoColumns(view_g, 0, {zoom_in, zoom_out, follow, hand, chart, imagery});
   view_g->addWidget(load_imagery, 3, 0, 1, 2);
   right->addWidget(view);
 
@@ -205,10 +201,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   waypoint_mode->setChecked(true);
   add_wp->setChecked(true);
   mg->addWidget(move_to, 0, 0, 1, 2);
-  mg->addWidget(waypoint_mode, 1, 0);
-  mg->addWidget(line_mode, 1, 1);
-  mg->addWidget(add_wp, 2, 0);
-  mg->addWidget(new_wp, 2, 1);
+  inTwoColumns(mg, 1, {waypoint_mode, line_mode, add_wp, new_wp});
   right->addWidget(mv);
 
   auto* icons = new QGroupBox("Drag onto the map", this);

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <QAction>
 #include <QCheckBox>
@@ -78,6 +79,14 @@ void MainWindow::buildUi() {
   map_ = new MapView(this);
   map_->setObjectName("mapView");
   setCentralWidget(map_);
+  // the panels around the map: docks that can be moved and floated, not closed
+  const auto dock = [this](const char* title, const char* name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(area, d);
+  };
 
   panel_ = new CommandPanel;
   auto* scroll = new QScrollArea;
@@ -85,11 +94,7 @@ void MainWindow::buildUi() {
   scroll->setWidgetResizable(true);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(panel_->sizeHint().width() + 20);
-  auto* left = new QDockWidget("Commands", this);
-  left->setObjectName("commandsDock");
-  left->setWidget(scroll);
-  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::LeftDockWidgetArea, left);
+  dock("Commands", "commandsDock", scroll, Qt::LeftDockWidgetArea);
 
   auto* right_box = new QWidget;
   auto* rv = new QVBoxLayout(right_box);
@@ -100,11 +105,7 @@ void MainWindow::buildUi() {
   events_ = new QListWidget;
   events_->setObjectName("eventList");
   rv->addWidget(events_, 1);
-  auto* right = new QDockWidget("Properties", this);
-  right->setObjectName("propertiesDock");
-  right->setWidget(right_box);
-  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::RightDockWidgetArea, right);
+  dock("Properties", "propertiesDock", right_box, Qt::RightDockWidgetArea);
 
   auto* bottom_box = new QWidget;
   auto* bh = new QHBoxLayout(bottom_box);
@@ -117,19 +118,11 @@ void MainWindow::buildUi() {
   bh->addWidget(wave_, 3);
   bh->addWidget(sonar_, 2);
   bh->addWidget(plots_, 3);
-  auto* bottom = new QDockWidget("Sensors and plots", this);
-  bottom->setObjectName("bottomDock");
-  bottom->setWidget(bottom_box);
-  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   bottom_box->setMinimumHeight(190);
-  addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  dock("Sensors and plots", "bottomDock", bottom_box, Qt::BottomDockWidgetArea);
 
   conn_ = new ConnectionPanel;
-  auto* conn = new QDockWidget("Connection", this);
-  conn->setObjectName("connectionDock");
-  conn->setWidget(conn_);
-  conn->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::RightDockWidgetArea, conn);
+  dock("Connection", "connectionDock", conn_, Qt::RightDockWidgetArea);
 
   auto* tb = addToolBar("Run");
   tb->setObjectName("runToolBar");
@@ -279,13 +272,15 @@ void MainWindow::connectPanel() {
 }
 
 void MainWindow::initPanelFrom(const Scenario& s) {
-  const QSignalBlocker b(panel_);
   const EnvironmentParams& e = s.environment;
+  // the values shown are the scenario's: no edit goes out while they are set
+  std::vector<QSignalBlocker> quiet;
+  quiet.emplace_back(panel_);
   for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
                                                      panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
                                                      panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
                                                      panel_->wave_length_m, panel_->wave_toward_deg})
-    w->blockSignals(true);
+    quiet.emplace_back(w);
   panel_->wind_manual->setChecked(e.wind.manual);
   if (e.wind.manual) {
     panel_->wind_speed_kn->setValue(mpsToKnots(e.wind.manual_speed_mps));
@@ -303,11 +298,6 @@ void MainWindow::initPanelFrom(const Scenario& s) {
     panel_->wave_length_m->setValue(e.waves.length_m);
     panel_->wave_toward_deg->setValue(wrap360(radToDeg(e.waves.toward_rad)));
   }
-  for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
-                                                     panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
-                                                     panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
-                                                     panel_->wave_length_m, panel_->wave_toward_deg})
-    w->blockSignals(false);
   // enable states follow the checkboxes
   panel_->wind_speed_kn->setEnabled(e.wind.manual);
   panel_->wind_from_deg->setEnabled(e.wind.manual);

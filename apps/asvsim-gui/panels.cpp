@@ -77,8 +77,14 @@ void PropertiesPanel::setSnapshot(const SnapshotPtr& s) {
 
 // ---------------------------------------------------------------------------
 
-LaserView::LaserView(QWidget* parent) : QWidget(parent) { setObjectName("laserView"); setMinimumSize(160, 120); }
-void LaserView::setSnapshot(SnapshotPtr s) { snap_ = std::move(s); update(); }
+SnapshotView::SnapshotView(const char* name, QSize min, QWidget* parent) : QWidget(parent) {
+  setObjectName(name);
+  setMinimumSize(min);
+}
+void SnapshotView::setSnapshot(SnapshotPtr s) {
+  snap_ = std::move(s);
+  update();
+}
 
 void LaserView::paintEvent(QPaintEvent*) {
   QPainter p(this);
@@ -114,8 +120,6 @@ void LaserView::paintEvent(QPaintEvent*) {
 
 // ---------------------------------------------------------------------------
 
-SonarView::SonarView(QWidget* parent) : QWidget(parent) { setObjectName("sonarView"); setMinimumSize(160, 120); }
-void SonarView::setSnapshot(SnapshotPtr s) { snap_ = std::move(s); update(); }
 
 void SonarView::paintEvent(QPaintEvent*) {
   QPainter p(this);
@@ -163,8 +167,6 @@ void SonarView::paintEvent(QPaintEvent*) {
 
 // ---------------------------------------------------------------------------
 
-WaveView::WaveView(QWidget* parent) : QWidget(parent) { setObjectName("waveView"); setMinimumSize(200, 120); }
-void WaveView::setSnapshot(SnapshotPtr s) { snap_ = std::move(s); update(); }
 
 QString WaveView::infoText() const {
   if (!snap_) return {};
@@ -238,8 +240,6 @@ void WaveView::paintEvent(QPaintEvent*) {
 
 // ---------------------------------------------------------------------------
 
-PlotsView::PlotsView(QWidget* parent) : QWidget(parent) { setObjectName("plotsView"); setMinimumSize(240, 160); }
-void PlotsView::setSnapshot(SnapshotPtr s) { snap_ = std::move(s); update(); }
 
 void PlotsView::paintEvent(QPaintEvent*) {
   QPainter p(this);

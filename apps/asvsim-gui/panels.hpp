@@ -22,43 +22,46 @@ class PropertiesPanel : public QTableWidget {
   static const QStringList& keys();
 };
 
-/// The 270 degree laser sector, each beam as long as its range.
-class LaserView : public QWidget {
+/// A bottom view: keeps the latest snapshot and repaints from it.
+class SnapshotView : public QWidget {
   Q_OBJECT
  public:
-  explicit LaserView(QWidget* parent = nullptr);
+  /// `name`: the object name; `min`: the smallest size it draws in.
+  SnapshotView(const char* name, QSize min, QWidget* parent = nullptr);
   void setSnapshot(SnapshotPtr s);
-  QSize sizeHint() const override { return {220, 180}; }
 
  protected:
-  void paintEvent(QPaintEvent*) override;
-
- private:
   SnapshotPtr snap_;
 };
 
-/// The sonar sector with the sweep's echoes as they build up ping by ping.
-class SonarView : public QWidget {
+/// The 270 degree laser sector, each beam as long as its range.
+class LaserView : public SnapshotView {
   Q_OBJECT
  public:
-  explicit SonarView(QWidget* parent = nullptr);
-  void setSnapshot(SnapshotPtr s);
+  explicit LaserView(QWidget* parent = nullptr) : SnapshotView("laserView", {160, 120}, parent) {}
   QSize sizeHint() const override { return {220, 180}; }
 
  protected:
   void paintEvent(QPaintEvent*) override;
+};
 
- private:
-  SnapshotPtr snap_;
+/// The sonar sector with the sweep's echoes as they build up ping by ping.
+class SonarView : public SnapshotView {
+  Q_OBJECT
+ public:
+  explicit SonarView(QWidget* parent = nullptr) : SnapshotView("sonarView", {160, 120}, parent) {}
+  QSize sizeHint() const override { return {220, 180}; }
+
+ protected:
+  void paintEvent(QPaintEvent*) override;
 };
 
 /// The wave at the vessel seen from the side, along the wave's direction:
 /// the moving profile, the vessel riding on it and the laser beam tilting with the slope.
-class WaveView : public QWidget {
+class WaveView : public SnapshotView {
   Q_OBJECT
  public:
-  explicit WaveView(QWidget* parent = nullptr);
-  void setSnapshot(SnapshotPtr s);
+  explicit WaveView(QWidget* parent = nullptr) : SnapshotView("waveView", {200, 120}, parent) {}
   /// The wave parameters drawn (and written in the corner).
   WaveState shownWaves() const { return snap_ ? snap_->waves : WaveState{}; }
   QString infoText() const;
@@ -66,25 +69,18 @@ class WaveView : public QWidget {
 
  protected:
   void paintEvent(QPaintEvent*) override;
-
- private:
-  SnapshotPtr snap_;
 };
 
 /// Speed, heading/course, rpm and rudder over the last two minutes.
-class PlotsView : public QWidget {
+class PlotsView : public SnapshotView {
   Q_OBJECT
  public:
-  explicit PlotsView(QWidget* parent = nullptr);
-  void setSnapshot(SnapshotPtr s);
+  explicit PlotsView(QWidget* parent = nullptr) : SnapshotView("plotsView", {240, 160}, parent) {}
   QSize sizeHint() const override { return {320, 180}; }
   double windowSeconds() const { return 120.0; }
 
  protected:
   void paintEvent(QPaintEvent*) override;
-
- private:
-  SnapshotPtr snap_;
 };
 
 }  // namespace asvsim::gui
