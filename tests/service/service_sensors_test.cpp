@@ -343,5 +343,43 @@ TEST(WorldTopic, BoatsAndShallowsOnSubscribeAfterEditsAndEverySecond) {
   }
 }
 
+// the run's own events (here a fault's start and end) go to `events` subscribers with where and what
+TEST(RunEvents, FaultsArePublishedWithWhereAndWhat) {
+  TempDir tmp("runevents");
+  const Scenario sc = parseScenario(R"(name: run-events
+duration_s: 10
+world: {map: none}
+vessel:
+  name: v
+  initial: {x_m: 3, y_m: -2}
+  control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}
+faults:
+  - {kind: rudder_jammed, t_s: 0.5, duration_s: 0.25, angle_deg: 10}
+)", "<test>");
+  ServedScenario server(sc, lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  c.hello("watcher", "controller");
+  c.send({{"type", "subscribe"}, {"topics", {"events", "state"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  c.send({{"type", "step"}, {"count", 20}});
+  auto start = c.readType("events");
+  ASSERT_TRUE(start);
+  // the state at the end of the same control period (0.5 -> 0.55 s): the event came before it
+  auto state = c.readType("state");
+  ASSERT_TRUE(state);
+  EXPECT_NEAR((*state)["t_s"].get<double>(), 0.55, 1e-9);
+  EXPECT_EQ((*start)["kind"], "fault_start");
+  EXPECT_NEAR((*start)["t_s"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ((*start)["vessel"], 0);
+  EXPECT_EQ((*start)["other"], "rudder_jammed at 10 deg");
+  // where the vessel was (the automatic current has moved it from its start at 3, -2)
+  EXPECT_NEAR((*start)["x_m"].get<double>(), (*state)["x_m"].get<double>(), 0.05);
+  EXPECT_NEAR((*start)["y_m"].get<double>(), (*state)["y_m"].get<double>(), 0.05);
+  auto end = c.readType("events");
+  ASSERT_TRUE(end);
+  EXPECT_EQ((*end)["kind"], "fault_end");
+  EXPECT_NEAR((*end)["t_s"].get<double>(), 0.75, 1e-9);
+}
+
 }  // namespace
 }  // namespace asvsim::testing

@@ -698,6 +698,9 @@ std::string encodeEvent(const Event& e) {
   if (!e.client.empty()) j["client"] = e.client;
   if (!e.source.empty()) j["source"] = e.source;
   if (!e.detail.empty()) j["detail"] = e.detail;
+  if (e.x_m) j["x_m"] = *e.x_m;
+  if (e.y_m) j["y_m"] = *e.y_m;
+  if (!e.other.empty()) j["other"] = e.other;
   return line(j);
 }
 

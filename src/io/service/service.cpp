@@ -225,6 +225,8 @@ class Server : private AdapterHost {
   /// After an edit: the world goes out once the messages handled together are done.
   void worldChanged();
   void publishEvent(const proto::Event& e);
+  /// The run's own events of the last step (groundings, collisions, bad commands, faults).
+  void publishRunEvents();
   void sendState(Client& c);
   void sendEnvironment(Client& c);
   proto::EnvironmentReport environmentReport(std::size_t vessel) const;
@@ -260,6 +262,7 @@ class Server : private AdapterHost {
   ServiceReport report_;
   std::vector<std::optional<Driver>> drivers_;
   std::uint64_t env_every_ = 20;
+  std::size_t run_events_sent_ = 0;  ///< the run's events (state().events) already published
   std::uint64_t world_seq_ = 0;      ///< `seq` of the latest world update
   bool world_pending_ = false;       ///< an edit's world update is queued
   std::optional<std::size_t> laser_vessel_;  ///< the vessel the laser protocol serves (the first with a laser)
@@ -1069,6 +1072,22 @@ void Server::publishEvent(const proto::Event& e) {
                  e.client.c_str());
 }
 
+void Server::publishRunEvents() {
+  const std::vector<SimEvent>& events = run_.state().events;
+  run_events_sent_ = std::min(run_events_sent_, events.size());  // a reset shortened the log
+  for (; run_events_sent_ < events.size(); ++run_events_sent_) {
+    const SimEvent& se = events[run_events_sent_];
+    proto::Event e;
+    e.kind = se.kind;
+    e.t_s = se.t_s;
+    e.vessel = se.vessel;
+    e.x_m = se.x_m;
+    e.y_m = se.y_m;
+    e.other = se.other;
+    publishEvent(e);
+  }
+}
+
 void Server::flushAll() {
   // push what the sockets accept now without blocking; Qt writes the rest from the event loop
   for (auto& [id, c] : clients_) {
@@ -1090,6 +1109,7 @@ void Server::stepOnce() {
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
+  publishRunEvents();
   publishSensors();
   publishStates();
   for (auto& a : opt_.adapters) a->afterStep();

@@ -300,6 +300,10 @@ struct Event {
   std::string client;         ///< the client concerned, when there is one
   std::string source;
   std::string detail;         ///< free text
+  /// The run's own events (grounding, collision, bad_command, fault_start,
+  /// fault_end): where it happened [m] and what was hit or what failed.
+  std::optional<double> x_m, y_m;
+  std::string other;
 };
 std::string encodeEvent(const Event& e);
 
