@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <map>
 #include <cmath>
 
 #include <QCoreApplication>
@@ -133,6 +134,9 @@ class RemoteClient : public QObject {
     auto* rate = new QTimer(this);
     connect(rate, &QTimer::timeout, this, &RemoteClient::onSecond);
     rate->start(1000);
+    move_timer_ = new QTimer(this);
+    move_timer_->setSingleShot(true);
+    connect(move_timer_, &QTimer::timeout, this, &RemoteClient::sendMoves);
     auto* pub = new QTimer(this);
     connect(pub, &QTimer::timeout, this, [this] {
       if (dirty_) publish();
@@ -479,6 +483,14 @@ class RemoteClient : public QObject {
   }
 
  public:
+  /// A boat dragged on the map: the latest position of each boat goes out at most
+  /// every 50 ms (a drag makes a mouse move every few milliseconds; each edit is an
+  /// event and a world update for every client of the server).
+  void queueMove(std::uint64_t wire_id, double x_m, double y_m) {
+    moves_[wire_id] = {x_m, y_m};
+    if (!move_timer_->isActive()) move_timer_->start(50);
+  }
+
   /// Without the `world` topic: remembered until the server's ack, then drawn.
   void expectShallow(const ShallowDef& d) {
     if (!world_topic_) pending_shallows_.push_back(d);
@@ -486,6 +498,17 @@ class RemoteClient : public QObject {
   void expectMoveTo(const MoveTo& m) { pending_moves_.push_back(m); }
 
  private:
+  void sendMoves() {
+    for (const auto& [id, at] : moves_) {
+      protocol::MoveBoat m;
+      m.id = id;
+      m.x_m = at.first;
+      m.y_m = at.second;
+      send(protocol::encodeClientMessage(m));
+    }
+    moves_.clear();
+  }
+
   void onLaser(const QJsonObject& o) {
     if (!laser_) return;
     if (o.contains("vessel") && o.value("vessel").toInteger() != 0) return;
@@ -597,6 +620,8 @@ class RemoteClient : public QObject {
   QTcpSocket* tcp_ = nullptr;
   QIODevice* dev_ = nullptr;
   QTimer* retry_ = nullptr;
+  QTimer* move_timer_ = nullptr;
+  std::map<std::uint64_t, std::pair<double, double>> moves_;  ///< dragged boats not sent yet: x, y [m]
   QByteArray buffer_;
   bool connected_ = false, closing_ = false, ever_lost_ = false, dirty_ = true;
   bool have_state_ = false, have_environment_ = false;
@@ -717,11 +742,8 @@ void RemoteSource::addBoat(const BoatDef& d) {
 
 void RemoteSource::moveBoat(BoatId id, double x_m, double y_m) {
   if (!capabilities().boats) return emit message(capabilities().why_boats);
-  protocol::MoveBoat m;
-  m.id = protocol::boatWireId(id);
-  m.x_m = x_m;
-  m.y_m = y_m;
-  sendLine(protocol::encodeClientMessage(m));
+  QMetaObject::invokeMethod(client_, [c = client_, w = protocol::boatWireId(id), x_m, y_m] { c->queueMove(w, x_m, y_m); },
+                            Qt::QueuedConnection);
 }
 
 void RemoteSource::addShallow(const ShallowDef& d) {
