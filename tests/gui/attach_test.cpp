@@ -2,6 +2,7 @@
 // on a Unix socket in a temporary directory) over the native protocol. Every
 // server is started with --duration and --max-wall, so it ends by itself; the
 // test kills it on teardown. Every wait is bounded.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -20,6 +21,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QListWidget>
 #include <QStatusBar>
 
 #include "asvsim/core/units.hpp"
@@ -52,10 +54,12 @@ std::string slurp(const QString& path) {
 class Server {
  public:
   /// Realtime at 5x: the 4.2 run's 280 s take 56 s of wall time, --max-wall 45 ends it sooner.
-  Server(const QString& socket, const QString& run_dir) {
+  /// `extra`: more arguments (e.g. `--set key=value`).
+  Server(const QString& socket, const QString& run_dir, const QStringList& extra = {}) {
     proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    proc_.start(ASVSIM_CLI, {"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock", "realtime",
-                             "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"});
+    proc_.start(ASVSIM_CLI, QStringList{"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock",
+                                        "realtime", "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"} +
+                                extra);
     ready_ = proc_.waitForStarted(10000);
     QElapsedTimer t;
     t.start();
@@ -93,9 +97,9 @@ class AttachTest : public QObject {
   int runs_ = 0;
 
   QString socket() const { return dir_.path() + "/s.sock"; }
-  QString startServer() {
+  QString startServer(const QStringList& extra = {}) {
     const QString run = dir_.path() + QString("/run%1").arg(++runs_);
-    server_ = std::make_unique<Server>(socket(), run);
+    server_ = std::make_unique<Server>(socket(), run, extra);
     return run;
   }
   void attach() {
@@ -257,6 +261,31 @@ class AttachTest : public QObject {
       for (const SimEvent& e : w_->snapshot()->events) edits += e.kind == "world_edit";
       return edits >= 3;  // add_boat, move_boat (one or more), add_shallow
     }(), 5000);
+  }
+
+  void theServedRunsFaultsAreListedNotMarked() {
+    // a server whose run jams the rudder at 10 deg from t = 1 s to 2 s
+    w_.reset();
+    server_.reset();
+    startServer({"--set", "faults=[{kind: rudder_jammed, t_s: 1, duration_s: 1, angle_deg: 10}]"});
+    QVERIFY(server_->ready());
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    const auto listed = [this](const QString& text) {
+      w_->refresh();
+      for (int i = 0; i < w_->eventList()->count(); ++i)
+        if (w_->eventList()->item(i)->text().contains(text)) return true;
+      return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(listed("fault_start rudder_jammed at 10 deg"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(listed("fault_end"), 10000);
+    // they came with where the vessel was; the map marks contacts only
+    const SnapshotPtr s = w_->snapshot();
+    const auto it = std::find_if(s->events.begin(), s->events.end(), [](const SimEvent& e) { return e.kind == "fault_start"; });
+    QVERIFY(it != s->events.end());
+    QVERIFY(std::abs(it->t_s - 1.0) < 1e-9);
+    QVERIFY(!isContact(*it));
+    QVERIFY(std::hypot(it->x_m, it->y_m) > 0.1);  // the vessel had left the origin
   }
 
   void killingTheServerShowsLostThenReconnects() {
