@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 
@@ -135,16 +136,18 @@ TEST(WorldCodec, TheFullestWorldSplitsIntoLinesUnderTheLimitAndComesBackWhole) {
     s.axis_rad = 0.3;
     world.addShallow(s);
   }
+  const auto t0 = std::chrono::steady_clock::now();
   const proto::WorldReport r = proto::worldReport(world, 12.5, 42);
-  ASSERT_EQ(r.boats.size(), kMaxBoats - 1);
   const std::vector<std::string> lines = proto::encodeWorld(r);
+  const double encode_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(r.boats.size(), kMaxBoats - 1);
   std::size_t longest = 0;
   for (const std::string& l : lines) {
     ASSERT_EQ(l.back(), '\n');
     longest = std::max(longest, l.size() - 1);
     EXPECT_LE(l.size() - 1, proto::kMaxLineBytes);
   }
-  // about 350 boats a line (about 185 bytes each): 31 lines for the fullest world
+  // about 360 boats a line (about 180 bytes each): 30 lines for the fullest world
   const std::size_t boats_in_first = json::parse(lines[0])["boats"].size();
   EXPECT_GT(boats_in_first, 300u);
   EXPECT_LT(lines.size(), 40u);
@@ -175,8 +178,9 @@ TEST(WorldCodec, TheFullestWorldSplitsIntoLinesUnderTheLimitAndComesBackWhole) {
   EXPECT_EQ(proto::boatFromWireId(back->boats[5].id), sixth);
   EXPECT_EQ(back->shallows[999].def.x_m, r.shallows[999].def.x_m);
   EXPECT_NEAR(back->shallows[999].def.axis_rad, 0.3, 1e-12);
-  std::printf("world of %zu boats and %zu shallows: %zu lines, the longest %zu bytes, %zu boats in a line\n",
-              r.boats.size(), r.shallows.size(), lines.size(), longest, boats_in_first);
+  std::printf("world of %zu boats and %zu shallows: %zu lines, the longest %zu bytes, %zu boats in a line, "
+              "report and encoding %.1f ms\n",
+              r.boats.size(), r.shallows.size(), lines.size(), longest, boats_in_first, encode_ms);
 
   // a skipped part: nothing until the next whole update
   proto::WorldAssembler lossy;

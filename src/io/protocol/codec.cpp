@@ -1,5 +1,6 @@
 #include "asvsim/io/protocol/codec.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -731,17 +732,45 @@ std::string encodeAck(std::string_view in_reply_to, double t_s, std::optional<st
 namespace asvsim::protocol {
 namespace {
 
-json boatJson(const WorldBoat& b) {
-  const BoatDef& d = b.now;
-  return {{"id", b.id},           {"x_m", d.x_m},           {"y_m", d.y_m},       {"heading_deg", wrap360(radToDeg(d.heading_rad))},
-          {"speed_mps", d.speed_mps}, {"length_m", d.length_m}, {"width_m", d.width_m}, {"height_m", d.height_m},
-          {"draft_m", d.draft_m}};
+// the world's items are many (10 000 boats): written straight into the text, each number the
+// shortest that reads back to the same double (as nlohmann's dump, without its allocations)
+void putNumber(std::string& out, const char* key, double v) {
+  out += key;
+  if (!std::isfinite(v)) {
+    out += "null";
+    return;
+  }
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, r.ptr);
 }
 
-json shallowJson(const WorldShallow& s) {
-  const ShallowDef& d = s.def;
-  return {{"id", s.id},           {"x_m", d.x_m},         {"y_m", d.y_m},         {"axis_deg", wrap360(radToDeg(d.axis_rad))},
-          {"length_m", d.length_m}, {"width_m", d.width_m}, {"depth_m", d.depth_m}};
+std::string boatItem(const WorldBoat& b) {
+  const BoatDef& d = b.now;
+  std::string s = "{\"id\":" + std::to_string(b.id);
+  putNumber(s, ",\"x_m\":", d.x_m);
+  putNumber(s, ",\"y_m\":", d.y_m);
+  putNumber(s, ",\"heading_deg\":", wrap360(radToDeg(d.heading_rad)));
+  putNumber(s, ",\"speed_mps\":", d.speed_mps);
+  putNumber(s, ",\"length_m\":", d.length_m);
+  putNumber(s, ",\"width_m\":", d.width_m);
+  putNumber(s, ",\"height_m\":", d.height_m);
+  putNumber(s, ",\"draft_m\":", d.draft_m);
+  s.push_back('}');
+  return s;
+}
+
+std::string shallowItem(const WorldShallow& sh) {
+  const ShallowDef& d = sh.def;
+  std::string s = "{\"id\":" + std::to_string(sh.id);
+  putNumber(s, ",\"x_m\":", d.x_m);
+  putNumber(s, ",\"y_m\":", d.y_m);
+  putNumber(s, ",\"axis_deg\":", wrap360(radToDeg(d.axis_rad)));
+  putNumber(s, ",\"length_m\":", d.length_m);
+  putNumber(s, ",\"width_m\":", d.width_m);
+  putNumber(s, ",\"depth_m\":", d.depth_m);
+  s.push_back('}');
+  return s;
 }
 
 }  // namespace
@@ -793,8 +822,8 @@ std::vector<std::string> encodeWorld(const WorldReport& r, std::size_t max_line_
     list += item;
     used += item.size() + 1;
   };
-  for (const WorldBoat& b : r.boats) put(boatJson(b).dump(), true);
-  for (const WorldShallow& s : r.shallows) put(shallowJson(s).dump(), false);
+  for (const WorldBoat& b : r.boats) put(boatItem(b), true);
+  for (const WorldShallow& s : r.shallows) put(shallowItem(s), false);
   std::vector<std::string> lines;
   lines.reserve(parts.size());
   for (std::size_t i = 0; i < parts.size(); ++i) {
