@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/protocol/laser_codec.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "service_test_support.hpp"
@@ -379,6 +380,48 @@ faults:
   ASSERT_TRUE(end);
   EXPECT_EQ((*end)["kind"], "fault_end");
   EXPECT_NEAR((*end)["t_s"].get<double>(), 0.75, 1e-9);
+}
+
+// a world larger than one line: the parts come in order, each under the line limit, and add up
+TEST(WorldTopic, AWorldOfTwoThousandBoatsComesInPartsThatAddUp) {
+  TempDir tmp("worldparts");
+  std::string yaml = "name: many-boats\nduration_s: 10\nworld:\n  map: none\n  boats:\n";
+  for (int i = 0; i < 2000; ++i)
+    yaml += "    - {x_m: " + std::to_string(100 + 12 * (i % 50)) + ".125, y_m: " + std::to_string(-300 + 12 * (i / 50)) +
+            ".5, heading_deg: " + std::to_string(i % 360) + ", speed_mps: 1.25}\n";
+  yaml += "vessel: {name: v, control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}}\n";
+  ServedScenario server(parseScenario(yaml, "<test>"), lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  c.hello("viewer", "controller");
+  c.send({{"type", "subscribe"}, {"topics", {"world"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  c.send({{"type", "step"}, {"count", 20}});  // and the update of t = 1 s
+  protocol::WorldAssembler assembler;
+  std::vector<protocol::WorldReport> updates;
+  std::size_t parts = 0, next = 0;
+  while (updates.size() < 2) {
+    auto line = c.readLine(5.0);
+    ASSERT_TRUE(line);
+    EXPECT_LE(line->size(), protocol::kMaxLineBytes);
+    auto part = protocol::decodeWorldPart(*line);
+    ASSERT_TRUE(part) << line->substr(0, 80);
+    EXPECT_EQ(part->part, next);  // in order, none left out
+    next = part->part + 1 == part->parts ? 0 : next + 1;
+    ++parts;
+    if (auto whole = assembler.feed(std::move(*part))) updates.push_back(std::move(*whole));
+  }
+  EXPECT_GT(parts, 2u * 2u);  // 2000 boats do not fit one line
+  ASSERT_EQ(updates[0].boats.size(), 2000u);
+  EXPECT_EQ(updates[0].t_s, 0.0);
+  EXPECT_EQ(updates[0].boats[1999].now.x_m, 100 + 12 * 49 + 0.125);
+  EXPECT_EQ(updates[0].boats[1999].now.y_m, -300 + 12 * 39 + 0.5);
+  ASSERT_EQ(updates[1].boats.size(), 2000u);
+  EXPECT_NEAR(updates[1].t_s, 1.0, 1e-9);
+  EXPECT_GT(updates[1].seq, updates[0].seq);
+  // one second at 1.25 m/s along its heading
+  const BoatDef& b = updates[1].boats[90].now;
+  EXPECT_NEAR(b.x_m - updates[0].boats[90].now.x_m, 1.25 * std::cos(b.heading_rad), 1e-9);
+  EXPECT_NEAR(b.y_m - updates[0].boats[90].now.y_m, 1.25 * std::sin(b.heading_rad), 1e-9);
 }
 
 }  // namespace
