@@ -164,7 +164,8 @@ class AttachTest : public QObject {
 
   void runControlsTheServerDoesNotOfferAreDisabled() {
     auto* tb = w_->findChild<QToolBar*>("runToolBar");
-    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction"}) {
+    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction",
+                            "saveAction", "saveOriginalAction"}) {
       QAction* a = nullptr;
       for (QAction* x : tb->actions())
         if (x->objectName() == name) a = x;
