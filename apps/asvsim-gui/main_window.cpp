@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include <QAction>
 #include <QCheckBox>
@@ -79,6 +80,14 @@ void MainWindow::buildUi() {
   map_ = new MapView(this);
   map_->setObjectName("mapView");
   setCentralWidget(map_);
+  // the panels around the map: docks that can be moved and floated, not closed
+  const auto dock = [this](const char* title, const char* name, QWidget* content, Qt::DockWidgetArea area) {
+    auto* d = new QDockWidget(title, this);
+    d->setObjectName(name);
+    d->setWidget(content);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(area, d);
+  };
 
   panel_ = new CommandPanel;
   auto* scroll = new QScrollArea;
@@ -86,11 +95,7 @@ void MainWindow::buildUi() {
   scroll->setWidgetResizable(true);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   scroll->setMinimumWidth(panel_->sizeHint().width() + 20);
-  auto* left = new QDockWidget("Commands", this);
-  left->setObjectName("commandsDock");
-  left->setWidget(scroll);
-  left->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::LeftDockWidgetArea, left);
+  dock("Commands", "commandsDock", scroll, Qt::LeftDockWidgetArea);
 
   auto* right_box = new QWidget;
   auto* rv = new QVBoxLayout(right_box);
@@ -101,11 +106,7 @@ void MainWindow::buildUi() {
   events_ = new QListWidget;
   events_->setObjectName("eventList");
   rv->addWidget(events_, 1);
-  auto* right = new QDockWidget("Properties", this);
-  right->setObjectName("propertiesDock");
-  right->setWidget(right_box);
-  right->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::RightDockWidgetArea, right);
+  dock("Properties", "propertiesDock", right_box, Qt::RightDockWidgetArea);
 
   auto* bottom_box = new QWidget;
   auto* bh = new QHBoxLayout(bottom_box);
@@ -118,19 +119,11 @@ void MainWindow::buildUi() {
   bh->addWidget(wave_, 3);
   bh->addWidget(sonar_, 2);
   bh->addWidget(plots_, 3);
-  auto* bottom = new QDockWidget("Sensors and plots", this);
-  bottom->setObjectName("bottomDock");
-  bottom->setWidget(bottom_box);
-  bottom->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   bottom_box->setMinimumHeight(190);
-  addDockWidget(Qt::BottomDockWidgetArea, bottom);
+  dock("Sensors and plots", "bottomDock", bottom_box, Qt::BottomDockWidgetArea);
 
   conn_ = new ConnectionPanel;
-  auto* conn = new QDockWidget("Connection", this);
-  conn->setObjectName("connectionDock");
-  conn->setWidget(conn_);
-  conn->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-  addDockWidget(Qt::RightDockWidgetArea, conn);
+  dock("Connection", "connectionDock", conn_, Qt::RightDockWidgetArea);
 
   auto* tb = addToolBar("Run");
   tb->setObjectName("runToolBar");
@@ -141,13 +134,19 @@ void MainWindow::buildUi() {
     QString err;
     if (!f.isEmpty() && !openScenarioFile(f, &err)) QMessageBox::warning(this, "Open scenario", err);
   });
-  QAction* save = tb->addAction("Save…");
-  save->setObjectName("saveAction");
-  connect(save, &QAction::triggered, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, "Save scenario", {}, "Scenarios (*.yaml)");
-    QString err;
-    if (!f.isEmpty() && !saveScenarioFile(f, &err)) QMessageBox::warning(this, "Save scenario", err);
-  });
+  const auto addSave = [this, tb](const char* label, const char* name, const char* tip, SaveStart start) {
+    QAction* save = tb->addAction(label);
+    save->setObjectName(name);
+    save->setToolTip(tip);
+    connect(save, &QAction::triggered, this, [this, start] {
+      const QString f = QFileDialog::getSaveFileName(this, "Save scenario", {}, "Scenarios (*.yaml)");
+      QString err;
+      if (!f.isEmpty() && !saveScenarioFile(f, &err, start)) QMessageBox::warning(this, "Save scenario", err);
+    });
+  };
+  addSave("Save…", "saveAction", "Save the world as it is now; the vessels start where they are now", SaveStart::kPresent);
+  addSave("Save (original start)…", "saveOriginalAction",
+          "Save the world as it is now; the vessels start where the loaded scenario started them", SaveStart::kOriginal);
   tb->addSeparator();
   QAction* start = tb->addAction("▶ Start");
   start->setObjectName("startAction");
@@ -199,7 +198,7 @@ void MainWindow::applyCapabilities() {
     if (n == "startAction" || n == "pauseAction" || n == "stepAction") gateAction(a, c.run_controls, c.why_run);
     else if (n == "resetAction") gateAction(a, c.reset, c.why_run);
     else if (n == "recordAction") gateAction(a, c.recording, c.why_recording);
-    else if (n == "openAction" || n == "saveAction") gateAction(a, c.open_scenario, c.why_open);
+    else if (n == "openAction" || n == "saveAction" || n == "saveOriginalAction") gateAction(a, c.open_scenario, c.why_open);
   }
   gate(speed_, c.run_controls, c.why_run);
   gate(panel_->move_to, c.move_to, c.why_move_to);
@@ -265,13 +264,15 @@ void MainWindow::connectPanel() {
 }
 
 void MainWindow::initPanelFrom(const Scenario& s) {
-  const QSignalBlocker b(panel_);
   const EnvironmentParams& e = s.environment;
+  // the values shown are the scenario's: no edit goes out while they are set
+  std::vector<QSignalBlocker> quiet;
+  quiet.emplace_back(panel_);
   for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
                                                      panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
                                                      panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
                                                      panel_->wave_length_m, panel_->wave_toward_deg})
-    w->blockSignals(true);
+    quiet.emplace_back(w);
   panel_->wind_manual->setChecked(e.wind.manual);
   if (e.wind.manual) {
     panel_->wind_speed_kn->setValue(mpsToKnots(e.wind.manual_speed_mps));
@@ -289,11 +290,6 @@ void MainWindow::initPanelFrom(const Scenario& s) {
     panel_->wave_length_m->setValue(e.waves.length_m);
     panel_->wave_toward_deg->setValue(wrap360(radToDeg(e.waves.toward_rad)));
   }
-  for (QWidget* w : std::initializer_list<QWidget*>{panel_->wind_manual, panel_->wind_speed_kn, panel_->wind_from_deg,
-                                                     panel_->current_manual, panel_->current_speed_kn, panel_->current_toward_deg,
-                                                     panel_->waves_manual, panel_->wave_amplitude_m, panel_->wave_period_s,
-                                                     panel_->wave_length_m, panel_->wave_toward_deg})
-    w->blockSignals(false);
   // enable states follow the checkboxes
   panel_->wind_speed_kn->setEnabled(e.wind.manual);
   panel_->wind_from_deg->setEnabled(e.wind.manual);
@@ -400,7 +396,7 @@ void MainWindow::showEvents() {
   if (snap_->events.size() < events_shown_) events_shown_ = 0;  // a reset
   for (std::size_t i = events_shown_; i < snap_->events.size(); ++i) {
     const SimEvent& e = snap_->events[i];
-    const bool contact = e.kind == "grounding" || e.kind == "collision";
+    const bool contact = isContact(e);
     const QString text = e.kind == "waypoint"
                              ? QString("t %1 s: %2").arg(e.t_s, 0, 'f', 1).arg(QString::fromStdString(e.other))
                          : !contact  // a served run's events (controller_claimed, world_edit, stopped, ...)
@@ -441,10 +437,15 @@ bool MainWindow::openScenarioFile(const QString& path, QString* error) {
   }
 }
 
-bool MainWindow::saveScenarioFile(const QString& path, QString* error) {
+bool MainWindow::saveScenarioFile(const QString& path, QString* error, SaveStart start) {
   refresh();
   const SnapshotPtr s = source_->latest();
   ScenarioEdits e;
+  if (start == SaveStart::kPresent) {
+    // the pose and the surge speed through the water: what a scenario's `initial` holds
+    for (const VesselView& v : s->vessels)
+      e.vessel_starts.push_back({v.sample.x_m, v.sample.y_m, degToRad(v.sample.heading_deg), v.sample.u_mps});
+  }
   for (const BoatView& b : s->boats) {
     BoatDef d = b.def;
     d.x_m = b.state.x_m;

@@ -2,6 +2,7 @@
 // on a Unix socket in a temporary directory) over the native protocol. Every
 // server is started with --duration and --max-wall, so it ends by itself; the
 // test kills it on teardown. Every wait is bounded.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <memory>
@@ -20,6 +21,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QListWidget>
 #include <QStatusBar>
 
 #include "asvsim/core/units.hpp"
@@ -28,10 +30,14 @@
 #include "connection_panel.hpp"
 #include "main_window.hpp"
 #include "panels.hpp"
+#include "dialogs.hpp"
+#include "gui_test_support.hpp"
+#include "map_view.hpp"
 #include "remote_source.hpp"
 
 using namespace asvsim;
 using namespace asvsim::gui;
+using namespace asvsim::gui::testing;
 
 namespace {
 
@@ -48,10 +54,12 @@ std::string slurp(const QString& path) {
 class Server {
  public:
   /// Realtime at 5x: the 4.2 run's 280 s take 56 s of wall time, --max-wall 45 ends it sooner.
-  Server(const QString& socket, const QString& run_dir) {
+  /// `extra`: more arguments (e.g. `--set key=value`).
+  Server(const QString& socket, const QString& run_dir, const QStringList& extra = {}) {
     proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    proc_.start(ASVSIM_CLI, {"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock", "realtime",
-                             "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"});
+    proc_.start(ASVSIM_CLI, QStringList{"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock",
+                                        "realtime", "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"} +
+                                extra);
     ready_ = proc_.waitForStarted(10000);
     QElapsedTimer t;
     t.start();
@@ -89,9 +97,9 @@ class AttachTest : public QObject {
   int runs_ = 0;
 
   QString socket() const { return dir_.path() + "/s.sock"; }
-  QString startServer() {
+  QString startServer(const QStringList& extra = {}) {
     const QString run = dir_.path() + QString("/run%1").arg(++runs_);
-    server_ = std::make_unique<Server>(socket(), run);
+    server_ = std::make_unique<Server>(socket(), run, extra);
     return run;
   }
   void attach() {
@@ -156,7 +164,8 @@ class AttachTest : public QObject {
 
   void runControlsTheServerDoesNotOfferAreDisabled() {
     auto* tb = w_->findChild<QToolBar*>("runToolBar");
-    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction"}) {
+    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction",
+                            "saveAction", "saveOriginalAction"}) {
       QAction* a = nullptr;
       for (QAction* x : tb->actions())
         if (x->objectName() == name) a = x;
@@ -186,6 +195,98 @@ class AttachTest : public QObject {
     QVERIFY(std::abs(s->environment.wind.manual_speed_mps - knotsToMps(20.0)) < 1e-9);
     // and the states at the vessel carry the new wind
     QTRY_VERIFY_WITH_TIMEOUT(std::abs(w_->snapshot()->vessels.at(0).sample.wind_speed_mps - knotsToMps(20.0)) < 1e-6, 5000);
+  }
+
+  void servedBoatsAndShallowsAreDrawnAndEditedFromTheMap() {
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.2, 10000);
+    QVERIFY(w_->source().connection().topics.contains("world"));
+    QVERIFY(w_->snapshot()->boats.empty());  // 4.2 has none
+    MapView* map = w_->mapView();
+    map->setZoomLevel(2);
+    map->setTool(MapView::Tool::kHand);  // the view stays put while the served vessel sails on
+    QApplication::processEvents();
+    // the boat icon dropped west of the vessel, the dialog accepted: add_boat goes to the server,
+    // and the boat comes back in its `world` messages
+    const Sample v0 = w_->snapshot()->vessels.at(0).sample;
+    const QPoint at = (map->toScreen(v0.x_m, v0.y_m) + QPointF(-120, -40)).toPoint();
+    const Vec2 expect = map->toWorld(at);
+    onDialog<BoatDialog>([](BoatDialog* d) {
+      d->findChild<QDoubleSpinBox*>("length")->setValue(12.0);
+      d->findChild<QDoubleSpinBox*>("speed")->setValue(0.0);
+      d->accept();
+    });
+    dropIcon(map, w_->commandPanel()->boat_icon, at);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->boats.size() == 1), 5000);
+    const BoatView b = w_->snapshot()->boats[0];
+    QVERIFY(b.id.valid());
+    QVERIFY2(std::abs(b.state.x_m - expect.x) < 1e-6 && std::abs(b.state.y_m - expect.y) < 1e-6,
+             qPrintable(QString("boat at %1, %2; dropped at %3, %4").arg(b.state.x_m).arg(b.state.y_m).arg(expect.x).arg(expect.y)));
+    QCOMPARE(b.def.length_m, 12.0);
+    // drawn like the in-process boats: the hull's fill under its centre
+    const QPoint c = map->toScreen(b.state.x_m, b.state.y_m).toPoint();
+    QCOMPARE(map->grab().toImage().pixelColor(c), QColor(250, 140, 30));
+    QVERIFY(map->toolTipAt(c).startsWith("boat"));
+
+    // dragged with the mouse: move_boat goes out, the server's world has it where it was dropped
+    QCOMPARE(map->boatAt(c), 0);
+    QTest::mousePress(map, Qt::LeftButton, Qt::NoModifier, c);
+    QTest::mouseMove(map, c + QPoint(30, 10));
+    QTest::mouseMove(map, c + QPoint(60, 20));
+    QTest::mouseRelease(map, Qt::LeftButton, Qt::NoModifier, c + QPoint(60, 20));
+    const double s = map->scale();
+    const Vec2 moved{b.state.x_m - 20 / s, b.state.y_m + 60 / s};
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), std::abs(w_->snapshot()->boats.at(0).state.x_m - moved.x) < 1e-6 &&
+                                                 std::abs(w_->snapshot()->boats.at(0).state.y_m - moved.y) < 1e-6),
+                             5000);
+    QCOMPARE(w_->snapshot()->boats.size(), std::size_t{1});
+
+    // the shallow icon: add_shallow, then the served shallow (with its id) is drawn
+    const std::size_t shallows = w_->snapshot()->shallows.size();
+    const QPoint at2 = at + QPoint(0, 80);
+    const Vec2 expect2 = map->toWorld(at2);
+    onDialog<ShallowDialog>([](ShallowDialog* d) {
+      d->findChild<QDoubleSpinBox*>("depth")->setValue(0.3);
+      d->accept();
+    });
+    dropIcon(map, w_->commandPanel()->shallow_icon, at2);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->shallows.size() == shallows + 1), 5000);
+    const ShallowView sh = w_->snapshot()->shallows.back();
+    QVERIFY(sh.id.valid());
+    QCOMPARE(sh.def.depth_m, 0.3);
+    QVERIFY(std::abs(sh.def.x_m - expect2.x) < 1e-6 && std::abs(sh.def.y_m - expect2.y) < 1e-6);
+    QVERIFY(map->toolTipAt(map->toScreen(sh.def.x_m, sh.def.y_m)).startsWith("shallow"));
+    // the server reported each edit in its events
+    QTRY_VERIFY_WITH_TIMEOUT([&] {
+      w_->refresh();
+      int edits = 0;
+      for (const SimEvent& e : w_->snapshot()->events) edits += e.kind == "world_edit";
+      return edits >= 3;  // add_boat, move_boat (one or more), add_shallow
+    }(), 5000);
+  }
+
+  void theServedRunsFaultsAreListedNotMarked() {
+    // a server whose run jams the rudder at 10 deg from t = 1 s to 2 s
+    w_.reset();
+    server_.reset();
+    startServer({"--set", "faults=[{kind: rudder_jammed, t_s: 1, duration_s: 1, angle_deg: 10}]"});
+    QVERIFY(server_->ready());
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    const auto listed = [this](const QString& text) {
+      w_->refresh();
+      for (int i = 0; i < w_->eventList()->count(); ++i)
+        if (w_->eventList()->item(i)->text().contains(text)) return true;
+      return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(listed("fault_start rudder_jammed at 10 deg"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(listed("fault_end"), 10000);
+    // they came with where the vessel was; the map marks contacts only
+    const SnapshotPtr s = w_->snapshot();
+    const auto it = std::find_if(s->events.begin(), s->events.end(), [](const SimEvent& e) { return e.kind == "fault_start"; });
+    QVERIFY(it != s->events.end());
+    QVERIFY(std::abs(it->t_s - 1.0) < 1e-9);
+    QVERIFY(!isContact(*it));
+    QVERIFY(std::hypot(it->x_m, it->y_m) > 0.1);  // the vessel had left the origin
   }
 
   void killingTheServerShowsLostThenReconnects() {

@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/protocol/laser_codec.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "service_test_support.hpp"
@@ -257,6 +259,167 @@ TEST(MoveTo, GoesToTheInProcessNavigationAndIsCheckedLikeTheScenario) {
   auto land = c.readType("error");
   ASSERT_TRUE(land);
   EXPECT_EQ((*land)["field"], "wp2");
+}
+
+// the `world` topic: the whole world on subscribe, after every edit, and each simulated second
+TEST(WorldTopic, BoatsAndShallowsOnSubscribeAfterEditsAndEverySecond) {
+  TempDir tmp("world");
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  const json w = c.hello("viewer", "controller");
+  EXPECT_NE(std::find(w["topics"].begin(), w["topics"].end(), "world"), w["topics"].end());
+  c.send({{"type", "subscribe"}, {"topics", {"world"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto first = c.readType("world");
+  ASSERT_TRUE(first);
+  EXPECT_EQ((*first)["part"], 0);
+  EXPECT_EQ((*first)["parts"], 1);
+  EXPECT_EQ((*first)["boat_count"], 3);
+  ASSERT_EQ((*first)["boats"].size(), 3u);
+  ASSERT_EQ((*first)["shallows"].size(), 1u);
+  // the scenario's boats and shallow, field by field
+  const json& b2 = (*first)["boats"][2];
+  EXPECT_EQ(b2["x_m"], 40.0);
+  EXPECT_EQ(b2["y_m"], -25.0);
+  EXPECT_EQ(b2["heading_deg"], 180.0);
+  EXPECT_EQ(b2["speed_mps"], 1.0);
+  EXPECT_EQ(b2["length_m"], 10.0);
+  EXPECT_EQ(b2["width_m"], 3.0);
+  EXPECT_EQ(b2["height_m"], 1.5);
+  EXPECT_EQ(b2["draft_m"], 0.8);
+  const json& sh = (*first)["shallows"][0];
+  EXPECT_EQ(sh["y_m"], -10.0);
+  EXPECT_EQ(sh["length_m"], 6.0);
+  EXPECT_EQ(sh["depth_m"], 0.2);
+  const std::uint64_t seq0 = (*first)["seq"];
+
+  // an edit: the update follows the ack at once, with the new boat under the ack's id
+  c.send({{"type", "add_boat"}, {"x_m", -30}, {"y_m", 0}, {"heading_deg", 45}, {"speed_mps", 0}, {"length_m", 9}});
+  auto ack = c.readType("ack");
+  ASSERT_TRUE(ack);
+  const std::uint64_t id = (*ack)["id"];
+  auto after_add = c.readType("world", 2.0);
+  ASSERT_TRUE(after_add);
+  EXPECT_GT((*after_add)["seq"].get<std::uint64_t>(), seq0);
+  ASSERT_EQ((*after_add)["boats"].size(), 4u);
+  const json& added = (*after_add)["boats"][3];
+  EXPECT_EQ(added["id"], id);
+  EXPECT_EQ(added["x_m"], -30.0);
+  EXPECT_EQ(added["heading_deg"], 45.0);
+  EXPECT_EQ(added["length_m"], 9.0);
+  c.send({{"type", "move_boat"}, {"id", id}, {"x_m", -42.5}, {"y_m", 3.25}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto after_move = c.readType("world", 2.0);
+  ASSERT_TRUE(after_move);
+  EXPECT_EQ((*after_move)["boats"][3]["x_m"], -42.5);
+  EXPECT_EQ((*after_move)["boats"][3]["y_m"], 3.25);
+  c.send({{"type", "add_shallow"}, {"x_m", -20}, {"y_m", -20}, {"axis_deg", 30}, {"length_m", 8}, {"width_m", 3}, {"depth_m", 0.3}});
+  const std::uint64_t sid = (*c.readType("ack"))["id"];
+  auto after_shallow = c.readType("world", 2.0);
+  ASSERT_TRUE(after_shallow);
+  ASSERT_EQ((*after_shallow)["shallows"].size(), 2u);
+  EXPECT_EQ((*after_shallow)["shallows"][1]["id"], sid);
+  EXPECT_NEAR((*after_shallow)["shallows"][1]["axis_deg"].get<double>(), 30.0, 1e-12);
+  c.send({{"type", "remove_boat"}, {"id", id}});
+  ASSERT_TRUE(c.readType("ack"));
+  auto after_remove = c.readType("world", 2.0);
+  ASSERT_TRUE(after_remove);
+  EXPECT_EQ((*after_remove)["boats"].size(), 3u);
+
+  // one simulated second of lockstep (20 control periods): one periodic update; the moving boat sailed 1 m south
+  c.send({{"type", "step"}, {"count", 20}});
+  auto periodic = c.readType("world", 5.0);
+  ASSERT_TRUE(periodic);
+  EXPECT_NEAR((*periodic)["t_s"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR((*periodic)["boats"][2]["x_m"].get<double>(), 39.0, 1e-9);
+  EXPECT_NEAR((*periodic)["boats"][2]["y_m"].get<double>(), -25.0, 1e-9);
+  // and none in between: the next comes with the next second
+  c.send({{"type", "step"}, {"count", 19}});
+  c.send({{"type", "ping"}, {"id", "barrier"}});
+  for (auto m = c.read(); m; m = c.read()) {
+    EXPECT_NE((*m)["type"], "world");
+    if ((*m)["type"] == "pong") break;
+  }
+}
+
+// the run's own events (here a fault's start and end) go to `events` subscribers with where and what
+TEST(RunEvents, FaultsArePublishedWithWhereAndWhat) {
+  TempDir tmp("runevents");
+  const Scenario sc = parseScenario(R"(name: run-events
+duration_s: 10
+world: {map: none}
+vessel:
+  name: v
+  initial: {x_m: 3, y_m: -2}
+  control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}
+faults:
+  - {kind: rudder_jammed, t_s: 0.5, duration_s: 0.25, angle_deg: 10}
+)", "<test>");
+  ServedScenario server(sc, lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  c.hello("watcher", "controller");
+  c.send({{"type", "subscribe"}, {"topics", {"events", "state"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  c.send({{"type", "step"}, {"count", 20}});
+  auto start = c.readType("events");
+  ASSERT_TRUE(start);
+  // the state at the end of the same control period (0.5 -> 0.55 s): the event came before it
+  auto state = c.readType("state");
+  ASSERT_TRUE(state);
+  EXPECT_NEAR((*state)["t_s"].get<double>(), 0.55, 1e-9);
+  EXPECT_EQ((*start)["kind"], "fault_start");
+  EXPECT_NEAR((*start)["t_s"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ((*start)["vessel"], 0);
+  EXPECT_EQ((*start)["other"], "rudder_jammed at 10 deg");
+  // where the vessel was (the automatic current has moved it from its start at 3, -2)
+  EXPECT_NEAR((*start)["x_m"].get<double>(), (*state)["x_m"].get<double>(), 0.05);
+  EXPECT_NEAR((*start)["y_m"].get<double>(), (*state)["y_m"].get<double>(), 0.05);
+  auto end = c.readType("events");
+  ASSERT_TRUE(end);
+  EXPECT_EQ((*end)["kind"], "fault_end");
+  EXPECT_NEAR((*end)["t_s"].get<double>(), 0.75, 1e-9);
+}
+
+// a world larger than one line: the parts come in order, each under the line limit, and add up
+TEST(WorldTopic, AWorldOfTwoThousandBoatsComesInPartsThatAddUp) {
+  TempDir tmp("worldparts");
+  std::string yaml = "name: many-boats\nduration_s: 10\nworld:\n  map: none\n  boats:\n";
+  for (int i = 0; i < 2000; ++i)
+    yaml += "    - {x_m: " + std::to_string(100 + 12 * (i % 50)) + ".125, y_m: " + std::to_string(-300 + 12 * (i / 50)) +
+            ".5, heading_deg: " + std::to_string(i % 360) + ", speed_mps: 1.25}\n";
+  yaml += "vessel: {name: v, control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}}\n";
+  ServedScenario server(parseScenario(yaml, "<test>"), lockstep(), tmp.path / "run");
+  LineClient c(server.endpoint("unix:"));
+  c.hello("viewer", "controller");
+  c.send({{"type", "subscribe"}, {"topics", {"world"}}});
+  ASSERT_TRUE(c.readType("ack"));
+  c.send({{"type", "step"}, {"count", 20}});  // and the update of t = 1 s
+  protocol::WorldAssembler assembler;
+  std::vector<protocol::WorldReport> updates;
+  std::size_t parts = 0, next = 0;
+  while (updates.size() < 2) {
+    auto line = c.readLine(5.0);
+    ASSERT_TRUE(line);
+    EXPECT_LE(line->size(), protocol::kMaxLineBytes);
+    auto part = protocol::decodeWorldPart(*line);
+    ASSERT_TRUE(part) << line->substr(0, 80);
+    EXPECT_EQ(part->part, next);  // in order, none left out
+    next = part->part + 1 == part->parts ? 0 : next + 1;
+    ++parts;
+    if (auto whole = assembler.feed(std::move(*part))) updates.push_back(std::move(*whole));
+  }
+  EXPECT_GT(parts, 2u * 2u);  // 2000 boats do not fit one line
+  ASSERT_EQ(updates[0].boats.size(), 2000u);
+  EXPECT_EQ(updates[0].t_s, 0.0);
+  EXPECT_EQ(updates[0].boats[1999].now.x_m, 100 + 12 * 49 + 0.125);
+  EXPECT_EQ(updates[0].boats[1999].now.y_m, -300 + 12 * 39 + 0.5);
+  ASSERT_EQ(updates[1].boats.size(), 2000u);
+  EXPECT_NEAR(updates[1].t_s, 1.0, 1e-9);
+  EXPECT_GT(updates[1].seq, updates[0].seq);
+  // one second at 1.25 m/s along its heading
+  const BoatDef& b = updates[1].boats[90].now;
+  EXPECT_NEAR(b.x_m - updates[0].boats[90].now.x_m, 1.25 * std::cos(b.heading_rad), 1e-9);
+  EXPECT_NEAR(b.y_m - updates[0].boats[90].now.y_m, 1.25 * std::sin(b.heading_rad), 1e-9);
 }
 
 }  // namespace
