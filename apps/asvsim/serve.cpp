@@ -41,12 +41,15 @@ struct ServeArgs {
   std::vector<std::string> overrides;
   // adapters (issue 7)
   std::vector<std::string> nmea;
-  double nmea_gps_hz = 1.0, nmea_heading_hz = 10.0, nmea_wind_hz = 1.0, nmea_depth_hz = 1.0, nmea_ais_hz = 0.0;
+  double nmea_gps_hz = 1.0, nmea_heading_hz = 10.0, nmea_wind_hz = 1.0, nmea_depth_hz = 1.0, nmea_ais_hz = 0.0, nmea_ais_static_s = 30.0;
   std::size_t nmea_vessel = 0;
   double nmea_epoch = -1.0;
   std::vector<std::string> can;
   std::string can_config;
   double can_timeout_s = -1.0;
+  std::vector<std::size_t> can_vessel;
+  double can_state_hz = -1.0;
+  std::size_t ardupilot_vessel = 0;
   std::string ardupilot;
   double ardupilot_rate = 1200.0;
   std::string ardupilot_mode = "skid";
@@ -127,7 +130,10 @@ CLI::App* addServeCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
   serve->add_option("--nmea-depth-hz", a.nmea_depth_hz, "DPT rate [Hz] (0: off)")
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
-  serve->add_option("--nmea-ais-hz", a.nmea_ais_hz, "AIS !AIVDM type 1 rate for the boats [Hz] (0: off)")
+  serve->add_option("--nmea-ais-hz", a.nmea_ais_hz, "AIS !AIVDM message 1 (position) rate for the boats [Hz] (0: off)")
+      ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
+  serve->add_option("--nmea-ais-static-s", a.nmea_ais_static_s,
+                    "AIS message 5 (boat name, dimensions, draught) every this many simulated seconds (0: off)")
       ->check(CLI::NonNegativeNumber)->capture_default_str()->group("Adapters");
   serve->add_option("--nmea-vessel", a.nmea_vessel, "Index of the vessel whose sensors NMEA reports")
       ->capture_default_str()->group("Adapters");
@@ -141,6 +147,11 @@ CLI::App* addServeCommand(CLI::App& app) {
   serve->add_option("--can-config", a.can_config, "CAN frame layout override (YAML, docs/can.md)")->group("Adapters");
   serve->add_option("--can-timeout", a.can_timeout_s, "Commands older than this stop the motors [s]")
       ->check(CLI::PositiveNumber)->group("Adapters");
+  serve->add_option("--can-vessel", a.can_vessel,
+                    "Vessel index on the bus (repeatable: the i-th applies to the i-th --can; default: the layout's, 0)")
+      ->allow_extra_args(false)->group("Adapters");
+  serve->add_option("--can-state-hz", a.can_state_hz, "State frames per simulated second (0: every control period; default 20)")
+      ->check(CLI::NonNegativeNumber)->group("Adapters");
   // ArduPilot SITL JSON backend (docs/ardupilot.md)
   serve->add_option("--ardupilot", a.ardupilot, "ArduPilot SITL JSON backend: udp://HOST:PORT (implies --clock lockstep)")
       ->type_name("URL")->group("Adapters");
@@ -155,6 +166,8 @@ CLI::App* addServeCommand(CLI::App& app) {
       ->delimiter(',')->expected(3)->group("Adapters");
   serve->add_option("--ardupilot-reverse", a.ardupilot_reverse, "Reverse outputs: left,right,throttle,steering")
       ->delimiter(',')->check(CLI::IsMember({"left", "right", "throttle", "steering"}))->group("Adapters");
+  serve->add_option("--ardupilot-vessel", a.ardupilot_vessel, "Vessel index ArduPilot drives")
+      ->capture_default_str()->group("Adapters");
   serve->add_option("--ardupilot-max-rpm", a.ardupilot_max_rpm, "Propeller speed at full throttle [rpm]")
       ->check(CLI::PositiveNumber)->capture_default_str()->group("Adapters");
   serve->add_option("--ardupilot-max-rudder", a.ardupilot_max_rudder, "Rudder at full steering [deg]")
@@ -194,18 +207,28 @@ int runServeCommand(int argc, char** argv) {
     nopt.wind_hz = a.nmea_wind_hz;
     nopt.depth_hz = a.nmea_depth_hz;
     nopt.ais_hz = a.nmea_ais_hz;
+    nopt.ais_static_s = a.nmea_ais_static_s;
     if (a.nmea_epoch >= 0.0) nopt.epoch_unix_s = a.nmea_epoch;
     nopt.bind_any = a.bind_any;
     for (const std::string& n : a.nmea) opt.adapters.push_back(nmea::makeNmeaAdapter(nmea::parseNmeaEndpoint(n), nopt));
     if (!a.can.empty()) {
       can::CanLayout layout = a.can_config.empty() ? can::defaultCanLayout() : can::loadCanLayout(a.can_config);
       if (a.can_timeout_s > 0.0) layout.command_timeout_s = a.can_timeout_s;
-      for (const std::string& c : a.can) opt.adapters.push_back(can::makeCanAdapter(can::parseCanEndpoint(c), layout));
+      if (a.can_state_hz >= 0.0) layout.state_hz = a.can_state_hz;
+      if (a.can_vessel.size() > a.can.size())
+        throw service::ServiceError("--can-vessel: " + std::to_string(a.can_vessel.size()) + " given for " +
+                                    std::to_string(a.can.size()) + " --can bus(es)");
+      for (std::size_t i = 0; i < a.can.size(); ++i) {
+        can::CanLayout l = layout;
+        if (i < a.can_vessel.size()) l.vessel = a.can_vessel[i];
+        opt.adapters.push_back(can::makeCanAdapter(can::parseCanEndpoint(a.can[i]), l));
+      }
     }
     if (!a.ardupilot.empty()) {
       ardupilot::ArduPilotOptions ao;
       ardupilot::parseArduPilotEndpoint(a.ardupilot, ao);
       ao.bind_any = a.bind_any;
+      ao.vessel = a.ardupilot_vessel;
       ardupilot::PwmMapping& m = ao.mapping;
       m.mode = a.ardupilot_mode == "skid" ? ardupilot::PwmMapping::Mode::kSkidSteer
                                           : ardupilot::PwmMapping::Mode::kThrottleSteering;

@@ -161,6 +161,14 @@ TEST(ArduPilotSitl, LockStepRepliesAndSkidSteering) {
   bad[0] ^= 0xFF;
   sitl.sendRaw(bad);
   EXPECT_FALSE(sitl.recv(200));
+  ardupilot::ServoPacket p32;
+  p32.channels = 32;
+  std::vector<std::uint8_t> mismatch = ardupilot::encodeServoPacket(p32);  // 72 bytes ...
+  ASSERT_EQ(mismatch.size(), ardupilot::kPacket32Bytes);
+  mismatch[0] = ardupilot::kMagic16 & 0xFF;  // ... with the 16-channel magic
+  mismatch[1] = ardupilot::kMagic16 >> 8;
+  sitl.sendRaw(mismatch);
+  EXPECT_FALSE(sitl.recv(200));
   sitl.sendRaw(std::vector<std::uint8_t>(13, 0));
   EXPECT_FALSE(sitl.recv(200));
 
@@ -178,10 +186,157 @@ TEST(ArduPilotSitl, LockStepRepliesAndSkidSteering) {
   ASSERT_TRUE(peers) << "no peers message";
   const json& a = (*peers)["adapters"][0];
   EXPECT_EQ(a["kind"], "ardupilot");
-  EXPECT_EQ(a["drops"], 2);
+  EXPECT_EQ(a["drops"], 3);
+  // the latest drop in words (it is also logged)
+  EXPECT_EQ(a["last_error"].get<std::string>().rfind(
+                "13-byte datagram from 127.0.0.1 dropped: expected 40 (16 channels) or 72 (32 channels) bytes", 0),
+            0u)
+      << a.dump();
   EXPECT_EQ(a["rx"].get<std::uint64_t>(), k + 2);  // every frame, the resend and the restart frame
   EXPECT_EQ(a["peers"].size(), 1u);
   EXPECT_TRUE(a["up"].get<bool>());
+}
+
+// SITL restarted (its frame count went back): the whole run starts over, so
+// the same frames after the restart get the same replies, value for value,
+// the other vessel (its autopilot's integrators) ends where it ended the
+// first time, and a world edit made at run time is undone. The time series so
+// far is kept as timeseries.reset-1.csv.
+TEST(ArduPilotSitl, RestartPutsTheWholeRunBack) {
+  TempDir tmp("ardupilot_restart");
+  const fs::path yaml = tmp.path / "restart.yaml";
+  std::ofstream(yaml) << R"(name: restart
+duration_s: 60
+seed: 7
+world:
+  map: none
+  boats: [{x_m: 40, y_m: -20, heading_deg: 90, speed_mps: 1.5}]
+vessels:
+  - name: sitl
+    initial: {x_m: 0, y_m: 0, heading_deg: 0}
+    control: {mode: autopilot, heading_deg: 0, speed_mps: 0}
+  - name: other
+    initial: {x_m: 0, y_m: 30, heading_deg: 0}
+    control: {mode: autopilot, heading_deg: 60, speed_mps: 1.2}
+    sensors: {gps: {rate_hz: 5, position_std_m: 2}}
+environment:
+  current: {mode: manual, speed_kn: 0, toward_deg: 0}
+  wind: {mode: manual, speed_kn: 0, from_deg: 0}
+  waves: {mode: off}
+)";
+  Scenario sc = loadScenario(yaml.string());
+  ardupilot::prepareScenarioForArduPilot(sc, 1200.0);
+  const std::uint16_t port = freeLoopbackPort(SOCK_DGRAM);
+  ardupilot::ArduPilotOptions ao;
+  ardupilot::parseArduPilotEndpoint("udp://127.0.0.1:" + std::to_string(port), ao);
+  service::ServiceOptions opt;
+  opt.clock = service::ClockMode::kLockstep;
+  opt.listen.push_back(service::parseListenAddress("tcp:127.0.0.1:0"));
+  opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+  const fs::path run = tmp.path / "run";
+  ServedScenario served(sc, opt, run);
+  Sitl sitl(port);
+  LineClient c(served.endpoint("tcp:"));
+  c.hello("observer", "observer");
+  // vessel 1's state right now (a new `state` subscriber gets the present value at once)
+  const auto otherState = [&] {
+    c.send(json{{"type", "subscribe"}, {"topics", {"state"}}});
+    std::optional<json> m;
+    for (int i = 0; i < 4; ++i) {
+      m = c.readType("state");
+      if (m && (*m)["vessel"] == 1) break;
+    }
+    c.send(json{{"type", "unsubscribe"}, {"topics", {"state"}}});
+    c.readType("ack");
+    return m.value_or(json());
+  };
+
+  // a flight: ahead, then a turn; a world edit on the way (manual wind), and the raw replies
+  const int n = 2400;
+  const auto fly = [&](std::vector<SitlState>& out, bool edit) {
+    for (int k = 0; k < n; ++k) {
+      out.push_back(sitl.frame(static_cast<std::uint32_t>(k), 2000, k < n / 2 ? 2000 : 1500));
+      if (edit && k == n / 2) {
+        c.send(json{{"type", "set_wind"}, {"mode", "manual"}, {"speed_kn", 15}, {"from_deg", 90}});
+        ASSERT_TRUE(c.readType("ack"));
+      }
+    }
+  };
+  const auto windKn = [&] {
+    c.send(json{{"type", "subscribe"}, {"topics", {"environment"}}});
+    const auto e = c.readType("environment");
+    c.send(json{{"type", "unsubscribe"}, {"topics", {"environment"}}});
+    c.readType("ack");
+    return e ? (*e)["wind"]["speed_kn"].get<double>() : -1.0;
+  };
+  std::vector<SitlState> first, second;
+  fly(first, true);
+  EXPECT_NEAR(windKn(), 15.0, 1e-9);
+  const json other_first = otherState();
+  ASSERT_TRUE(other_first.contains("x_m")) << other_first.dump();
+  // the run went on: the other vessel moved, the wind was set
+  EXPECT_GT(std::hypot(other_first["x_m"].get<double>(), other_first["y_m"].get<double>() - 30.0), 0.5);
+
+  fly(second, false);  // frame count back to 0: SITL restarted
+  const json other_second = otherState();
+  EXPECT_NEAR(windKn(), 0.0, 1e-9);  // the run-time wind edit is undone with the reset
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    ASSERT_TRUE(second[k].ok) << k;
+    ASSERT_EQ(first[k].timestamp, second[k].timestamp) << k;
+    ASSERT_EQ(first[k].pos[0], second[k].pos[0]) << k;
+    ASSERT_EQ(first[k].pos[1], second[k].pos[1]) << k;
+    ASSERT_EQ(first[k].att[2], second[k].att[2]) << k;
+    ASSERT_EQ(first[k].accel[0], second[k].accel[0]) << k;
+    ASSERT_EQ(first[k].gyro[0], second[k].gyro[0]) << k;
+  }
+  // the other vessel (autopilot, noisy GPS) is exactly where it was after the first flight
+  for (const char* key : {"t_s", "x_m", "y_m", "heading_deg", "u_mps", "r_dps", "rudder_deg", "nl_rpm"})
+    EXPECT_EQ(other_first[key], other_second[key]) << key;
+
+  c.send(json{{"type", "subscribe"}, {"topics", {"status"}}});
+  const auto peers = c.readType("peers");
+  ASSERT_TRUE(peers);
+  EXPECT_NE((*peers)["adapters"][0]["last_error"].get<std::string>().find("SITL restarted 1 time"), std::string::npos)
+      << peers->dump();
+  ::kill(served.pid(), SIGTERM);
+  ASSERT_TRUE(served.waitExit(10.0));
+  const json sum = served.summary();
+  EXPECT_EQ(sum["resets"], 1);
+  int restarts = 0, resets = 0;
+  for (const json& e : sum["events"]) {
+    if (e["kind"] == "ardupilot_restart") ++restarts;
+    if (e["kind"] == "reset") ++resets;
+  }
+  EXPECT_EQ(restarts, 1);
+  EXPECT_EQ(resets, 1);
+  // the time series before the restart is kept beside the new one; both cover one flight
+  const auto before = readTimeseriesByMs(run / "timeseries.reset-1.csv");
+  const auto after = readTimeseriesByMs(run / "timeseries.csv");
+  ASSERT_FALSE(before.empty());
+  ASSERT_FALSE(after.empty());
+  EXPECT_EQ(before.begin()->first, 0);
+  EXPECT_EQ(after.begin()->first, 0);
+  EXPECT_EQ(before.rbegin()->first, std::llround(n * 1000.0 / 1200.0));
+  EXPECT_EQ(after.rbegin()->first, std::llround(n * 1000.0 / 1200.0));
+  EXPECT_EQ(before.rbegin()->second.at("x_m"), after.rbegin()->second.at("x_m"));
+}
+
+// One vessel, one commanding adapter: CAN and ArduPilot on the same vessel is a
+// bad configuration (exit code 2, naming both), not a tug of war.
+TEST(ArduPilotCli, TwoAdaptersOnOneVesselAreRefused) {
+  TempDir tmp("ardupilot_cli");
+  const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
+  const fs::path err = tmp.path / "err.txt";
+  const std::string port = std::to_string(freeLoopbackPort(SOCK_DGRAM));
+  const int st = std::system((std::string(ASVSIM_CLI) + " serve " + scen + " --duration 1 --max-wall 10 --run-dir " +
+                              (tmp.path / "run").string() + " --can virtualcan:can0 --ardupilot udp://127.0.0.1:" + port +
+                              " 2>" + err.string() + " >/dev/null")
+                                 .c_str());
+  ASSERT_TRUE(WIFEXITED(st));
+  EXPECT_EQ(WEXITSTATUS(st), 2);
+  EXPECT_NE(slurp(err).find("would both command vessel 0 (hydronet)"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("--ardupilot-vessel"), std::string::npos) << slurp(err);
 }
 
 }  // namespace

@@ -7,7 +7,9 @@
 // The navigation sends rudder/rpm frames and the vessel turns to starboard;
 // the state frames, decoded with docs/asvsim.dbc, equal the simulated state
 // of the same instant (timeseries.csv, by the t_ms signal); when the commands
-// stop, the command timeout stops the motors; bad frames are counted.
+// stop, the command timeout stops the motors; bad frames (another id, the
+// command id with a wrong length or in the 29-bit format) are counted and
+// logged.
 
 #include <gtest/gtest.h>
 
@@ -92,6 +94,9 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   ASSERT_FALSE(states.empty()) << slurp(log);
   bus->writeFrame(frame(0x123, can::Payload(8, 0)));        // someone else's id
   bus->writeFrame(frame(cmd->id, can::Payload(5, 0)));      // the command id with a wrong length
+  QCanBusFrame ext = frame(cmd->id, can::Payload(8, 0));    // the command id in the 29-bit format
+  ext.setExtendedFrameFormat(true);
+  bus->writeFrame(ext);
   const can::Payload go = can::encodeFrame(*cmd, {{"rudder_deg", 20.0}, {"nl_rpm", 600.0}, {"nr_rpm", 600.0}});
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(4);
   int sent = 0;
@@ -116,7 +121,12 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   ASSERT_TRUE(sum.contains("adapters")) << sum.dump();
   const json& ad = sum["adapters"][0];
   EXPECT_EQ(ad["kind"], "can");
-  EXPECT_EQ(ad["drops"], 2) << ad.dump();
+  EXPECT_EQ(ad["drops"], 3) << ad.dump();
+  // each drop is logged with the frame's id, length and why
+  const std::string serve_log = slurp(log);
+  EXPECT_NE(serve_log.find("frame id 0x123 with 8 bytes dropped: not the command id (1 so far)"), std::string::npos) << serve_log;
+  EXPECT_NE(serve_log.find("frame id 0x100 with 5 bytes dropped: wrong length (2 so far)"), std::string::npos) << serve_log;
+  EXPECT_NE(serve_log.find("frame id 0x100 with 8 bytes dropped: not the command id (3 so far)"), std::string::npos) << serve_log;
   EXPECT_GE(ad["rx"].get<int>(), sent - 5) << ad.dump();
   EXPECT_GE(ad["tx"].get<int>(), 3 * 150);
 
@@ -153,6 +163,99 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   EXPECT_NEAR(last.at("nr_rpm"), 0.0, 1.0);
   EXPECT_NEAR(last.at("rudder_deg"), 0.0, 1e-6);
   EXPECT_NE(slurp(log).find("command_timeout"), std::string::npos) << slurp(log);
+}
+
+// (Each TEST here needs its own process — Qt's virtualcan plugin keeps its bus
+// client per process — as ctest runs them: one process per test.)
+// A `can_node_silent` scenario fault (docs/scenarios.md, Faults): from t = 2 s
+// for 1.5 s the simulator's CAN node neither sends its state frames nor takes
+// the navigation's commands (direction both). The navigation keeps sending;
+// on the bus the state frames stop and come back, the vessel's command times
+// out and resumes, and the event log has the fault's start and end around it.
+TEST(CanVirtualcan, NodeSilentFaultStopsStateFramesAndCommands) {
+  int argc = 1;
+  char name[] = "can_virtualcan_test";
+  char* argv[] = {name, nullptr};
+  QCoreApplication app(argc, argv);
+  if (!QCanBus::instance()->plugins().contains("virtualcan")) GTEST_SKIP() << "no virtualcan plugin";
+  const auto dbc = readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
+  const can::FrameLayout* cmd = findFrame(dbc, 0x100);
+  const can::FrameLayout* att = findFrame(dbc, 0x202);
+  ASSERT_TRUE(cmd && att);
+  const std::string url = "tcp://127.0.0.1:" + std::to_string(freeLoopbackPort(SOCK_STREAM)) + "/can0";
+  QString err;
+  std::unique_ptr<QCanBusDevice> bus(QCanBus::instance()->createDevice("virtualcan", QString::fromStdString(url), &err));
+  ASSERT_TRUE(bus) << err.toStdString();
+  ASSERT_TRUE(bus->connectDevice());
+  for (int i = 0; i < 400 && bus->state() != QCanBusDevice::ConnectedState; ++i) pump(0.005);
+  ASSERT_EQ(bus->state(), QCanBusDevice::ConnectedState);
+  std::vector<long long> state_ms;  // t_ms of every attitude frame
+  QObject::connect(bus.get(), &QCanBusDevice::framesReceived, [&] {
+    for (const QCanBusFrame& f : bus->readAllFrames()) {
+      if (f.frameId() != att->id) continue;
+      const QByteArray b = f.payload();
+      state_ms.push_back(std::llround(can::decodeSignal(*att->find("t_ms"), can::Payload(b.begin(), b.end()))));
+    }
+  });
+
+  TempDir tmp("can_silent");
+  const fs::path run = tmp.path / "run";
+  const fs::path log = tmp.path / "serve.log";
+  const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
+    ::execl(ASVSIM_CLI, ASVSIM_CLI, "serve", scen.c_str(), "--can", ("virtualcan:" + url).c_str(), "--duration", "6",
+            "--max-wall", "40", "--can-timeout", "0.5", "--run-dir", run.c_str(), "--set",
+            "faults=[{kind: can_node_silent, t_s: 2, duration_s: 1.5, direction: both}]", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  for (int i = 0; i < 1000 && state_ms.empty(); ++i) pump(0.01);
+  ASSERT_FALSE(state_ms.empty()) << slurp(log);
+  // the navigation sends 600/600 rpm at 20 Hz until the run ends
+  const can::Payload go = can::encodeFrame(*cmd, {{"rudder_deg", 0.0}, {"nl_rpm", 600.0}, {"nr_rpm", 600.0}});
+  int status = 0;
+  for (int i = 0; i < 2000 && ::waitpid(pid, &status, WNOHANG) != pid; ++i) {
+    bus->writeFrame(frame(cmd->id, go));
+    pump(0.05);
+  }
+  if (::waitpid(pid, &status, WNOHANG) == 0) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  bus->disconnectDevice();
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
+
+  // no state frame while the node is silent (the fault starts with the period after t = 2.00 and ends with
+  // the period after t = 3.50), and frames on both sides of the gap
+  int before = 0, during = 0, after = 0;
+  for (const long long t : state_ms) {
+    if (t <= 2000) ++before;
+    else if (t < 3550) ++during;
+    else ++after;
+  }
+  EXPECT_GT(before, 10);
+  EXPECT_EQ(during, 0);
+  EXPECT_GT(after, 10);
+  // the deaf node timed the commands out (motors 0) and took them again after the fault
+  const auto rows = readTimeseriesByMs(run / "timeseries.csv");
+  EXPECT_NEAR(rows.at(1800).at("nl_rpm"), 600.0, 1.0);
+  EXPECT_NEAR(rows.at(3300).at("nl_rpm"), 0.0, 1.0);
+  EXPECT_NEAR(rows.at(5000).at("nl_rpm"), 600.0, 1.0);
+  // the event log, in order
+  const json sum = json::parse(slurp(run / "summary.json"));
+  std::vector<std::string> kinds;
+  for (const json& e : sum["events"]) {
+    const std::string k = e["kind"];
+    if (k == "fault_start" || k == "fault_end") {
+      EXPECT_EQ(e["detail"].get<std::string>().rfind("can_node_silent both", 0), 0u) << e.dump();
+      EXPECT_EQ(e["vessel"], 0);
+    }
+    if (k == "fault_start" || k == "fault_end" || k == "command_timeout" || k == "command_resumed") kinds.push_back(k);
+  }
+  EXPECT_EQ(kinds, (std::vector<std::string>{"fault_start", "command_timeout", "fault_end", "command_resumed"}));
+  EXPECT_NE(slurp(log).find("can_node_silent fault over: 90 state frames not sent"), std::string::npos) << slurp(log);
 }
 
 TEST(CanCli, BadBusAndLayoutAreBadFlags) {

@@ -100,5 +100,61 @@ TEST(Ais, ArmouringCoversTheWholeAlphabet) {
   EXPECT_EQ(field(aisBits(payload), 8, 30), 0x3FFFFFFFu);
 }
 
+// message 5, read back field by field at the offsets of ITU-R M.1371-5 table 48
+std::string text6(const std::string& bits, std::size_t from, std::size_t chars) {
+  std::string out;
+  for (std::size_t i = 0; i < chars; ++i) {
+    const unsigned v = field(bits, from + 6 * i, 6);
+    out.push_back(static_cast<char>(v < 32 ? v + 64 : v));
+  }
+  return out;
+}
+
+TEST(Ais, Type5StaticDataLayout) {
+  AisStatic st;
+  st.mmsi = 247990003;
+  st.name = "asvsim boat 3";  // lower case is raised
+  st.call_sign = "IABC";
+  aisDimensions(12.4, 4.0, st);
+  EXPECT_EQ(st.to_bow_m, 6);
+  EXPECT_EQ(st.to_stern_m, 6);
+  EXPECT_EQ(st.to_port_m, 2);
+  EXPECT_EQ(st.to_starboard_m, 2);
+  aisDimensions(7.0, 2.5, st);  // odd sizes: bow + stern = 7, port + starboard = 3 (2.5 rounds to 3)
+  EXPECT_EQ(st.to_bow_m + st.to_stern_m, 7);
+  EXPECT_EQ(st.to_port_m + st.to_starboard_m, 3);
+  st.draught_m = 0.6;
+  st.destination = "LIVORNO";
+  int fill = -1;
+  const std::string payload = aisStaticPayload(st, &fill);
+  EXPECT_EQ(payload.size(), 71u);
+  EXPECT_EQ(fill, 2);
+  const std::string b = aisBits(payload).substr(0, 424);
+  EXPECT_EQ(field(b, 0, 6), 5u);
+  EXPECT_EQ(field(b, 8, 30), 247990003u);
+  EXPECT_EQ(field(b, 40, 30), 0u);  // IMO not available
+  EXPECT_EQ(text6(b, 70, 7), "IABC@@@");
+  EXPECT_EQ(text6(b, 112, 20), "ASVSIM BOAT 3@@@@@@@");
+  EXPECT_EQ(field(b, 240, 9) + field(b, 249, 9), 7u);
+  EXPECT_EQ(field(b, 258, 6) + field(b, 264, 6), 3u);
+  EXPECT_EQ(field(b, 270, 4), 1u);   // GPS
+  EXPECT_EQ(field(b, 283, 5), 24u);  // ETA hour not available
+  EXPECT_EQ(field(b, 288, 6), 60u);  // ETA minute not available
+  EXPECT_EQ(field(b, 294, 8), 6u);   // draught 0.6 m in 0.1 m
+  EXPECT_EQ(text6(b, 302, 20), "LIVORNO@@@@@@@@@@@@@");
+  EXPECT_EQ(field(b, 422, 1), 1u);   // DTE not available
+  // two sentences, each under 82 characters, the fill bits on the last
+  const auto lines = aivdmStatic(st, 3);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0].substr(0, 15), "!AIVDM,2,1,3,A,");
+  EXPECT_EQ(lines[1].substr(0, 15), "!AIVDM,2,2,3,A,");
+  for (const auto& l : lines) {
+    EXPECT_TRUE(checksumValid(l)) << l;
+    EXPECT_LE(l.size(), 82u) << l;
+  }
+  EXPECT_NE(lines[0].find(",0*"), std::string::npos);
+  EXPECT_NE(lines[1].find(",2*"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace asvsim::nmea

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <map>
@@ -214,14 +215,16 @@ TEST(NmeaTcp, ListenerClientsGetValidSentencesAtTheirRates) {
     EXPECT_TRUE(nmea::checksumValid(l)) << l;
   }
   // t = 0.05 (the first period), then on the multiples of each period up to t = 2:
-  // GPS at 1 Hz, HDT at 10 Hz, MWV (relative + true) at 1 Hz, DPT 1 Hz, AIS 1 Hz (one boat)
+  // GPS at 1 Hz, HDT at 10 Hz, MWV (relative + true) at 1 Hz, DPT 1 Hz, AIS 1 Hz (one boat: message 1 three
+  // times, and message 5, two sentences, once: every 30 s from the first period)
   EXPECT_EQ(count["GGA"], 3) << all;
   EXPECT_EQ(count["RMC"], 3);
   EXPECT_EQ(count["VTG"], 3);
   EXPECT_EQ(count["HDT"], 21);
   EXPECT_EQ(count["MWV"], 6);
   EXPECT_EQ(count["DPT"], 3);
-  EXPECT_EQ(count["VDM"], 3);
+  EXPECT_EQ(count["VDM"], 5);
+  EXPECT_EQ(count["VDM"], static_cast<int>(std::count(all.begin(), all.end(), '!')));
   EXPECT_NE(all.find("$GPGGA,221321.00,"), std::string::npos) << all;  // epoch + 1 s
   EXPECT_GT(lines, 0);
 }

@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "asvsim/core/time.hpp"
 
@@ -22,10 +23,15 @@ enum class FaultKind {
   kSensorFrozen,    ///< the sensor keeps reporting, but each reading repeats the last one
   kGpsNoiseBurst,   ///< the GPS position gets extra noise (`extra_std_m` per axis)
   kLaserNoData,     ///< the laser keeps scanning, every beam reads its maximum range
+  kCanNodeSilent,   ///< the simulator's CAN node (--can, docs/can.md) sends no state frames and/or ignores commands
 };
 
 enum class FaultPropeller { kLeft, kRight };
 enum class FaultSensor { kLaser, kSonar, kGps, kCompass, kDepth };
+/// can_node_silent: which way the node is silent. kTx: it stops sending its
+/// state frames (a dead transmitter); kRx: it ignores the command frames (so
+/// the command timeout stops the motors); kBoth: both.
+enum class FaultCanDirection { kTx, kRx, kBoth };
 
 /// One scheduled fault. Loaded from the scenario; immutable during the run.
 struct FaultDef {
@@ -38,6 +44,7 @@ struct FaultDef {
   std::optional<double> angle_rad;                ///< rudder_jammed: at this angle; default: its angle at the start
   FaultSensor sensor = FaultSensor::kGps;         ///< sensor_dropout, sensor_frozen
   double extra_std_m = 0.0;                       ///< gps_noise_burst: added position noise per axis [m]
+  FaultCanDirection can_direction = FaultCanDirection::kTx;  ///< can_node_silent
 };
 
 /// Where one fault is in its life, written by the step.
@@ -47,10 +54,19 @@ struct FaultState {
   double held = 0.0;  ///< propeller_stuck: the rpm; rudder_jammed: the angle [rad]
 };
 
+/// What the can_node_silent faults active on `vessel` ask of a CAN adapter
+/// now (the core schedules and logs them; only the adapter acts on them).
+struct CanNodeFaults {
+  bool tx_silent = false;  ///< send no state frames
+  bool rx_deaf = false;    ///< ignore command frames
+};
+CanNodeFaults activeCanNodeFaults(const std::vector<FaultDef>& defs, const std::vector<FaultState>& states,
+                                  std::size_t vessel);
+
 /// The scenario word for a kind ("propeller_stuck") and for a sensor ("gps").
 const char* faultKindName(FaultKind kind);
 const char* faultSensorName(FaultSensor sensor);
-/// "propeller_stuck left", "sensor_dropout gps", "gps_noise_burst 5 m" (the event's `other`).
+/// "propeller_stuck left", "sensor_dropout gps", "gps_noise_burst 5 m", "can_node_silent tx" (the event's `other`).
 std::string describeFault(const FaultDef& f);
 
 }  // namespace asvsim

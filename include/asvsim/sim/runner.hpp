@@ -94,6 +94,12 @@ class ScenarioRun {
   ScenarioRun(const ScenarioRun& other);
   ScenarioRun& operator=(const ScenarioRun&) = delete;
 
+  /// Puts this run back to `initial` (a copy of it taken at its start): the
+  /// model (so run-time world and environment edits are undone), the state,
+  /// fresh clones of the controllers, the control-period count and the
+  /// command overrides.
+  void resetTo(const ScenarioRun& initial);
+
   /// Runs the controllers, then the physics steps of one control period.
   void stepControlPeriod();
   bool done() const { return state_.t_ns >= end_ns_; }

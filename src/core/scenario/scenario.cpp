@@ -766,7 +766,8 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
                      {"sensor_dropout", FaultKind::kSensorDropout},
                      {"sensor_frozen", FaultKind::kSensorFrozen},
                      {"gps_noise_burst", FaultKind::kGpsNoiseBurst},
-                     {"laser_no_data", FaultKind::kLaserNoData}});
+                     {"laser_no_data", FaultKind::kLaserNoData},
+                     {"can_node_silent", FaultKind::kCanNodeSilent}});
   if (!m.has("kind")) m.failHere("expected a fault with a kind, found none");
   std::vector<std::string_view> keys{"t_s", "duration_s", "kind", "vessel"};
   switch (f.kind) {
@@ -777,6 +778,7 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
     case FaultKind::kSensorFrozen: keys.push_back("sensor"); break;
     case FaultKind::kGpsNoiseBurst: keys.push_back("std_m"); break;
     case FaultKind::kLaserNoData: break;
+    case FaultKind::kCanNodeSilent: keys.push_back("direction"); break;
   }
   m.allow(keys, std::string("for kind ") + faultKindName(f.kind));
   f.t_s = m.requiredNumber("t_s", Range::closed(0.0, duration_s));
@@ -821,6 +823,9 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
                          {"compass", FaultSensor::kCompass},
                          {"depth", FaultSensor::kDepth}});
   }
+  if (f.kind == FaultKind::kCanNodeSilent)
+    f.can_direction = m.choice("direction", f.can_direction,
+                               {{"tx", FaultCanDirection::kTx}, {"rx", FaultCanDirection::kRx}, {"both", FaultCanDirection::kBoth}});
   if (f.kind == FaultKind::kGpsNoiseBurst) f.extra_std_m = m.requiredNumber("std_m", Range::openClosed(0.0, 1e5));
   // a fault of a sensor the vessel does not carry would silently do nothing
   const SensorSuiteParams& ss = suites[f.vessel];

@@ -14,6 +14,7 @@ const char* faultKindName(FaultKind kind) {
     case FaultKind::kSensorFrozen: return "sensor_frozen";
     case FaultKind::kGpsNoiseBurst: return "gps_noise_burst";
     case FaultKind::kLaserNoData: return "laser_no_data";
+    case FaultKind::kCanNodeSilent: return "can_node_silent";
   }
   return "unknown";
 }
@@ -46,11 +47,26 @@ std::string describeFault(const FaultDef& f) {
       s += buf;
       break;
     }
+    case FaultKind::kCanNodeSilent:
+      s += f.can_direction == FaultCanDirection::kTx ? " tx" : f.can_direction == FaultCanDirection::kRx ? " rx" : " both";
+      break;
     case FaultKind::kRudderJammed:
     case FaultKind::kLaserNoData:
       break;
   }
   return s;
+}
+
+CanNodeFaults activeCanNodeFaults(const std::vector<FaultDef>& defs, const std::vector<FaultState>& states,
+                                  std::size_t vessel) {
+  CanNodeFaults out;
+  for (std::size_t k = 0; k < defs.size() && k < states.size(); ++k) {
+    const FaultDef& f = defs[k];
+    if (f.kind != FaultKind::kCanNodeSilent || f.vessel != vessel || !states[k].active) continue;
+    out.tx_silent = out.tx_silent || f.can_direction != FaultCanDirection::kRx;
+    out.rx_deaf = out.rx_deaf || f.can_direction != FaultCanDirection::kTx;
+  }
+  return out;
 }
 
 }  // namespace asvsim

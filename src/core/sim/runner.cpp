@@ -59,6 +59,16 @@ ScenarioRun::ScenarioRun(const ScenarioRun& other)
   for (const auto& c : other.controllers_) controllers_.push_back(c->clone());
 }
 
+void ScenarioRun::resetTo(const ScenarioRun& initial) {
+  model_ = initial.model_;
+  state_ = initial.state_;
+  controllers_.clear();
+  for (const auto& c : initial.controllers_) controllers_.push_back(c->clone());
+  end_ns_ = initial.end_ns_;
+  control_periods_ = initial.control_periods_;
+  overrides_ = initial.overrides_;
+}
+
 void ScenarioRun::stepControlPeriod() {
   const double dt = nsToSeconds(model_.control_period_ns);
   for (std::size_t i = 0; i < controllers_.size(); ++i) {

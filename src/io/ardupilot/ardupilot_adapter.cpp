@@ -23,6 +23,15 @@ class ArduPilotAdapter final : public service::Adapter {
   explicit ArduPilotAdapter(ArduPilotOptions o) : opt_(std::move(o)) {}
 
   bool ownsClock() const override { return true; }
+  std::optional<std::size_t> commandedVessel() const override { return opt_.vessel; }
+
+  void afterReset() override {
+    // the reply's differences (accelerations, roll and pitch rates) start over with the run
+    target_ns_ = host_->run().state().t_ns;
+    prev_valid_ = false;
+    prev_t_ = prev_vn_ = prev_ve_ = prev_roll_ = prev_pitch_ = 0.0;
+    prev_an_ = prev_ae_ = prev_p_ = prev_q_ = 0.0;
+  }
 
   void start(service::AdapterHost& host) override {
     host_ = &host;
@@ -57,6 +66,9 @@ class ArduPilotAdapter final : public service::Adapter {
     st.tx = tx_;
     st.drops = drops_;
     st.last_error = last_error_;
+    if (restarts_ > 0)
+      st.last_error += std::string(st.last_error.empty() ? "" : "; ") + "SITL restarted " + std::to_string(restarts_) +
+                       " time" + (restarts_ > 1 ? "s" : "") + " (run reset)";
     return st;
   }
 
@@ -95,13 +107,13 @@ class ArduPilotAdapter final : public service::Adapter {
   void onPacket(const ServoPacket& p) {
     if (have_frame_ && p.frame_count == last_frame_) return;  // a resend: same answer, no step
     if (have_frame_ && p.frame_count < last_frame_) {
-      // SITL restarted: the vessel starts over with it
+      // SITL restarted: the whole run starts over with it (AdapterHost::reset, then our afterReset)
+      const double t_before = host_->run().timeSeconds();
       host_->reset();
+      ++restarts_;
       host_->event("ardupilot_restart", opt_.vessel,
                    "frame count went back from " + std::to_string(last_frame_) + " to " + std::to_string(p.frame_count) +
-                       ": the run was reset");
-      target_ns_ = host_->run().state().t_ns;
-      prev_valid_ = false;
+                       " at t = " + std::to_string(t_before) + " s: the run was reset to t = 0");
     }
     if (!have_frame_) target_ns_ = host_->run().state().t_ns;
     have_frame_ = true;
@@ -169,7 +181,7 @@ class ArduPilotAdapter final : public service::Adapter {
   SimTimeNs period_ns_ = 0, target_ns_ = 0;
   bool have_frame_ = false, rate_warned_ = false;
   std::uint32_t last_frame_ = 0;
-  std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0;
+  std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0, restarts_ = 0;
   bool prev_valid_ = false;
   double prev_t_ = 0.0, prev_vn_ = 0.0, prev_ve_ = 0.0, prev_roll_ = 0.0, prev_pitch_ = 0.0;
   double prev_an_ = 0.0, prev_ae_ = 0.0, prev_p_ = 0.0, prev_q_ = 0.0;

@@ -2,6 +2,7 @@
 
 #include "asvsim/io/can/can_adapter.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include <QCanBus>
@@ -10,6 +11,7 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
+#include "asvsim/sim/faults.hpp"
 
 namespace asvsim::can {
 namespace {
@@ -50,9 +52,29 @@ class CanAdapter final : public service::Adapter {
       throw ServiceError("--can " + ep_.text + ": cannot connect: " + device_->errorString().toStdString());
   }
 
+  std::optional<std::size_t> commandedVessel() const override { return layout_.vessel; }
+
+  void afterReset() override {
+    // simulated time went back to 0: the timeout and the state schedule start over
+    if (have_command_) last_command_t_ = host_->run().timeSeconds();
+    next_state_t_ = 0.0;
+  }
+
   void afterStep() override {
     const ScenarioRun& run = host_->run();
     const double t = run.timeSeconds();
+    // a can_node_silent fault (scenario faults:, logged as fault_start/fault_end by the core)
+    const CanNodeFaults nf = activeCanNodeFaults(run.model().faults, run.state().faults, layout_.vessel);
+    if (nf.tx_silent != tx_silent_ || nf.rx_deaf != rx_deaf_) {
+      tx_silent_ = nf.tx_silent;
+      rx_deaf_ = nf.rx_deaf;
+      if (tx_silent_ || rx_deaf_)
+        host_->log("can " + ep_.text + ": can_node_silent fault: " + (tx_silent_ ? "no state frames" : "") +
+                   (tx_silent_ && rx_deaf_ ? ", " : "") + (rx_deaf_ ? "command frames ignored" : ""));
+      else
+        host_->log("can " + ep_.text + ": can_node_silent fault over: " + std::to_string(silenced_) +
+                   " state frames not sent, " + std::to_string(ignored_) + " command frames ignored so far");
+    }
     // the command timeout runs in simulated time, so it means the same at any --speed
     if (have_command_ && !timed_out_ && t - last_command_t_ > layout_.command_timeout_s + 1e-9) {
       timed_out_ = true;
@@ -62,6 +84,15 @@ class CanAdapter final : public service::Adapter {
                        std::to_string(layout_.command_timeout_s) + " s): motors and rudder set to 0");
     }
     if (!device_ || device_->state() != QCanBusDevice::ConnectedState) return;
+    // state frames at state_hz of simulated time (0: every control period)
+    if (layout_.state_hz > 0.0) {
+      if (t + 1e-9 < next_state_t_) return;
+      next_state_t_ = (std::floor(t * layout_.state_hz + 1e-6) + 1.0) / layout_.state_hz;
+    }
+    if (tx_silent_) {
+      silenced_ += 3;
+      return;
+    }
     const Sample s = run.sample(layout_.vessel);
     VesselCanState st;
     st.lat_deg = s.lat_deg;
@@ -97,6 +128,9 @@ class CanAdapter final : public service::Adapter {
     st.tx = tx_;
     st.drops = drops_;
     st.last_error = last_error_;
+    if (tx_silent_ || rx_deaf_)
+      st.last_error = std::string("silent (can_node_silent fault): ") + std::to_string(silenced_) +
+                      " state frames not sent, " + std::to_string(ignored_) + " commands ignored";
     return st;
   }
 
@@ -118,6 +152,10 @@ class CanAdapter final : public service::Adapter {
         if (drops_ <= 5 || drops_ % 1000 == 0) host_->log("can " + ep_.text + ": " + last_error_ + " (" + std::to_string(drops_) + " so far)");
         continue;
       }
+      if (rx_deaf_) {
+        ++ignored_;  // a deaf node (can_node_silent rx): the command never reaches the vessel
+        continue;
+      }
       ++rx_;
       if (timed_out_) host_->event("command_resumed", layout_.vessel, "CAN commands are arriving again");
       timed_out_ = false;
@@ -136,7 +174,9 @@ class CanAdapter final : public service::Adapter {
   service::AdapterHost* host_ = nullptr;
   std::unique_ptr<QCanBusDevice, DeviceDeleter> device_;
   bool have_command_ = false, timed_out_ = false, stopping_ = false;
-  double last_command_t_ = 0.0;
+  bool tx_silent_ = false, rx_deaf_ = false;  ///< a can_node_silent fault is active
+  double last_command_t_ = 0.0, next_state_t_ = 0.0;
+  std::uint64_t silenced_ = 0, ignored_ = 0;  ///< frames not sent / commands not taken because of the fault
   std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0;
   std::string last_error_;
 };

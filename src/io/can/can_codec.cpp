@@ -64,6 +64,8 @@ void validate(const CanLayout& l) {
   }
   if (!(l.command_timeout_s > 0.0))
     throw CanConfigError("can: command_timeout_s must be > 0");
+  if (!(l.state_hz >= 0.0) || !std::isfinite(l.state_hz))
+    throw CanConfigError("can: state_hz must be >= 0 (0: every control period)");
 }
 
 namespace {
@@ -219,7 +221,8 @@ namespace {
 void readLayout(const YAML::Node& root, const std::string& src, CanLayout& l) {
   checkKeys(root, src, "can", {"can"});
   const YAML::Node c = root["can"];
-  checkKeys(c, src, "can", {"vessel", "command_timeout_s", "frames"});
+  checkKeys(c, src, "can", {"vessel", "command_timeout_s", "state_hz", "frames"});
+  if (c["state_hz"]) l.state_hz = get<double>(c["state_hz"], src, "can.state_hz", "a rate in Hz (0: every control period)");
   if (c["vessel"]) l.vessel = get<std::size_t>(c["vessel"], src, "can.vessel", "a vessel index");
   if (c["command_timeout_s"])
     l.command_timeout_s = get<double>(c["command_timeout_s"], src, "can.command_timeout_s", "seconds");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <string_view>
 
 namespace asvsim::nmea {
 namespace {
@@ -158,6 +159,16 @@ class BitWriter {
     return out;
   }
   std::size_t size() const { return bits_.size(); }
+  /// Text in the AIS 6-bit character set (ITU-R M.1371-5 table 47): '@' (0)
+  /// pads it to `chars`; lower case is raised, characters outside the set become '?'.
+  void putText(std::string_view text, std::size_t chars) {
+    for (std::size_t i = 0; i < chars; ++i) {
+      unsigned c = i < text.size() ? static_cast<unsigned char>(text[i]) : '@';
+      if (c >= 'a' && c <= 'z') c -= 32;
+      if (c < 32 || c > 95) c = '?';
+      put(c >= 64 ? c - 64 : c, 6);
+    }
+  }
 
  private:
   std::vector<bool> bits_;
@@ -194,6 +205,58 @@ std::string aivdm(const AisPosition& p, char channel) {
   b.push_back(channel);
   b += "," + aisPayload(p) + ",0";  // 168 bits = 28 characters exactly: 0 fill bits
   return sentence('!', b);
+}
+
+std::string aisStaticPayload(const AisStatic& st, int* fill_bits) {
+  BitWriter w;
+  w.put(5, 6);  // message type
+  w.put(0, 2);  // repeat indicator
+  w.put(st.mmsi & 0x3FFFFFFFU, 30);
+  w.put(0, 2);  // AIS version: ITU-R M.1371-1
+  w.put(st.imo & 0x3FFFFFFFU, 30);
+  w.putText(st.call_sign, 7);
+  w.putText(st.name, 20);
+  w.put(static_cast<unsigned>(std::clamp(st.ship_type, 0, 255)), 8);
+  w.put(static_cast<unsigned>(std::clamp(st.to_bow_m, 0, 511)), 9);
+  w.put(static_cast<unsigned>(std::clamp(st.to_stern_m, 0, 511)), 9);
+  w.put(static_cast<unsigned>(std::clamp(st.to_port_m, 0, 63)), 6);
+  w.put(static_cast<unsigned>(std::clamp(st.to_starboard_m, 0, 63)), 6);
+  w.put(static_cast<unsigned>(std::clamp(st.epfd, 0, 15)), 4);
+  w.put(0, 4);   // ETA month: not available
+  w.put(0, 5);   // ETA day: not available
+  w.put(24, 5);  // ETA hour: not available
+  w.put(60, 6);  // ETA minute: not available
+  w.put(static_cast<unsigned>(std::clamp(std::llround(st.draught_m * 10.0), 0LL, 255LL)), 8);
+  w.putText(st.destination, 20);
+  w.put(1, 1);  // DTE: not available
+  w.put(0, 1);  // spare
+  // 424 bits: 71 characters, the last two bits are fill
+  if (fill_bits) *fill_bits = static_cast<int>((6 - w.size() % 6) % 6);
+  return w.armour();
+}
+
+std::vector<std::string> aivdmStatic(const AisStatic& s, int seq, char channel) {
+  int fill = 0;
+  const std::string payload = aisStaticPayload(s, &fill);
+  // 60 characters in the first sentence keep each one under NMEA's 82 characters
+  const std::string parts[2] = {payload.substr(0, 60), payload.substr(60)};
+  std::vector<std::string> out;
+  for (int k = 0; k < 2; ++k) {
+    std::string b = "AIVDM,2," + std::to_string(k + 1) + "," + std::to_string(seq % 10) + ",";
+    b.push_back(channel);
+    b += "," + parts[k] + "," + std::to_string(k == 1 ? fill : 0);
+    out.push_back(sentence('!', b));
+  }
+  return out;
+}
+
+void aisDimensions(double length_m, double width_m, AisStatic& s) {
+  const long long l = std::llround(std::max(0.0, length_m)), w = std::llround(std::max(0.0, width_m));
+  const long long bow = l / 2, port = w / 2;
+  s.to_bow_m = static_cast<int>(std::min(511LL, bow));
+  s.to_stern_m = static_cast<int>(std::min(511LL, l - bow));
+  s.to_port_m = static_cast<int>(std::min(63LL, port));
+  s.to_starboard_m = static_cast<int>(std::min(63LL, w - port));
 }
 
 std::string aisBits(std::string_view payload) {

@@ -41,7 +41,8 @@ class NmeaAdapter final : public service::Adapter {
  public:
   NmeaAdapter(NmeaEndpoint ep, NmeaOptions opt)
       : ep_(std::move(ep)), opt_(opt), gps_(every(opt.gps_hz)), heading_(every(opt.heading_hz)),
-        wind_(every(opt.wind_hz)), depth_(every(opt.depth_hz)), ais_(every(opt.ais_hz)) {}
+        wind_(every(opt.wind_hz)), depth_(every(opt.depth_hz)), ais_(every(opt.ais_hz)),
+        ais_static_(every(opt.ais_hz > 0.0 && opt.ais_static_s > 0.0 ? 1.0 / opt.ais_static_s : 0.0)) {}
 
   void start(service::AdapterHost& host) override {
     host_ = &host;
@@ -80,7 +81,7 @@ class NmeaAdapter final : public service::Adapter {
     const ScenarioRun& run = host_->run();
     const double t = run.timeSeconds();
     if (t + 1e-9 < last_t_s_) {  // the run was reset
-      gps_.next_s = heading_.next_s = wind_.next_s = depth_.next_s = ais_.next_s = t;
+      gps_.next_s = heading_.next_s = wind_.next_s = depth_.next_s = ais_.next_s = ais_static_.next_s = t;
     }
     last_t_s_ = t;
     const std::size_t v = opt_.vessel;
@@ -126,14 +127,25 @@ class NmeaAdapter final : public service::Adapter {
         sendLine(dpt(readDepth(p, state.world, vesselPose(state.vessels[v])), -p.transducer_depth_m));
       }
     }
+    if (ais_static_.due(t)) {
+      // message 5 first, so a plotter names a target from its first position report
+      for (const BoatId id : state.world.boatIds()) {
+        const Boat& b = state.world.boat(id);
+        AisStatic st;
+        st.mmsi = opt_.ais_mmsi_base + id.index;
+        st.name = "ASVSIM BOAT " + std::to_string(id.index);
+        aisDimensions(b.def.length_m, b.def.width_m, st);
+        st.draught_m = b.def.draft_m;
+        for (const std::string& line : aivdmStatic(st, static_cast<int>(ais_seq_++ % 10))) sendLine(line);
+      }
+    }
     if (ais_.due(t)) {
-      std::uint32_t k = 0;
       const int second = static_cast<int>(std::fmod(std::floor(epoch_s_ + t), 60.0));
       for (const BoatId id : state.world.boatIds()) {
         const Boat& b = state.world.boat(id);
         const LatLon ll = model.georef.toLatLon({b.state.x_m, b.state.y_m});
         AisPosition p;
-        p.mmsi = opt_.ais_mmsi_base + k++;
+        p.mmsi = opt_.ais_mmsi_base + id.index;  // the boat's slot: stable while it lives
         p.lat_deg = ll.lat_deg;
         p.lon_deg = ll.lon_deg;
         p.sog_kn = mpsToKnots(b.state.speed_mps);
@@ -227,7 +239,8 @@ class NmeaAdapter final : public service::Adapter {
   NmeaEndpoint ep_;
   NmeaOptions opt_;
   service::AdapterHost* host_ = nullptr;
-  Schedule gps_, heading_, wind_, depth_, ais_;
+  Schedule gps_, heading_, wind_, depth_, ais_, ais_static_;
+  std::uint64_t ais_seq_ = 0;  ///< sequential message id of the two-sentence message 5
   double epoch_s_ = 0.0;
   double last_t_s_ = 0.0;
   std::unique_ptr<QUdpSocket> udp_;

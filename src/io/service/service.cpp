@@ -173,7 +173,7 @@ class Server : private AdapterHost {
     }
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
-    initial_state_ = run_.state();
+    initial_run_ = std::make_unique<ScenarioRun>(run_);
   }
 
   ServiceReport run();
@@ -247,7 +247,14 @@ class Server : private AdapterHost {
   }
   std::string peersLine() const;
   void publishPeers();
-  SimState initial_state_;
+  std::unique_ptr<ScenarioRun> initial_run_;  ///< the run as it starts, for reset()
+  std::uint64_t resets_ = 0;
+  void publishSimEvents();
+  std::size_t sim_events_seen_ = 0;  ///< run_.state().events already published
+  static constexpr std::size_t kMaxLoggedEvents = 10000;
+  std::vector<json> event_log_;      ///< every published event, for summary.json
+  std::uint64_t events_not_logged_ = 0;
+  std::string csvName(std::size_t vessel) const;
 
   Scenario scenario_;
   ServiceOptions opt_;
@@ -1020,9 +1027,29 @@ void Server::publishEvent(const proto::Event& e) {
   const std::string line = proto::encodeEvent(e);
   for (auto& [id, c] : clients_)
     if (!c->gone && c->topics.count("events")) send(*c, line);
+  // the event log (summary.json "events"), bounded: a flood of events must not grow the service without limit
+  if (event_log_.size() < kMaxLoggedEvents) event_log_.push_back(json::parse(line));
+  else ++events_not_logged_;
   if (!opt_.quiet)
-    std::fprintf(stderr, "asvsim: serve: t=%.2f s: %s%s%s\n", e.t_s, e.kind.c_str(), e.client.empty() ? "" : " by ",
-                 e.client.c_str());
+    std::fprintf(stderr, "asvsim: serve: t=%.2f s: %s%s%s%s%s\n", e.t_s, e.kind.c_str(), e.client.empty() ? "" : " by ",
+                 e.client.c_str(), e.vessel ? (" (vessel " + std::to_string(*e.vessel) + ")").c_str() : "",
+                 e.detail.empty() ? "" : (": " + e.detail).c_str());
+}
+
+void Server::publishSimEvents() {
+  // groundings, collisions, bad commands and faults the step logged (SimEvent) go out as `events` too
+  const std::vector<SimEvent>& all = run_.state().events;
+  for (; sim_events_seen_ < all.size(); ++sim_events_seen_) {
+    const SimEvent& se = all[sim_events_seen_];
+    proto::Event e;
+    e.kind = se.kind;
+    e.t_s = se.t_s;
+    e.vessel = se.vessel;
+    char where[96];
+    std::snprintf(where, sizeof where, " at x = %.2f m, y = %.2f m", se.x_m, se.y_m);
+    e.detail = se.other + where;
+    publishEvent(e);
+  }
 }
 
 void Server::flushAll() {
@@ -1045,6 +1072,7 @@ void Server::stepOnce() {
   const std::int64_t t_start = monotonicNs();
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
+  publishSimEvents();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
   publishSensors();
   publishStates();
@@ -1165,12 +1193,46 @@ void Server::drive(std::size_t vessel, const std::string& source, std::optional<
 }
 
 void Server::reset() {
-  run_.mutableState() = initial_state_;
+  // everything simulated starts over; who drives which vessel (a connection, not simulated state) stays,
+  // with the command it holds
+  const double t_before = run_.timeSeconds();
+  std::vector<std::optional<ActuatorCommand>> held;
+  for (std::size_t v = 0; v < drivers_.size(); ++v) held.push_back(run_.commandOverride(v));
+  publishSimEvents();
+  run_.resetTo(*initial_run_);
+  sim_events_seen_ = run_.state().events.size();
+  for (std::size_t v = 0; v < drivers_.size(); ++v)
+    if (drivers_[v]) run_.setCommandOverride(v, held[v]);
+  for (std::size_t v = 0; v < gps_fixes_seen_.size(); ++v) gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
+  ++resets_;
+  // the time series so far is kept beside the new one: timeseries.csv -> timeseries.reset-1.csv
+  for (std::size_t v = 0; v < csv_.size(); ++v) {
+    csv_[v].reset();
+    const fs::path now = fs::path(report_.run_dir) / csvName(v);
+    fs::path kept = now;
+    kept.replace_extension(".reset-" + std::to_string(resets_) + ".csv");
+    std::error_code ec;
+    fs::rename(now, kept, ec);
+    csv_[v] = std::make_unique<CsvTimeseriesWriter>(now.string());
+    csv_[v]->write(run_.sample(v));
+  }
+  for (auto& a : opt_.adapters) a->afterReset();
   proto::Event e;
   e.kind = "reset";
   e.t_s = run_.timeSeconds();
-  e.detail = "the run was put back to its initial state";
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the run was put back to its start from t = %.6f s (reset %llu): state, world, controllers, "
+                "sensors and faults as at t = 0",
+                t_before, static_cast<unsigned long long>(resets_));
+  e.detail = buf;
   publishEvent(e);
+  publishStates();
+  flushAll();
+}
+
+std::string Server::csvName(std::size_t v) const {
+  return v == 0 ? "timeseries.csv" : "timeseries_" + std::to_string(v) + "_" + run_.model().vessels[v].name + ".csv";
 }
 
 void Server::event(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail) {
@@ -1231,6 +1293,9 @@ void Server::writeSummary() {
   j["t_s"] = report_.t_s;
   j["control_period_s"] = nsToSeconds(run_.model().control_period_ns);
   j["control_periods"] = report_.control_periods;
+  j["resets"] = resets_;
+  j["events"] = event_log_;
+  if (events_not_logged_ > 0) j["events_not_logged"] = events_not_logged_;
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(report_.state_hash));
   j["state_hash"] = hash;
@@ -1270,6 +1335,23 @@ ServiceReport Server::run() {
     throw ServiceError("--speed: expected a positive number, found " + std::to_string(opt_.speed));
   report_.run_dir = prepareRunDir(opt_.run_dir);
   listenAll();
+  // one vessel, one commanding adapter: two command streams on one vessel would take it from each other every frame
+  std::map<std::size_t, std::string> commanded;
+  for (auto& a : opt_.adapters) {
+    const auto v = a->commandedVessel();
+    if (!v) continue;
+    const AdapterStatus st = a->status();
+    const std::string who = st.kind + " " + st.endpoint;
+    if (*v >= run_.model().vessels.size())
+      throw ServiceError(who + ": vessel " + std::to_string(*v) + " is not in the scenario (it has " +
+                         std::to_string(run_.model().vessels.size()) + ")");
+    if (const auto it = commanded.find(*v); it != commanded.end())
+      throw ServiceError(who + " and " + it->second + " would both command vessel " + std::to_string(*v) + " (" +
+                         run_.model().vessels[*v].name +
+                         "); give each its own vessel (--can-vessel, --ardupilot-vessel; docs/protocol.md, "
+                         "\"Who drives a vessel\")");
+    commanded.emplace(*v, who);
+  }
   for (auto& a : opt_.adapters) {
     if (a->ownsClock() && opt_.clock != ClockMode::kLockstep)
       throw ServiceError(a->status().kind + " " + a->status().endpoint + " steps the simulation: it needs --clock lockstep");
@@ -1278,9 +1360,7 @@ ServiceReport Server::run() {
 
   if (scenario_.outputs.timeseries) {
     for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
-      const std::string name = v == 0 ? "timeseries.csv"
-                                      : "timeseries_" + std::to_string(v) + "_" + run_.model().vessels[v].name + ".csv";
-      csv_.push_back(std::make_unique<CsvTimeseriesWriter>((fs::path(report_.run_dir) / name).string()));
+      csv_.push_back(std::make_unique<CsvTimeseriesWriter>((fs::path(report_.run_dir) / csvName(v)).string()));
       csv_.back()->write(run_.sample(v));
     }
   }

@@ -53,6 +53,10 @@ struct CanLayout {
   FrameLayout attitude;  ///< out: pitch_deg, roll_deg, t_ms
   double command_timeout_s = 0.5;  ///< commands older than this (simulated time) stop the motors
   std::size_t vessel = 0;          ///< the vessel on the bus
+  /// State frames per second of simulated time (0: after every control
+  /// period). 20 Hz, the seed's control rate, also when ArduPilot's lock-step
+  /// makes the control period 1/1200 s.
+  double state_hz = 20.0;
   std::vector<const FrameLayout*> outgoing() const { return {&position, &motion, &attitude}; }
 };
 

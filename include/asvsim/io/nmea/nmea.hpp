@@ -62,6 +62,29 @@ struct AisPosition {
 std::string aisPayload(const AisPosition& p);
 /// One `!AIVDM,1,1,,A,<payload>,0*HH` line (channel A).
 std::string aivdm(const AisPosition& p, char channel = 'A');
+/// AIS message 5 (static and voyage related data, ITU-R M.1371-5 table 48):
+/// 424 bits, 71 armoured characters with 2 fill bits, sent as two sentences.
+struct AisStatic {
+  std::uint32_t mmsi = 0;
+  std::uint32_t imo = 0;        ///< 0: not available
+  std::string call_sign;        ///< up to 7 characters of the AIS 6-bit set ("" : not available)
+  std::string name;             ///< up to 20 characters
+  int ship_type = 0;            ///< 0: not available
+  int to_bow_m = 0, to_stern_m = 0, to_port_m = 0, to_starboard_m = 0;  ///< from the position reference point
+  int epfd = 1;                 ///< position fixing device: 1 GPS
+  double draught_m = 0.0;
+  std::string destination;      ///< up to 20 characters
+};
+/// The 424-bit payload armoured (71 characters); `fill_bits` is set to 2.
+std::string aisStaticPayload(const AisStatic& s, int* fill_bits = nullptr);
+/// The two `!AIVDM,2,k,SEQ,A,...` sentences of one message 5; `seq` in [0, 9].
+std::vector<std::string> aivdmStatic(const AisStatic& s, int seq, char channel = 'A');
+/// Bow, stern, port and starboard distances [m] of a hull of this length and
+/// beam whose position is its centre (the boats' heptagon), in whole metres
+/// that add up to the rounded length and beam, saturated to the fields'
+/// 9 and 6 bits.
+void aisDimensions(double length_m, double width_m, AisStatic& s);
+
 /// Decodes an armoured payload back to bits ('0'/'1' characters) for tests.
 std::string aisBits(std::string_view payload);
 

@@ -2,7 +2,8 @@
 /// \file
 /// NMEA 0183 out (docs/nmea.md): the simulated vessel's GPS fix (GGA, RMC,
 /// VTG), heading (HDT), wind (MWV, relative and true) and depth (DPT), plus
-/// optional AIS `!AIVDM` type 1 reports of the simulated boats, sent over UDP
+/// optional AIS `!AIVDM` reports of the simulated boats (message 1 positions,
+/// message 5 static data), sent over UDP
 /// or to every client of a TCP listener, at rates in simulated time.
 
 #include <memory>
@@ -33,7 +34,10 @@ struct NmeaOptions {
   double wind_hz = 1.0;          ///< MWV relative and true
   double depth_hz = 1.0;         ///< DPT
   double ais_hz = 0.0;           ///< AIVDM for every boat (0: off)
-  std::uint32_t ais_mmsi_base = 992470000;  ///< boat k (in id order) gets base + k
+  /// Boat in slot k (BoatId::index) gets base + k: a ship-station MMSI
+  /// (MIDxxxxxx, MID 247 Italy, the default Livorno map) — simulation only.
+  std::uint32_t ais_mmsi_base = 247990000;
+  double ais_static_s = 30.0;    ///< AIS message 5 (name, dimensions, draught) every this many seconds (0: off)
   std::optional<double> epoch_unix_s;  ///< UTC of simulated t = 0 (default: the wall clock at start)
   bool bind_any = false;         ///< allow tcp-listen on a non-loopback address
 };

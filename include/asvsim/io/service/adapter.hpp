@@ -43,7 +43,9 @@ class AdapterHost {
   virtual void drive(std::size_t vessel, const std::string& source, std::optional<ActuatorCommand> command) = 0;
   /// Advances one control period now (an adapter that owns the clock).
   virtual void step() = 0;
-  /// Puts the run back to its initial state (ArduPilot restarted).
+  /// Puts the run back to its start (ArduPilot restarted): state, world,
+  /// controllers and counters as at t = 0, every adapter's afterReset();
+  /// who drives which vessel and the held commands stay (docs/ardupilot.md).
   virtual void reset() = 0;
   /// Publishes an `events` message (kind, vessel, detail) and logs it.
   virtual void event(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail) = 0;
@@ -64,6 +66,13 @@ class Adapter {
   virtual AdapterStatus status() const = 0;
   /// True when the adapter steps the run (the service then runs lock-step).
   virtual bool ownsClock() const { return false; }
+  /// The vessel this adapter commands, if it commands one. One vessel, one
+  /// commanding adapter: the service refuses to start when two adapters
+  /// would command the same vessel (docs/protocol.md, "Who drives a vessel").
+  virtual std::optional<std::size_t> commandedVessel() const { return std::nullopt; }
+  /// Called after AdapterHost::reset() put the run back to its start:
+  /// schedules and timers that run in simulated time start over.
+  virtual void afterReset() {}
 };
 
 }  // namespace asvsim::service
