@@ -39,6 +39,12 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   # ASVSIM_CLI: the attach tests serve a scenario with `asvsim serve` in a child process
   target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>")
   add_dependencies(${name} asvsim)
+  # hybrid_attach_test plays the CAN peer (Qt SerialBus) and reads the DBC with tests/can/dbc.hpp
+  if(name STREQUAL "hybrid_attach_test")
+    find_package(Qt6 REQUIRED COMPONENTS SerialBus)
+    target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(${name} PRIVATE Qt6::SerialBus nlohmann_json::nlohmann_json)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300 LABELS gui)
 endforeach()

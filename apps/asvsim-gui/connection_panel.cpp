@@ -40,6 +40,11 @@ ConnectionPanel::ConnectionPanel(QWidget* parent) : QWidget(parent) {
   peers_ = new QListWidget;
   peers_->setObjectName("connPeers");
   peers_->setMinimumHeight(50);
+  // an adapter's line (kind, endpoint, state, peers, counts, last problem) is long: wrap it in the narrow dock
+  peers_->setWordWrap(true);
+  peers_->setUniformItemSizes(false);
+  peers_->setResizeMode(QListView::Adjust);
+  peers_->setTextElideMode(Qt::ElideNone);
   v->addWidget(peers_, 1);
 }
 
@@ -76,7 +81,10 @@ void ConnectionPanel::setInfo(const ConnectionInfo& c) {
                                               : QString("none reported"));
   if (peerTexts() != want) {
     peers_->clear();
-    peers_->addItems(want);
+    for (const QString& p : want) {
+      auto* item = new QListWidgetItem(p, peers_);
+      item->setToolTip(p);
+    }
   }
 }
 
