@@ -49,6 +49,7 @@
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QLocalSocket>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
@@ -400,6 +401,40 @@ class HybridAttachTest : public QObject {
     for (const QString& p : {can_prefix, nmea_prefix, ap_prefix}) {
       const QString l = peerLine(p);
       QVERIFY2(l.contains("drops 0") && !l.contains("tx 0 "), qPrintable(l));
+    }
+    // the same from the status topic directly: a native observer's `peers` message
+    {
+      QLocalSocket obs;
+      obs.connectToServer(socket);
+      QVERIFY(obs.waitForConnected(5000));
+      obs.write("{\"type\":\"hello\",\"version\":1,\"client\":\"peers-check\",\"role\":\"observer\"}\n"
+                "{\"type\":\"subscribe\",\"topics\":[\"status\"]}\n");
+      json peers;
+      QElapsedTimer t;
+      t.start();
+      QByteArray buf;
+      while (peers.is_null() && t.elapsed() < 10000) {
+        if (obs.bytesAvailable() == 0) obs.waitForReadyRead(100);
+        buf += obs.readAll();
+        for (qsizetype nl; (nl = buf.indexOf('\n')) >= 0;) {
+          const json m = json::parse(buf.left(nl).toStdString(), nullptr, false);
+          buf.remove(0, nl + 1);
+          if (m.is_object() && m.value("type", "") == "peers") peers = m;
+        }
+      }
+      QVERIFY2(peers.is_object(), buf.constData());
+      std::map<std::string, json> by_kind;
+      for (const json& a : peers["adapters"]) by_kind[a["kind"].get<std::string>()] = a;
+      QCOMPARE(by_kind.size(), std::size_t{3});
+      for (const auto& [kind, a] : by_kind) {
+        QVERIFY2(a["up"].get<bool>() && a["peers"].size() == 1 && a["drops"] == 0, a.dump().c_str());
+        QVERIFY2(a["tx"].get<int>() > 0, a.dump().c_str());
+      }
+      QCOMPARE(by_kind["can"]["peers"][0].get<std::string>(), std::string("navigation (command id 256)"));
+      QVERIFY(by_kind["can"]["rx"].get<int>() > 0 && by_kind["ardupilot"]["rx"].get<int>() > 0);
+      bool gui_listed = false;
+      for (const json& c : peers["clients"]) gui_listed = gui_listed || c["name"] == "asvsim-gui";
+      QVERIFY2(gui_listed, peers.dump().c_str());
     }
     // both vessels seen moving in the window: the bench turning on the bus's commands, the rover going north
     const SnapshotPtr snap = w->snapshot();
