@@ -276,6 +276,17 @@ TEST(CanCli, BadBusAndLayoutAreBadFlags) {
   std::ofstream(cfg) << "can:\n  frames:\n    command: {idd: 1}\n";
   EXPECT_EQ(runCli("--can virtualcan:can0 --can-config " + cfg.string()), 2);
   EXPECT_NE(slurp(err).find("can.frames.command.idd: unknown key"), std::string::npos) << slurp(err);
+  std::ofstream(cfg) << "can:\n  state_hz: -1\n";
+  EXPECT_EQ(runCli("--can virtualcan:can0 --can-config " + cfg.string()), 2);
+  EXPECT_NE(slurp(err).find("state_hz must be >= 0"), std::string::npos) << slurp(err);
+  // the vessel on the bus must exist, and each --can-vessel needs its --can
+  EXPECT_EQ(runCli("--can virtualcan:can0 --can-vessel 3"), 2);
+  EXPECT_NE(slurp(err).find("vessel 3 is not in the scenario (it has 1)"), std::string::npos) << slurp(err);
+  EXPECT_EQ(runCli("--can virtualcan:can0 --can-vessel 0 --can-vessel 0"), 2);
+  EXPECT_NE(slurp(err).find("--can-vessel: 2 given for 1 --can bus(es)"), std::string::npos) << slurp(err);
+  // two buses on one vessel: refused like CAN and ArduPilot on one vessel
+  EXPECT_EQ(runCli("--can virtualcan:can0 --can virtualcan:can1"), 2);
+  EXPECT_NE(slurp(err).find("would both command vessel 0"), std::string::npos) << slurp(err);
 }
 
 }  // namespace
