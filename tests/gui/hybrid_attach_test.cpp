@@ -72,7 +72,7 @@ using nlohmann::json;
 namespace {
 
 constexpr double kEpoch = 1700000000.0;  // --nmea-epoch: simulated t = 0 is 2023-11-14T22:13:20Z
-constexpr int kRate = 400;               // --ardupilot-rate = SIM_RATE_HZ of the SITL side
+constexpr int kRate = 1200;              // --ardupilot-rate = SIM_RATE_HZ of the SITL side (ArduPilot's default)
 constexpr double kStraightS = 8.0;       // ArduPilot: both throttles full ahead until then
 constexpr double kEndS = 14.0;           // ... then left ahead, right at trim, until then
 
@@ -499,7 +499,7 @@ class HybridAttachTest : public QObject {
       QVERIFY(std::abs(s.at("surge_mps") - r.at("u_mps")) < 0.0006);
       ++compared;
     }
-    // state frames at 20 Hz of simulated time (not at the 400 Hz control rate)
+    // state frames at 20 Hz of simulated time (not at the 1200 Hz control rate)
     QVERIFY2(compared >= 20 * 10, qPrintable(QString("%1 of %2").arg(compared).arg(can_states.size())));
     QVERIFY2(can_states.size() <= static_cast<std::size_t>(20 * kEndS) + 2, qPrintable(QString::number(can_states.size())));
     const auto& end0 = rows0.rbegin()->second;
@@ -514,6 +514,11 @@ class HybridAttachTest : public QObject {
 
     // arbitration: each adapter claimed its own vessel once, nobody took one from another
     const json sum = json::parse(slurp(run + "/summary.json"));
+    // for the record, not a check (the machine is shared): the service's cost per ArduPilot frame
+    qInfo("service: %s periods/s over %s s, step %s ms mean, %s ms max; %s states to the clients, %s skipped",
+          sum["timing"]["periods_per_wall_s"].dump().c_str(), sum["timing"]["wall_s"].dump().c_str(),
+          sum["timing"]["step_ms"]["mean"].dump().c_str(), sum["timing"]["step_ms"]["max"].dump().c_str(),
+          sum["clients"]["states_sent"].dump().c_str(), sum["clients"]["states_skipped"].dump().c_str());
     int claimed_can = 0, claimed_ap = 0, changed = 0;
     for (const json& e : sum["events"]) {
       if (e["kind"] == "controller_changed") ++changed;

@@ -85,9 +85,12 @@ class CanAdapter final : public service::Adapter {
     }
     if (!device_ || device_->state() != QCanBusDevice::ConnectedState) return;
     // state frames at state_hz of simulated time (0: every control period)
+    // the control period closest to each multiple of 1/state_hz sends: with whole-ns periods (1/1200 s is
+    // 833333 ns) the multiples fall between periods
     if (layout_.state_hz > 0.0) {
-      if (t + 1e-9 < next_state_t_) return;
-      next_state_t_ = (std::floor(t * layout_.state_hz + 1e-6) + 1.0) / layout_.state_hz;
+      const double half = 0.5 * nsToSeconds(run.model().control_period_ns);
+      if (t + half < next_state_t_) return;
+      next_state_t_ = (std::floor((t + half) * layout_.state_hz) + 1.0) / layout_.state_hz;
     }
     if (tx_silent_) {
       silenced_ += 3;

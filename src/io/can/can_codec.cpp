@@ -144,7 +144,7 @@ std::vector<Frame> encodeState(const CanLayout& l, const VesselCanState& s) {
                                         {"heading_deg", s.heading_deg}, {"surge_mps", s.surge_mps},
                                         {"yaw_rate_dps", s.yaw_rate_dps}, {"flow_mps", s.flow_mps},
                                         {"pitch_deg", s.pitch_deg},     {"roll_deg", s.roll_deg},
-                                        {"t_ms", std::fmod(std::floor(s.t_s * 1000.0), 4294967296.0)}};
+                                        {"t_ms", std::fmod(std::round(s.t_s * 1000.0), 4294967296.0)}};  // the nearest ms: 1/1200 s periods are whole ns
   for (const FrameLayout* f : l.outgoing()) out.push_back({f->id, f->extended, encodeFrame(*f, v)});
   return out;
 }
