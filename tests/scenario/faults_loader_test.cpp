@@ -55,6 +55,38 @@ faults:
   EXPECT_EQ(s.faults[6].kind, FaultKind::kSensorDropout);
 }
 
+TEST(FaultsLoader, CanNodeSilentDirections) {
+  const Scenario s = parseScenario(R"(
+world: {map: none}
+vessel: {}
+faults:
+  - {kind: can_node_silent, t_s: 1, duration_s: 2}
+  - {kind: can_node_silent, t_s: 2, direction: rx}
+  - {kind: can_node_silent, t_s: 3, duration_s: 1, direction: both}
+)",
+                                   "f.yaml");
+  ASSERT_EQ(s.faults.size(), 3u);
+  EXPECT_EQ(s.faults[0].kind, FaultKind::kCanNodeSilent);
+  EXPECT_EQ(s.faults[0].can_direction, FaultCanDirection::kTx);  // the default: the node stops sending
+  EXPECT_EQ(s.faults[1].can_direction, FaultCanDirection::kRx);
+  EXPECT_EQ(s.faults[2].can_direction, FaultCanDirection::kBoth);
+  EXPECT_EQ(describeFault(s.faults[2]), "can_node_silent both");
+  // what a CAN adapter is told while they are active
+  std::vector<FaultState> st(3);
+  EXPECT_FALSE(activeCanNodeFaults(s.faults, st, 0).tx_silent);
+  st[0].active = true;
+  EXPECT_TRUE(activeCanNodeFaults(s.faults, st, 0).tx_silent);
+  EXPECT_FALSE(activeCanNodeFaults(s.faults, st, 0).rx_deaf);
+  st[1].active = true;
+  EXPECT_TRUE(activeCanNodeFaults(s.faults, st, 0).rx_deaf);
+  EXPECT_FALSE(activeCanNodeFaults(s.faults, st, 1).tx_silent);  // another vessel's bus
+  const std::string head = "world: {map: none}\nvessel: {}\n";
+  EXPECT_THAT(loadError(head + "faults: [{kind: can_node_silent, t_s: 1, direction: up}]\n"),
+              HasSubstr("faults.0.direction: expected tx, rx or both"));
+  EXPECT_THAT(loadError(head + "faults: [{kind: rudder_jammed, t_s: 1, direction: tx}]\n"),
+              HasSubstr("faults.0.direction"));
+}
+
 TEST(FaultsLoader, NoFaultsByDefault) { EXPECT_TRUE(parseScenario("vessel: {}\n", "a.yaml").faults.empty()); }
 
 TEST(FaultsLoader, ErrorsNameTheFaultAndWhatIsWrong) {
