@@ -37,6 +37,7 @@ struct ServeArgs {
   double duration_s = -1.0;
   double max_wall_s = 0.0;
   bool bind_any = false;
+  std::size_t max_clients = service::kDefaultMaxClients;
   bool quiet = false;
   std::vector<std::string> overrides;
   // adapters (issue 7)
@@ -107,6 +108,10 @@ CLI::App* addServeCommand(CLI::App& app) {
   serve->add_option("--max-wall", a.max_wall_s, "Stop after this many wall seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   serve->add_flag("--bind-any", a.bind_any, "Allow TCP on a non-loopback address");
+  serve->add_option("--max-clients", a.max_clients,
+                    "Connections open at once per protocol (native, laser); one more is refused and closed")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+      ->capture_default_str();
   serve->add_option("--pacer", a.pacer, "Realtime tick timing: thread (clock_nanosleep) | qtimer")
       ->check(CLI::IsMember({"thread", "qtimer"}))
       ->capture_default_str();
@@ -273,6 +278,7 @@ int runServeCommand(int argc, char** argv) {
   if (a.duration_s >= 0.0) opt.duration_s = a.duration_s;
   opt.max_wall_s = a.max_wall_s;
   opt.bind_any = a.bind_any;
+  opt.max_clients = a.max_clients;
   opt.quiet = a.quiet;
 
   Scenario scenario;

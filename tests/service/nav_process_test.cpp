@@ -17,57 +17,6 @@ namespace {
 const std::string kWaypointScenario = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.3-waypoint.yaml";
 constexpr double kWpX = 271.892, kWpY = 126.785;  // 300 m at 25 deg
 
-/// A child process (argv[0] a path), output to `log`; SIGTERM then SIGKILL on destruction.
-class Process {
- public:
-  Process(std::vector<std::string> argv, const fs::path& log) {
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-      std::vector<char*> args;
-      for (std::string& a : argv) args.push_back(a.data());
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ <= 0 || exited_) return;
-    ::kill(pid_, SIGTERM);
-    if (!waitExit(5.0)) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status_, 0);
-    }
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
-  bool waitExit(double timeout_s) {
-    if (exited_) return true;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < until) {
-      if (::waitpid(pid_, &status_, WNOHANG) == pid_) return exited_ = true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
-  int exitCode() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
-};
-
-bool waitForFile(const fs::path& p, double timeout_s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < until) {
-    if (fs::exists(p)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
-
 std::vector<std::string> serveArgs(const fs::path& run_dir, const std::string& clock, double speed) {
   std::vector<std::string> a = {ASVSIM_CLI, "serve", kWaypointScenario, "--nav", "--nav-program", ASVSIM_NAV,
                                 "--clock", clock, "--run-dir", run_dir.string(), "--max-wall", "60"};

@@ -199,6 +199,58 @@ class ServedScenario {
   json endpoints_;
 };
 
+/// A child process (argv[0] a path), output to `log`; SIGTERM then SIGKILL on destruction.
+class Process {
+ public:
+  Process(std::vector<std::string> argv, const fs::path& log) {
+    std::fflush(nullptr);
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
+      std::vector<char*> args;
+      for (std::string& a : argv) args.push_back(a.data());
+      args.push_back(nullptr);
+      ::execv(args[0], args.data());
+      ::_exit(127);
+    }
+  }
+  ~Process() {
+    if (pid_ <= 0 || exited_) return;
+    ::kill(pid_, SIGTERM);
+    if (!waitExit(5.0)) {
+      ::kill(pid_, SIGKILL);
+      ::waitpid(pid_, &status_, 0);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  bool waitExit(double timeout_s) {
+    if (exited_) return true;
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < until) {
+      if (::waitpid(pid_, &status_, WNOHANG) == pid_) return exited_ = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return false;
+  }
+  int exitCode() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_ = -1;
+  bool exited_ = false;
+  int status_ = 0;
+};
+
+inline bool waitForFile(const fs::path& p, double timeout_s) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < until) {
+    if (fs::exists(p)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
 /// A blocking line client over a Unix-domain or TCP socket ("unix:PATH", "tcp:HOST:PORT").
 class LineClient {
  public:

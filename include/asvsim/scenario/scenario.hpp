@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "asvsim/control/autopilot.hpp"
@@ -89,18 +90,31 @@ class ScenarioError : public std::runtime_error {
   int line() const { return line_; }      ///< 1-based; 0 when unknown
   int column() const { return column_; }  ///< 1-based; 0 when unknown
   const std::string& keyPath() const { return key_path_; }
+  /// What is wrong, without the location and key path.
+  const std::string& message() const { return message_; }
 
  private:
   std::string file_;
   int line_;
   int column_;
   std::string key_path_;
+  std::string message_;
 };
 
 /// Loads and validates a scenario file. Each override is "key.path=value"
 /// (value in YAML syntax) and is applied before validation, with the same
 /// checks as the file itself. Throws ScenarioError.
 Scenario loadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// One fault given as key/value pairs: the keys of a `faults:` entry, each
+/// value a scalar as YAML would read it ("rudder_jammed", "10", "0"). It is
+/// checked exactly as the file's faults are, against `scenario` (its vessels,
+/// their sensors and actuator limits, its duration), so a fault kind the
+/// loader learns is accepted here too. Used for faults injected at run time
+/// (the service's `inject_fault`). Throws ScenarioError whose keyPath() is
+/// "fault.<key>" (or "fault" for the entry itself).
+FaultDef parseFault(const Scenario& scenario, const std::vector<std::pair<std::string, std::string>>& fields,
+                    const std::string& source);
 
 /// Same, from YAML text; `source` names it in messages.
 Scenario parseScenario(const std::string& yaml_text, const std::string& source,

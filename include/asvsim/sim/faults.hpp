@@ -14,6 +14,10 @@
 
 namespace asvsim {
 
+/// Most faults in one run: the scenario's `faults:` list, and with the ones a
+/// service client injects at run time (each is checked every physics step).
+inline constexpr std::size_t kMaxFaults = 1000;
+
 enum class FaultKind {
   kPropellerStuck,  ///< the propeller keeps its rpm (or `rpm`) whatever is commanded
   kPropellerLost,   ///< the propeller gives no thrust (reads 0 rpm)

@@ -130,6 +130,12 @@ class ScenarioRun {
   void setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command);
   const std::optional<ActuatorCommand>& commandOverride(std::size_t vessel) const { return overrides_[vessel]; }
 
+  /// A fault injected at run time (the service's `inject_fault`), appended to
+  /// the model's faults: it starts at the first physics step at or after its
+  /// t_s and is logged like the scenario's (fault_start, fault_end). Throws
+  /// std::invalid_argument beyond kMaxFaults or for a vessel the run lacks.
+  void addFault(const FaultDef& fault);
+
   /// World edits at run time (sim/world_edit.hpp); on error nothing changes.
   std::optional<WorldEditError> applyCurrentEdit(const FieldEdit& e) { return asvsim::applyCurrentEdit(model_, state_, e); }
   std::optional<WorldEditError> applyWindEdit(const FieldEdit& e) { return asvsim::applyWindEdit(model_, state_, e); }

@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
 #include <span>
 #include <string_view>
 
@@ -43,7 +44,8 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
       file_(std::move(file)),
       line_(line),
       column_(column),
-      key_path_(std::move(key_path)) {}
+      key_path_(std::move(key_path)),
+      message_(std::move(message)) {}
 
 namespace {
 
@@ -754,7 +756,6 @@ EnvironmentParams readEnvironment(const MapView& m) {
 // ---------------------------------------------------------------------------
 // faults: injected hardware failures (sim/faults.hpp)
 
-constexpr int kMaxFaults = 1000;
 
 FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, const SensorSuiteParams* suites,
                    double duration_s) {
@@ -850,7 +851,7 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
 
 std::vector<FaultDef> readFaults(const MapView& m, const std::vector<VesselConfig>& vessels, double duration_s) {
   const std::vector<YAML::Node> items = readList(m, "faults", false);
-  if (items.size() > static_cast<std::size_t>(kMaxFaults)) {
+  if (items.size() > kMaxFaults) {
     m.fail("faults", "expected at most " + std::to_string(kMaxFaults) + " faults, found " + std::to_string(items.size()));
   }
   std::vector<SensorSuiteParams> suites;
@@ -956,6 +957,26 @@ int lineOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; 
 int columnOf(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.column + 1; }
 
 }  // namespace
+
+FaultDef parseFault(const Scenario& scenario, const std::vector<std::pair<std::string, std::string>>& fields,
+                    const std::string& source) {
+  // a map of plain scalars built node by node: no YAML text is parsed
+  YAML::Node node(YAML::NodeType::Map);
+  std::set<std::string> seen;
+  for (const auto& [key, value] : fields) {
+    if (!seen.insert(key).second)
+      throw ScenarioError(source, 0, 0, scenario_detail::joinPath("fault", key), "expected each key once, found it twice");
+    node[key] = value;
+  }
+  Context ctx(source, {});
+  std::vector<SensorSuiteParams> suites;
+  for (const VesselConfig& v : scenario.vessels) suites.push_back(v.sensors);
+  try {
+    return readFault(MapView(ctx, node, "fault"), scenario.vessels, suites.data(), scenario.duration_s);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(source, 0, 0, "fault", std::string("YAML error: ") + e.msg);
+  }
+}
 
 Scenario parseScenario(const std::string& yaml_text, const std::string& source,
                        const std::vector<std::string>& overrides) {

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "asvsim/core/units.hpp"
 
@@ -74,6 +76,14 @@ void ScenarioRun::stepControlPeriod() {
   const SimTimeNs period_end = state_.t_ns + model_.control_period_ns;
   while (state_.t_ns < period_end) step(model_, state_);
   ++control_periods_;
+}
+
+void ScenarioRun::addFault(const FaultDef& fault) {
+  if (fault.vessel >= model_.vessels.size()) throw std::invalid_argument("the fault names a vessel the run does not have");
+  if (model_.faults.size() >= kMaxFaults)
+    throw std::invalid_argument("the run holds " + std::to_string(kMaxFaults) + " faults, the most allowed");
+  model_.faults.push_back(fault);
+  state_.faults.resize(model_.faults.size());
 }
 
 void ScenarioRun::setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command) {

@@ -340,10 +340,27 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     return m;
   }
   if (type == "remove_shallow") return RemoveShallow{f.requiredId("id")};
+  if (type == "inject_fault") {
+    const json* v = f.find("fault");
+    if (!v) f.fail("fault", "required field missing: expected an object with the keys of a scenario fault");
+    if (!v->is_object()) f.fail("fault", std::string("expected an object with the keys of a scenario fault, found ") + kindOf(*v));
+    if (v->size() > kMaxFaultFields)
+      f.fail("fault", "expected at most " + std::to_string(kMaxFaultFields) + " keys, found " + std::to_string(v->size()));
+    InjectFault m;
+    for (auto it = v->begin(); it != v->end(); ++it) {
+      const json& val = it.value();
+      FaultField field{it.key(), "", val.is_string()};
+      if (val.is_string()) field.value = val.get<std::string>();
+      else if (val.is_number() || val.is_boolean()) field.value = val.dump();
+      else f.fail("fault." + it.key(), std::string("expected a string, a number or a boolean, found ") + kindOf(val));
+      m.fault.push_back(std::move(field));
+    }
+    return m;
+  }
   f.fail("type", "unknown message type \"" + type +
                      "\"; expected hello, actuators, subscribe, unsubscribe, set_current, set_wind, set_waves, step, "
-                     "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow or "
-                     "remove_shallow");
+                     "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow, "
+                     "remove_shallow or inject_fault");
 }
 
 json waypointJson(const Waypoint& w) {
@@ -390,7 +407,7 @@ const char* typeName(const ClientMessage& m) {
   static const char* const names[] = {"hello",       "actuators",  "subscribe",      "unsubscribe", "set_current",
                                       "set_wind",    "set_waves",  "step",           "ping",        "move_to",
                                       "add_boat",    "move_boat",  "remove_boat",    "set_boat_speed", "add_shallow",
-                                      "move_shallow", "remove_shallow"};
+                                      "move_shallow", "remove_shallow", "inject_fault"};
   return names[m.index()];
 }
 
@@ -483,6 +500,17 @@ std::string encodeClientMessage(const ClientMessage& m) {
           j["length_m"] = msg.def.length_m;
           j["width_m"] = msg.def.width_m;
           j["depth_m"] = msg.def.depth_m;
+        } else if constexpr (std::is_same_v<T, InjectFault>) {
+          json fault = json::object();
+          for (const FaultField& field : msg.fault) {
+            if (field.is_string) {
+              fault[field.key] = field.value;
+            } else {
+              const json v = json::parse(field.value, nullptr, false);
+              fault[field.key] = v.is_discarded() ? json(field.value) : v;
+            }
+          }
+          j["fault"] = fault;
         }
       },
       m);

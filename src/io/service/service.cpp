@@ -121,6 +121,26 @@ std::string prepareRunDir(const std::string& requested) {
 
 // ---- clients --------------------------------------------------------------------
 
+// the shortest of %g and %.17g that reads back as the same double
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+/// Most run events listed in summary.json.
+constexpr std::size_t kSummaryEvents = 1000;
+
+/// How long a connection closed after a fatal error may take to read it [ms].
+constexpr int kFatalCloseGraceMs = 2000;
+
+// Qt stops reading from the socket when this much is buffered and unread
+void limitReadBuffer(QIODevice* dev) {
+  if (auto* l = qobject_cast<QLocalSocket*>(dev)) l->setReadBufferSize(static_cast<qint64>(kClientReadBufferBytes));
+  else if (auto* t = qobject_cast<QTcpSocket*>(dev)) t->setReadBufferSize(static_cast<qint64>(kClientReadBufferBytes));
+}
+
 struct Client {
   std::uint64_t id = 0;
   QIODevice* dev = nullptr;          ///< QLocalSocket or QTcpSocket, deleted with deleteLater
@@ -208,6 +228,8 @@ class Server : private AdapterHost {
   void handle(Client& c, const proto::AddShallow& m);
   void handle(Client& c, const proto::MoveShallow& m);
   void handle(Client& c, const proto::RemoveShallow& m);
+  void handle(Client& c, const proto::InjectFault& m);
+  void publishSimEvents();
   void worldObjectEdited(Client& c, const char* type, std::uint64_t id);
   void publishSensors();
   void startChild();
@@ -275,6 +297,7 @@ class Server : private AdapterHost {
   std::uint64_t next_client_id_ = 1;
   bool reap_pending_ = false;
   std::uint64_t max_concurrent_ = 0;
+  std::size_t sim_events_published_ = 0;  ///< run_.state().events already sent to `events` subscribers
 
   bool stopping_ = false;
   std::vector<std::unique_ptr<CsvTimeseriesWriter>> csv_;
@@ -366,11 +389,23 @@ void Server::listenAll() {
 
 // a connection of the seed laser protocol: bytes in, the session's replies out
 void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
+  dev->setParent(nullptr);
+  if (laser_clients_.size() >= opt_.max_clients) {
+    // the seed protocol has no reply for this: the connection is closed at once
+    ++report_.clients_refused;
+    if (!opt_.quiet)
+      std::fprintf(stderr, "asvsim: serve: laser connection refused: %zu open, the most allowed (--max-clients)\n",
+                   laser_clients_.size());
+    if (auto* l = qobject_cast<QLocalSocket*>(dev)) l->abort();
+    else if (auto* t = qobject_cast<QTcpSocket*>(dev)) t->abort();
+    dev->deleteLater();
+    return;
+  }
+  limitReadBuffer(dev);
   const std::uint64_t id = next_laser_id_++;
   auto lc = std::make_unique<LaserClient>(LaserClient{
       dev, std::move(disconnect),
       laser_protocol::LaserSession(laser_protocol::laserParamsWire(*run_.model().sensors[*laser_vessel_].laser))});
-  dev->setParent(nullptr);
   auto onBytes = [this, id] {
     auto it = laser_clients_.find(id);
     if (it == laser_clients_.end()) return;
@@ -399,6 +434,12 @@ void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
 }
 
 void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint) {
+  // the connections that count against max_clients: open and not being closed
+  std::size_t open = 0;
+  for (const auto& [cid, other] : clients_)
+    if (!other->gone && !other->closing) ++open;
+  const bool refuse = open >= opt_.max_clients;
+  limitReadBuffer(dev);
   auto c = std::make_unique<Client>();
   c->id = next_client_id_++;
   c->dev = dev;
@@ -424,9 +465,17 @@ void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::functi
       if (t->state() != QAbstractSocket::ConnectedState) markGone(id);
     });
   }
-  clients_.emplace(id, std::move(c));
+  Client& added = *clients_.emplace(id, std::move(c)).first->second;
+  if (refuse) {
+    // one fatal error, then the connection is closed (its bytes are never read)
+    ++report_.clients_refused;
+    sendError(added, "", "too many clients: " + std::to_string(open) +
+                             " connections are open, the most this service accepts (asvsim serve --max-clients)",
+              "", true);
+    return;
+  }
   ++report_.clients_accepted;
-  max_concurrent_ = std::max<std::uint64_t>(max_concurrent_, clients_.size());
+  max_concurrent_ = std::max<std::uint64_t>(max_concurrent_, open + 1);
   // bytes may already be waiting
   QMetaObject::invokeMethod(&context_, [this, id] {
     auto it = clients_.find(id);
@@ -598,19 +647,35 @@ void Server::handle(Client& c, const proto::Actuators& m) {
 
 void Server::handle(Client& c, const proto::Subscribe& m) {
   std::vector<std::string> added;
+  // every unknown (or unavailable) name goes into one error, however many there are
+  std::size_t bad = 0;
+  std::string first_field, named;
   for (std::size_t i = 0; i < m.topics.size(); ++i) {
-    const std::string field = "topics[" + std::to_string(i) + "]";
     const TopicInfo* t = findTopic(m.topics[i]);
-    if (!t) {
-      sendError(c, field,
-                "unknown topic \"" + m.topics[i] +
-                    "\"; expected state, environment, events, laser, sonar_ping, sonar_sweep, gps or move_to",
-                "subscribe");
-    } else if (!t->available) {
-      sendError(c, field, "topic not available yet: \"" + m.topics[i] + "\" needs the world/sensors", "subscribe");
-    } else if (c.topics.insert(t->name).second) {
-      added.push_back(t->name);
+    if (t && t->available) {
+      if (c.topics.insert(t->name).second) added.push_back(t->name);
+      continue;
     }
+    if (bad == 0) first_field = "topics[" + std::to_string(i) + "]";
+    if (bad < kMaxTopicsNamedInError) {
+      // a name is echoed up to 40 bytes (as JSON escapes it), so the reply stays small
+      std::string name = m.topics[i].size() > 40 ? m.topics[i].substr(0, 40) + "..." : m.topics[i];
+      named += (bad ? ", " : "") + json(name).dump() + " (topics[" + std::to_string(i) + "]" +
+               (t ? ", not available yet" : "") + ")";
+    }
+    ++bad;
+  }
+  if (bad > 0) {
+    std::string topics;
+    for (const TopicInfo& t : kTopics)
+      if (t.available) topics += std::string(topics.empty() ? "" : ", ") + t.name;
+    std::string more = bad > kMaxTopicsNamedInError
+                           ? " and " + std::to_string(bad - kMaxTopicsNamedInError) + " more"
+                           : std::string();
+    sendError(c, first_field,
+              std::string(bad == 1 ? "unknown topic " : std::to_string(bad) + " unknown topics: ") + named + more +
+                  "; expected " + topics,
+              "subscribe");
   }
   send(c, proto::encodeAck("subscribe", run_.timeSeconds()));
   // a new subscriber gets the present value at once (a lockstep client needs the state at t before stepping)
@@ -868,6 +933,70 @@ void Server::handle(Client& c, const proto::RemoveShallow& m) {
   worldObjectEdited(c, "remove_shallow", m.id);
 }
 
+// ---- faults started at run time ------------------------------------------------------
+
+void Server::handle(Client& c, const proto::InjectFault& m) {
+  // the scenario loader's own reader checks the keys, so every fault kind it knows is accepted here
+  std::vector<std::pair<std::string, std::string>> fields;
+  bool has_start = false;
+  for (const proto::FaultField& f : m.fault) {
+    fields.emplace_back(f.key, f.value);
+    has_start = has_start || f.key == "t_s";
+  }
+  const double now_s = run_.timeSeconds();
+  if (!has_start) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", now_s);
+    fields.emplace_back("t_s", buf);
+  }
+  FaultDef def;
+  try {
+    def = parseFault(withDuration(scenario_, opt_), fields, "inject_fault");
+  } catch (const ScenarioError& e) {
+    sendError(c, e.keyPath(), e.message(), "inject_fault");
+    return;
+  }
+  if (def.t_s < now_s) {
+    sendError(c, "fault.t_s",
+              "expected a start time at or after the simulated time now (" + shortNumber(now_s) +
+                  " s), found " + shortNumber(def.t_s) + " s; leave t_s out to start at once",
+              "inject_fault");
+    return;
+  }
+  try {
+    run_.addFault(def);
+  } catch (const std::invalid_argument& e) {
+    sendError(c, "type", e.what(), "inject_fault");
+    return;
+  }
+  std::string detail = describeFault(def) + " on vessel " + std::to_string(def.vessel) + " from t = " +
+                       shortNumber(def.t_s) + " s";
+  detail += std::isfinite(def.duration_s) ? " for " + shortNumber(def.duration_s) + " s" : " to the end";
+  send(c, proto::encodeAck("inject_fault", now_s, std::nullopt, detail));
+  proto::Event e;
+  e.kind = "fault_injected";
+  e.t_s = now_s;
+  e.vessel = def.vessel;
+  e.client = c.name;
+  e.detail = detail;
+  publishEvent(e);
+}
+
+// the run's own event log (faults starting and ending, groundings, collisions, bad commands) as `events`
+void Server::publishSimEvents() {
+  const std::vector<SimEvent>& events = run_.state().events;
+  if (sim_events_published_ > events.size()) sim_events_published_ = events.size();  // the run was reset
+  for (; sim_events_published_ < events.size(); ++sim_events_published_) {
+    const SimEvent& se = events[sim_events_published_];
+    proto::Event e;
+    e.kind = se.kind;
+    e.t_s = se.t_s;
+    e.vessel = se.vessel;
+    e.detail = se.other;
+    publishEvent(e);
+  }
+}
+
 // ---- sensor topics: every reading queued during the tick, then the queues are cleared ----
 
 void Server::publishSensors() {
@@ -955,9 +1084,17 @@ void Server::sendError(Client& c, std::string_view field, std::string_view messa
                        bool fatal) {
   ++report_.protocol_errors;
   send(c, proto::encodeError(field, message, in_reply_to, fatal));
-  if (fatal) {
+  if (fatal && !c.closing) {
     c.closing = true;
     c.disconnect();
+    // a peer that does not read keeps the graceful close waiting for its bytes: cut it after a while
+    const std::uint64_t id = c.id;
+    QTimer::singleShot(kFatalCloseGraceMs, &context_, [this, id] {
+      auto it = clients_.find(id);
+      if (it == clients_.end() || it->second->gone) return;
+      it->second->abort();
+      markGone(id);
+    });
   }
 }
 
@@ -1046,6 +1183,7 @@ void Server::stepOnce() {
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
+  publishSimEvents();
   publishSensors();
   publishStates();
   for (auto& a : opt_.adapters) a->afterStep();
@@ -1245,6 +1383,7 @@ void Server::writeSummary() {
   j["clients"] = {{"accepted", report_.clients_accepted},
                   {"max_concurrent", max_concurrent_},
                   {"dropped_slow", report_.clients_dropped_slow},
+                  {"refused", report_.clients_refused},
                   {"protocol_errors", report_.protocol_errors},
                   {"states_sent", report_.states_sent},
                   {"states_skipped", report_.states_skipped}};
@@ -1257,6 +1396,13 @@ void Server::writeSummary() {
     vessels.push_back({{"name", run_.model().vessels[v].name}, {"final", final_state}});
   }
   j["vessels"] = vessels;
+  // the run's event log (the first kSummaryEvents; events_total counts them all)
+  json events = json::array();
+  const std::vector<SimEvent>& log = run_.state().events;
+  for (std::size_t i = 0; i < log.size() && i < kSummaryEvents; ++i)
+    events.push_back({{"t_s", log[i].t_s}, {"kind", log[i].kind}, {"vessel", log[i].vessel}, {"detail", log[i].other}});
+  j["events"] = events;
+  j["events_total"] = log.size();
   if (!report_.adapters.empty()) j["adapters"] = json::parse(peersLine())["adapters"];
   report_.summary_path = (fs::path(report_.run_dir) / "summary.json").string();
   writeFileAtomically(report_.summary_path, j.dump(2) + "\n");

@@ -143,6 +143,21 @@ struct RemoveShallow {
   std::uint64_t id = 0;
 };
 
+/// `inject_fault`: a hardware failure started at run time. `fault` holds the
+/// keys of a scenario `faults:` entry (docs/scenarios.md) in key order,
+/// each value a scalar's text (numbers in their shortest round-trip form);
+/// the server checks them with the scenario loader's rules.
+struct FaultField {
+  std::string key;
+  std::string value;
+  bool is_string = false;  ///< a JSON string (else a number or a boolean), kept for encoding
+};
+struct InjectFault {
+  std::vector<FaultField> fault;
+};
+/// Most keys in an inject_fault's `fault` object (a scenario fault has at most 6).
+inline constexpr std::size_t kMaxFaultFields = 32;
+
 inline std::uint64_t boatWireId(BoatId id) { return (std::uint64_t{id.generation} << 32) | id.index; }
 inline BoatId boatFromWireId(std::uint64_t w) {
   return BoatId{static_cast<std::uint32_t>(w & 0xFFFFFFFFu), static_cast<std::uint32_t>(w >> 32)};
@@ -154,7 +169,7 @@ inline ShallowId shallowFromWireId(std::uint64_t w) {
 
 using ClientMessage =
     std::variant<Hello, Actuators, Subscribe, Unsubscribe, SetCurrent, SetWind, SetWaves, Step, Ping, MoveToMsg,
-                 AddBoat, MoveBoat, RemoveBoat, SetBoatSpeed, AddShallow, MoveShallow, RemoveShallow>;
+                 AddBoat, MoveBoat, RemoveBoat, SetBoatSpeed, AddShallow, MoveShallow, RemoveShallow, InjectFault>;
 
 /// The wire name of a client message ("hello", "actuators", ...).
 const char* typeName(const ClientMessage& m);

@@ -50,6 +50,16 @@ ListenAddress parseListenAddress(std::string_view text);
 /// True for 127.0.0.0/8, ::1 and "localhost".
 bool isLoopbackHost(const std::string& host);
 
+/// Default of ServiceOptions::max_clients (`asvsim serve --max-clients`).
+inline constexpr std::size_t kDefaultMaxClients = 64;
+/// Bytes a connection may have received and not yet processed: the socket
+/// stops reading beyond this (the peer's writes block), so a client that
+/// floods faster than the service parses, or keeps sending after a fatal
+/// error, costs at most this much memory.
+inline constexpr std::size_t kClientReadBufferBytes = 256 * 1024;
+/// A `subscribe` with unknown topics gets one `error` naming at most this many.
+inline constexpr std::size_t kMaxTopicsNamedInError = 8;
+
 enum class ClockMode { kRealtime, kFast, kLockstep };
 /// Who navigates the navigation vessel: the scenario's own controller (until
 /// a client claims the vessel), the reference navigation in-process, or an
@@ -75,6 +85,10 @@ struct ServiceOptions {
   bool quiet = false;                 ///< no start line on stderr (the closing line is always printed)
   std::size_t skip_state_bytes = 256 * 1024;   ///< a client with more unsent bytes skips `state` messages
   std::size_t drop_client_bytes = 4 * 1024 * 1024;  ///< ... and is dropped beyond this
+  /// Native-protocol connections open at once; one more gets a fatal `error`
+  /// and is closed. The laser endpoints have the same limit of their own
+  /// (one more is closed without a reply).
+  std::size_t max_clients = kDefaultMaxClients;
   /// NMEA, CAN, ArduPilot adapters (io/service/adapter.hpp), started after the
   /// listeners; one that owns the clock needs ClockMode::kLockstep.
   std::vector<std::shared_ptr<Adapter>> adapters;
@@ -125,6 +139,7 @@ struct ServiceReport {
   std::uint64_t state_hash = 0;
   TimingReport timing;
   std::uint64_t clients_accepted = 0, clients_dropped_slow = 0, protocol_errors = 0;
+  std::uint64_t clients_refused = 0;  ///< connections beyond max_clients (native and laser)
   std::uint64_t states_sent = 0, states_skipped = 0;
   std::string summary_path;     ///< RUN_DIR/summary.json
   std::vector<AdapterStatus> adapters;  ///< each adapter's status at the end
