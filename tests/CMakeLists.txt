@@ -42,3 +42,12 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 300 LABELS gui)
 endforeach()
+
+# the soak driver, short (docs/reliability.md, Soak): `asvsim serve` for 3
+# simulated minutes at 10 times real time, 100 client connections of every
+# kind, asvsim-nav killed and restarted every simulated minute; loopback only
+# (a Unix socket in a private directory), about 20 s.
+add_test(NAME soak_short
+         COMMAND python3 "${PROJECT_SOURCE_DIR}/tools/soak.py" --asvsim "$<TARGET_FILE:asvsim>"
+                 --nav "$<TARGET_FILE:asvsim-nav>" --sim-minutes 3 --connections 100 --speed 10 --max-rss-mb 64)
+set_tests_properties(soak_short PROPERTIES TIMEOUT 60 LABELS reliability)
