@@ -183,5 +183,34 @@ TEST(ClientLimit, TheLaserEndpointClosesAConnectionBeyondTheMaximum) {
   EXPECT_FALSE(d.eof());
 }
 
+TEST(SlowClients, ALaserClientAskingFarFasterThanItReadsIsDroppedAndTheRunGoesOn) {
+  const Scenario sc = loadScenario(std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.5-sensors.yaml");
+  TempDir tmp("laserflood");
+  ServiceOptions o;
+  o.clock = ClockMode::kLockstep;
+  ServedScenario server(sc, o, tmp.path / "run");
+  LineClient ctl(server.endpoint("unix:"));
+  ctl.hello("stepper", "controller");
+  ctl.send({{"type", "step"}, {"count", 4}});  // a first scan
+  ctl.send({{"type", "ping"}, {"id", "1"}});
+  ASSERT_TRUE(ctl.readType("pong"));
+  // init, then 100 000 data requests (400 kB asking for 430 MB of replies), never reading
+  LineClient flood("unix:" + (tmp.path / "run" / "laser.sock").string());
+  std::string requests("\x01\x00\x00\x00", 4);
+  for (int i = 0; i < 100000; ++i) requests.append("\x03\x00\x00\x00", 4);
+  std::thread sender([&] { flood.sendRaw(requests); });  // ends when sent or when the server cuts it
+  // the service stays responsive meanwhile
+  for (int k = 0; k < 10; ++k) {
+    ctl.send({{"type", "ping"}, {"id", std::to_string(k)}});
+    ASSERT_TRUE(ctl.readType("pong", 5.0)) << "the service stopped answering";
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  sender.join();
+  ::kill(server.pid(), SIGTERM);
+  ASSERT_TRUE(server.waitExit(10.0));
+  const json sum = server.summary();
+  EXPECT_EQ(sum["clients"]["dropped_slow"], 1);
+}
+
 }  // namespace
 }  // namespace asvsim::testing

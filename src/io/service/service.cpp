@@ -132,6 +132,9 @@ std::string shortNumber(double v) {
 /// Most run events listed in summary.json.
 constexpr std::size_t kSummaryEvents = 1000;
 
+/// Bytes of laser requests handled at a time (64 requests, at most ~280 kB of replies).
+constexpr qint64 kLaserReadPiece = 256;
+
 /// How long a connection closed after a fatal error may take to read it [ms].
 constexpr int kFatalCloseGraceMs = 2000;
 
@@ -410,11 +413,25 @@ void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
     auto it = laser_clients_.find(id);
     if (it == laser_clients_.end()) return;
     LaserClient& c = *it->second;
-    const QByteArray in = c.dev->readAll();
     const SensorSuiteState& ss = run_.state().sensors[*laser_vessel_];
-    const std::string out = c.session.feed(std::string_view(in.constData(), static_cast<std::size_t>(in.size())),
-                                           ss.laser_scans > 0 ? &ss.laser : nullptr);
-    if (!out.empty()) c.dev->write(out.data(), static_cast<qint64>(out.size()));
+    // a data reply is ~250 times its 4-byte request: read in small pieces and drop a client that asks
+    // faster than it reads, as a native client beyond drop_client_bytes (a well-behaved one waits for each reply)
+    while (c.dev->bytesAvailable() > 0 && !c.session.closeAfterReply()) {
+      if (static_cast<std::size_t>(c.dev->bytesToWrite()) > opt_.drop_client_bytes) {
+        ++report_.clients_dropped_slow;
+        QObject::disconnect(c.dev, nullptr, &context_, nullptr);
+        if (auto* l = qobject_cast<QLocalSocket*>(c.dev)) l->abort();
+        else if (auto* t = qobject_cast<QTcpSocket*>(c.dev)) t->abort();
+        c.dev->deleteLater();
+        laser_clients_.erase(it);
+        return;
+      }
+      const QByteArray in = c.dev->read(kLaserReadPiece);
+      if (in.isEmpty()) break;
+      const std::string out = c.session.feed(std::string_view(in.constData(), static_cast<std::size_t>(in.size())),
+                                             ss.laser_scans > 0 ? &ss.laser : nullptr);
+      if (!out.empty()) c.dev->write(out.data(), static_cast<qint64>(out.size()));
+    }
     if (c.session.closeAfterReply()) c.disconnect();
   };
   QObject::connect(dev, &QIODevice::readyRead, &context_, onBytes);
