@@ -4,14 +4,14 @@
 # (default 60 s), each with a corpus seeded from the repository's own files.
 # Needs clang and libclang-rt-14-dev (tools/install-deps.sh --fuzz).
 # Usage: tools/fuzz.sh [seconds] [target...]   (targets: protocol_decoder
-# scenario_loader geojson_map png_map can_layout servo_packet; default all). Crashes are written to
+# scenario_loader geojson_map png_map can_layout servo_packet laser_codec nmea_codec; default all). Crashes are written to
 # build/fuzz/crashes/<target>/; the exit code is 1 if any target crashed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(protocol_decoder scenario_loader geojson_map png_map can_layout servo_packet)
+[ ${#targets[@]} -gt 0 ] || targets=(protocol_decoder scenario_loader geojson_map png_map can_layout servo_packet laser_codec nmea_codec)
 
 cmake --preset fuzz >/dev/null
 build_targets=()
@@ -48,6 +48,16 @@ open(d + "/servo16", "wb").write(struct.pack("<HHI16H", 18458, 400, 7, *([1500] 
 open(d + "/servo32", "wb").write(struct.pack("<HHI32H", 29569, 1000, 123456, *([1100, 1900] * 16)))
 PY
       ;;
+    laser_codec)
+      # an options byte (bit 0: a scan exists; the rest: the piece size), then the requests of
+      # docs/protocol.md section 10's example session (init, parameters, data) and of its error table
+      printf '\x01\x01\x00\x00\x00\x02\x00\x00\x00\x03\x00\x00\x00' > "$dir/session"
+      printf '\x06\x01\x00\x00\x00\x03\x00\x00\x00' > "$dir/no_scan_cut"
+      printf '\x01\x02\x00\x00\x00\x01\x00\x00\x00\x07\x00\x00\x00\x03\x00\x00\x00' > "$dir/errors" ;;
+    nmea_codec)
+      # the sentences in docs/nmea.md and the NMEA tests (the bytes are also read as the encoders' numbers)
+      grep -ahoE '[$!][A-Z]{5},[^"* ]*\*[0-9A-F]{2}' docs/nmea.md tests/nmea/*.cpp |
+        awk '{ f = sprintf("%s/doc_%03d", d, NR); print > f; close(f) }' d="$dir" ;;
   esac
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "asvsim/io/nmea/nmea.hpp"
@@ -98,6 +99,52 @@ TEST(Ais, ArmouringCoversTheWholeAlphabet) {
   const std::string payload = aisPayload(p);
   for (char c : payload) EXPECT_TRUE((c >= '0' && c <= 'W') || (c >= '`' && c <= 'w')) << c;
   EXPECT_EQ(field(aisBits(payload), 8, 30), 0x3FFFFFFFu);
+}
+
+// found by fuzz/nmea_codec_fuzz.cpp (within a second, on a 3-byte input): a sog of
+// 1e300 kn made an RMC of over 300 characters, NaN made "nan" fields, and the AIS
+// fields came from llround of out-of-range values
+TEST(NmeaLimits, ExtremeAndNonFiniteNumbersGiveValidSentencesOfAtMost82Characters) {
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  for (const double v : {1e300, -1e300, inf, -inf, nan, -0.0, 1e18}) {
+    Fix f;
+    f.time.unix_s = v;
+    f.lat_deg = v;
+    f.lon_deg = v;
+    f.sog_kn = v;
+    f.cog_deg = v;
+    f.alt_m = v;
+    f.hdop = v;
+    f.satellites = v > 0 ? 2147483647 : -2147483647;
+    for (const std::string& s : {gga(f), rmc(f), vtg(f), hdt(v), mwv(v, v, true), dpt(v, v)}) {
+      EXPECT_LE(s.size(), 82u) << s;
+      EXPECT_TRUE(checksumValid(s)) << s;
+      EXPECT_EQ(s.find("nan"), std::string::npos) << s;
+      EXPECT_EQ(s.find("inf"), std::string::npos) << s;
+    }
+    AisPosition p;
+    p.rot_deg_min = v;
+    p.sog_kn = v;
+    p.lon_deg = v;
+    p.lat_deg = v;
+    p.cog_deg = v;
+    p.heading_deg = v;
+    const std::string bits = aisBits(aisPayload(p));
+    ASSERT_EQ(bits.size(), 168u);
+    if (std::isnan(v)) {
+      EXPECT_EQ(field(bits, 42, 8), 0x80u);       // rate of turn: -128, not available
+      EXPECT_EQ(field(bits, 50, 10), 1023u);      // SOG not available
+      EXPECT_EQ(field(bits, 61, 28), 108600000u); // lon 181 deg: not available
+      EXPECT_EQ(field(bits, 89, 27), 54600000u);  // lat 91 deg: not available
+      EXPECT_EQ(field(bits, 116, 12), 3600u);     // COG not available
+      EXPECT_EQ(field(bits, 128, 9), 511u);       // heading not available
+    }
+  }
+  Fix f;
+  f.sog_kn = 1e300;
+  EXPECT_EQ(vtg(f), sentence('$', "GPVTG,0.00,T,,M,9999.999,N,18519.998,K,A"));
+  f.lat_deg = 123.0;
+  EXPECT_NE(rmc(f).find(",9000.000000,N,"), std::string::npos) << rmc(f);
 }
 
 }  // namespace

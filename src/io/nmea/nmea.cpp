@@ -22,10 +22,14 @@ struct Clock {
   char hms[48];
   char dmy[40];
 };
+// the latest time the fields can hold: 9999-12-31 23:59:59.99 UTC
+constexpr double kMaxUnixS = 253402300799.99;
+
 Clock clockOf(UtcTime t) {
   Clock c{};
+  if (!std::isfinite(t.unix_s)) return c;  // no time: empty fields
   // centiseconds first so that 59.999 rounds to the next minute, not to "60.00"
-  const auto cs = static_cast<long long>(std::llround(t.unix_s * 100.0));
+  const auto cs = static_cast<long long>(std::llround(std::clamp(t.unix_s, 0.0, kMaxUnixS) * 100.0));
   const std::time_t secs = static_cast<std::time_t>(cs / 100);
   std::tm tm{};
   gmtime_r(&secs, &tm);
@@ -34,8 +38,13 @@ Clock clockOf(UtcTime t) {
   return c;
 }
 
-// ddmm.mmmmmm,N / dddmm.mmmmmm,E with 6 decimals of minutes (2 mm)
+// ddmm.mmmmmm,N / dddmm.mmmmmm,E with 6 decimals of minutes (2 mm); a latitude
+// beyond +-90 or a longitude beyond +-180 (deg_digits 2 or 3) is held at the pole or
+// the antimeridian, a NaN gives the empty fields ","
 std::string angle(double deg, int deg_digits, char pos, char neg) {
+  if (std::isnan(deg)) return ",";
+  const double limit = deg_digits == 2 ? 90.0 : 180.0;
+  deg = std::clamp(deg, -limit, limit);
   const char hemi = deg < 0.0 ? neg : pos;
   const auto micro_min = static_cast<long long>(std::llround(std::fabs(deg) * 60.0 * 1e6));
   const long long d = micro_min / (60LL * 1000000LL);
@@ -47,6 +56,7 @@ std::string angle(double deg, int deg_digits, char pos, char neg) {
 
 // an angle in [0, 360) as text: wrapped after rounding, so 359.96 at 1 decimal reads 0.0, not 360.0
 std::string angleText(double deg, int decimals) {
+  if (!std::isfinite(deg)) return "";  // no direction: an empty field
   const double k = std::pow(10.0, decimals);
   double r = std::round(wrap360(deg) * k) / k;
   if (r >= 360.0) r -= 360.0;
@@ -55,10 +65,23 @@ std::string angleText(double deg, int decimals) {
   return buf;
 }
 
-std::string num(double v, int decimals) {
+// a number held in [lo, hi] (so the sentence stays within 82 characters); NaN: an empty field
+std::string num(double v, int decimals, double lo, double hi) {
+  if (std::isnan(v)) return "";
   char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::clamp(v, lo, hi));
   return buf;
+}
+
+// the field ranges: speeds [kn], heights and depths [m]
+constexpr double kMaxSpeedKn = 9999.999;
+constexpr double kMaxAltM = 99999.9, kMinAltM = -9999.9;
+constexpr double kMaxDepthM = 99999.99, kMaxOffsetM = 9999.99;
+
+// llround of a value held in [lo, hi]; NaN gives `na` (AIS's "not available")
+long long roundHeld(double v, double lo, double hi, long long na) {
+  if (std::isnan(v)) return na;
+  return std::llround(std::clamp(v, lo, hi));
 }
 
 }  // namespace
@@ -95,8 +118,9 @@ std::string gga(const Fix& f, std::string_view talker) {
   b += c.hms;
   b += "," + angle(f.lat_deg, 2, 'N', 'S') + "," + angle(f.lon_deg, 3, 'E', 'W');
   char tail[64];
-  std::snprintf(tail, sizeof tail, ",1,%02d,%.1f,%.1f,M,0.0,M,,", f.satellites, f.hdop, f.alt_m);
+  std::snprintf(tail, sizeof tail, ",1,%02d,", std::clamp(f.satellites, 0, 99));
   b += tail;
+  b += num(f.hdop, 1, 0.0, 99.9) + "," + num(f.alt_m, 1, kMinAltM, kMaxAltM) + ",M,0.0,M,,";
   return sentence('$', b);
 }
 
@@ -106,7 +130,7 @@ std::string rmc(const Fix& f, std::string_view talker) {
   b += "RMC,";
   b += c.hms;
   b += ",A," + angle(f.lat_deg, 2, 'N', 'S') + "," + angle(f.lon_deg, 3, 'E', 'W') + ",";
-  b += num(f.sog_kn, 3) + "," + angleText(f.cog_deg, 2) + ",";
+  b += num(f.sog_kn, 3, 0.0, kMaxSpeedKn) + "," + angleText(f.cog_deg, 2) + ",";
   b += c.dmy;
   b += ",,,A";
   return sentence('$', b);
@@ -114,7 +138,9 @@ std::string rmc(const Fix& f, std::string_view talker) {
 
 std::string vtg(const Fix& f, std::string_view talker) {
   std::string b(talker);
-  b += "VTG," + angleText(f.cog_deg, 2) + ",T,,M," + num(f.sog_kn, 3) + ",N," + num(f.sog_kn * 1.852, 3) + ",K,A";
+  const double sog_kn = std::clamp(f.sog_kn, 0.0, kMaxSpeedKn);  // NaN stays NaN: empty fields
+  b += "VTG," + angleText(f.cog_deg, 2) + ",T,,M," + num(sog_kn, 3, 0.0, kMaxSpeedKn) + ",N," +
+       num(sog_kn * 1.852, 3, 0.0, kMaxSpeedKn * 1.852) + ",K,A";
   return sentence('$', b);
 }
 
@@ -126,13 +152,13 @@ std::string hdt(double heading_deg, std::string_view talker) {
 
 std::string mwv(double angle_deg, double speed_kn, bool true_wind, std::string_view talker) {
   std::string b(talker);
-  b += "MWV," + angleText(angle_deg, 1) + (true_wind ? ",T," : ",R,") + num(speed_kn, 1) + ",N,A";
+  b += "MWV," + angleText(angle_deg, 1) + (true_wind ? ",T," : ",R,") + num(speed_kn, 1, 0.0, kMaxSpeedKn) + ",N,A";
   return sentence('$', b);
 }
 
 std::string dpt(double depth_m, double offset_m, std::string_view talker) {
   std::string b(talker);
-  b += "DPT," + num(depth_m, 2) + "," + num(offset_m, 2) + ",";
+  b += "DPT," + num(depth_m, 2, 0.0, kMaxDepthM) + "," + num(offset_m, 2, -kMaxOffsetM, kMaxOffsetM) + ",";
   return sentence('$', b);
 }
 
@@ -171,16 +197,20 @@ std::string aisPayload(const AisPosition& p) {
   w.put(0, 2);  // repeat indicator
   w.put(p.mmsi & 0x3FFFFFFFU, 30);
   w.put(static_cast<unsigned>(p.nav_status) & 0xFU, 4);
+  // Out-of-range values are held at the field's limits; NaN (and for the
+  // directions an infinity) is sent as the field's "not available" value.
   // rate of turn: ROT_AIS = 4.733 sqrt(|ROT|) with ROT's sign, saturating at +-126 (ITU-R M.1371-5)
-  long long rot = std::llround(4.733 * std::sqrt(std::fabs(p.rot_deg_min)));
-  if (rot > 126) rot = 126;
-  w.putSigned(p.rot_deg_min < 0.0 ? -rot : rot, 8);
-  w.put(static_cast<unsigned>(std::min(1022LL, std::llround(p.sog_kn * 10.0))), 10);
+  long long rot = roundHeld(4.733 * std::sqrt(std::fabs(p.rot_deg_min)), 0.0, 126.0, 128);
+  if (rot == 128) w.putSigned(-128, 8);
+  else w.putSigned(p.rot_deg_min < 0.0 ? -rot : rot, 8);
+  w.put(static_cast<std::uint64_t>(roundHeld(p.sog_kn * 10.0, 0.0, 1022.0, 1023)), 10);
   w.put(p.accurate ? 1 : 0, 1);
-  w.putSigned(std::llround(p.lon_deg * 600000.0), 28);
-  w.putSigned(std::llround(p.lat_deg * 600000.0), 27);
-  w.put(static_cast<unsigned>(std::llround(wrap360(p.cog_deg) * 10.0)) % 3600U, 12);
-  w.put(static_cast<unsigned>(std::llround(wrap360(p.heading_deg))) % 360U, 9);
+  w.putSigned(roundHeld(p.lon_deg * 600000.0, -108000000.0, 108000000.0, 108600000), 28);
+  w.putSigned(roundHeld(p.lat_deg * 600000.0, -54000000.0, 54000000.0, 54600000), 27);
+  const double cog = wrap360(p.cog_deg);  // [0, 360), NaN for a NaN or an infinity
+  w.put(std::isnan(cog) ? 3600U : static_cast<unsigned>(std::llround(cog * 10.0)) % 3600U, 12);
+  const double heading = wrap360(p.heading_deg);
+  w.put(std::isnan(heading) ? 511U : static_cast<unsigned>(std::llround(heading)) % 360U, 9);
   w.put(static_cast<unsigned>(p.utc_second) & 0x3FU, 6);
   w.put(0, 2);   // manoeuvre indicator: not available
   w.put(0, 3);   // spare

@@ -5,6 +5,13 @@
 /// checksum and CR LF. Formats after NMEA 0183 v4.10 as gpsd's documentation
 /// (gpsd.gitlab.io/gpsd/NMEA.html) and Raymond's "AIVDM/AIVDO protocol
 /// decoding" describe them. Units at this edge: degrees, knots, metres.
+///
+/// Any numbers give a valid sentence of at most 82 characters (CR LF
+/// included): a value beyond its field's range is held at the limit
+/// (latitude +-90, longitude +-180, speeds 9999.999 kn, altitude
+/// [-9999.9, 99999.9] m, depth 99999.99 m, time up to the year 9999), and a
+/// NaN leaves its field empty (AIS: the field's "not available" value).
+/// fuzz/nmea_codec_fuzz.cpp checks this on arbitrary doubles.
 
 #include <cstdint>
 #include <string>
