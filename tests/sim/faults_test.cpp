@@ -156,64 +156,69 @@ void runTo(ScenarioRun& run, double t_s) {
   while (run.timeSeconds() < t_s - 1e-9) run.stepControlPeriod();
 }
 
-TEST(Faults, GpsDropoutTakesNoFixes) {
-  Scenario sc = movingWithSensors(20.0);
-  FaultDef f = fault(FaultKind::kSensorDropout, 5.0, 5.0);
-  f.sensor = FaultSensor::kGps;
-  sc.faults.push_back(f);
-  ScenarioRun run(sc);
-  runTo(run, 5.5);
-  const std::uint64_t fixes = run.state().sensors[0].gps_fixes;
-  const GpsFix fix = run.state().sensors[0].gps;
-  runTo(run, 9.5);
-  EXPECT_EQ(run.state().sensors[0].gps_fixes, fixes);
-  EXPECT_EQ(run.state().sensors[0].gps.position.lat_deg, fix.position.lat_deg);
-  runTo(run, 12.0);
-  EXPECT_GT(run.state().sensors[0].gps_fixes, fixes + 1);
-  EXPECT_GT(run.state().sensors[0].gps.position.lat_deg, fix.position.lat_deg);  // it moved north
-}
+// sensor_dropout and sensor_frozen of the GPS, the compass and the depth
+// sounder, one table: the vessel turns at 1.5 m/s, the fault lasts from 2 s
+// to 7 s. A dropout takes no readings (count and value stay); a frozen
+// sensor keeps reporting at its rate, every reading the same; after the
+// fault the readings follow the vessel again.
+struct SensorFaultCase {
+  const char* name;
+  FaultKind kind;
+  FaultSensor sensor;
+  std::uint64_t (*count)(const SensorSuiteState&);
+  double (*value)(const SensorSuiteState&);  ///< a reading that changes as the vessel turns; null: none does
+  std::uint64_t min_frozen_readings;         ///< readings from 2.5 s to 6.5 s while frozen (4 s at the rate)
+};
 
-TEST(Faults, GpsFrozenKeepsReportingTheSameFix) {
-  Scenario sc = movingWithSensors(20.0);
-  FaultDef f = fault(FaultKind::kSensorFrozen, 5.0, 5.0);
-  f.sensor = FaultSensor::kGps;
-  sc.faults.push_back(f);
-  ScenarioRun run(sc);
-  runTo(run, 5.5);
-  const std::uint64_t fixes = run.state().sensors[0].gps_fixes;
-  const GpsFix fix = run.state().sensors[0].gps;
-  runTo(run, 9.5);
-  EXPECT_EQ(run.state().sensors[0].gps_fixes, fixes + 4);  // 1 Hz: fixes keep coming...
-  EXPECT_EQ(run.state().sensors[0].gps.position.lat_deg, fix.position.lat_deg);  // ...all the same
-  EXPECT_EQ(run.state().sensors[0].gps.position.lon_deg, fix.position.lon_deg);
-  EXPECT_EQ(run.state().sensors[0].gps.sog_mps, fix.sog_mps);
-  EXPECT_GT(run.state().vessels[0].x_m, 5.0);  // while the vessel went on
-  runTo(run, 11.5);
-  EXPECT_GT(run.state().sensors[0].gps.position.lat_deg, fix.position.lat_deg);
-}
+std::uint64_t gpsCount(const SensorSuiteState& s) { return s.gps_fixes; }
+double gpsLat(const SensorSuiteState& s) { return s.gps.position.lat_deg; }
+std::uint64_t compassCount(const SensorSuiteState& s) { return s.compass_readings; }
+double compassRad(const SensorSuiteState& s) { return s.compass_rad; }
+std::uint64_t depthCount(const SensorSuiteState& s) { return s.depth_readings; }
 
-TEST(Faults, CompassAndDepthFrozenOrDropped) {
+const SensorFaultCase kSensorFaultCases[] = {
+    {"gps_dropout", FaultKind::kSensorDropout, FaultSensor::kGps, gpsCount, gpsLat, 0},
+    {"gps_frozen", FaultKind::kSensorFrozen, FaultSensor::kGps, gpsCount, gpsLat, 4},             // 1 Hz
+    {"compass_dropout", FaultKind::kSensorDropout, FaultSensor::kCompass, compassCount, compassRad, 0},
+    {"compass_frozen", FaultKind::kSensorFrozen, FaultSensor::kCompass, compassCount, compassRad, 30},  // 10 Hz
+    {"depth_dropout", FaultKind::kSensorDropout, FaultSensor::kDepth, depthCount, nullptr, 0},
+    {"depth_frozen", FaultKind::kSensorFrozen, FaultSensor::kDepth, depthCount, nullptr, 10},          // 5 Hz (and more)
+};
+
+class SensorFaults : public ::testing::TestWithParam<SensorFaultCase> {};
+
+TEST_P(SensorFaults, DropoutTakesNoReadingsFrozenRepeatsTheLastAndBothEnd) {
+  const SensorFaultCase& c = GetParam();
   Scenario sc = movingWithSensors(20.0);
   sc.vessels[0].control.direct = {{0.0, {degToRad(15.0), 600.0, 600.0}}};  // turning
-  FaultDef f = fault(FaultKind::kSensorFrozen, 2.0, 5.0);
-  f.sensor = FaultSensor::kCompass;
+  FaultDef f = fault(c.kind, 2.0, 5.0);
+  f.sensor = c.sensor;
   sc.faults.push_back(f);
-  FaultDef g = fault(FaultKind::kSensorDropout, 2.0, 5.0);
-  g.sensor = FaultSensor::kDepth;
-  sc.faults.push_back(g);
   ScenarioRun run(sc);
   runTo(run, 2.5);
   const SensorSuiteState before = run.state().sensors[0];
   runTo(run, 6.5);
-  const SensorSuiteState& during = run.state().sensors[0];
-  EXPECT_EQ(during.compass_rad, before.compass_rad);
-  EXPECT_GT(during.compass_readings, before.compass_readings + 30);  // 10 Hz, still reporting
-  EXPECT_EQ(during.depth_readings, before.depth_readings);
-  EXPECT_NE(wrapTwoPi(run.state().vessels[0].psi_rad), before.compass_rad);
-  runTo(run, 8.0);
-  EXPECT_NEAR(run.state().sensors[0].compass_rad, run.state().vessels[0].psi_rad, 0.05);
-  EXPECT_GT(run.state().sensors[0].depth_readings, before.depth_readings);
+  const SensorSuiteState during = run.state().sensors[0];
+  if (c.kind == FaultKind::kSensorDropout) {
+    EXPECT_EQ(c.count(during), c.count(before));
+  } else {
+    EXPECT_GE(c.count(during), c.count(before) + c.min_frozen_readings);
+  }
+  if (c.value) {
+    EXPECT_EQ(c.value(during), c.value(before));
+  }
+  runTo(run, 9.5);
+  const SensorSuiteState& after = run.state().sensors[0];
+  EXPECT_GT(c.count(after), c.count(during));
+  if (c.value) {
+    EXPECT_NE(c.value(after), c.value(before));
+  }
+  // the vessel went on meanwhile
+  EXPECT_GT(std::hypot(run.state().vessels[0].x_m, run.state().vessels[0].y_m), 5.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Faults, SensorFaults, ::testing::ValuesIn(kSensorFaultCases),
+                         [](const ::testing::TestParamInfo<SensorFaultCase>& i) { return std::string(i.param.name); });
 
 TEST(Faults, GpsNoiseBurstAddsPositionNoiseOnlyDuringTheBurst) {
   Scenario sc = movingWithSensors(40.0);

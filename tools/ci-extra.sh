@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# CI additions run by .ci/run after tools/test.sh (docs/reliability.md, *CI*):
+#   fuzz: installs clang (tools/install-deps.sh --fuzz), builds the libFuzzer
+#         targets and runs each for ASVSIM_CI_FUZZ_SECONDS (default 30) s;
+#   asan: the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer;
+#   tsan: the service, batch and GUI threading tests under ThreadSanitizer.
+# Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz").
+# Each stage prints its wall time; the first failing stage fails the script.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+stages=("$@")
+if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz}"; fi
+fuzz_seconds="${ASVSIM_CI_FUZZ_SECONDS:-30}"
+export JOBS="${JOBS:-$(nproc)}"
+
+# scenario_loader is left out of the bounded CI run: yaml-cpp 0.7 (Debian 12)
+# runs away on some malformed YAML before asvsim sees a node (docs/reliability.md,
+# finding 3), and a 30 s run finds such an input often enough to make CI flaky.
+# `tools/fuzz.sh` runs it by hand.
+fuzz_targets=(protocol_decoder laser_codec nmea_codec geojson_map png_map can_layout servo_packet)
+
+for stage in "${stages[@]}"; do
+  t0=$SECONDS
+  case "$stage" in
+    fuzz)
+      tools/install-deps.sh --fuzz
+      bash tools/fuzz.sh "$fuzz_seconds" "${fuzz_targets[@]}"
+      ;;
+    asan) bash tools/test-sanitizers.sh asan ;;
+    tsan) bash tools/test-sanitizers.sh tsan ;;
+    *) echo "ci-extra: unknown stage $stage (expected fuzz, asan or tsan)" >&2; exit 2 ;;
+  esac
+  echo "ci-extra: $stage took $((SECONDS - t0)) s"
+done
