@@ -47,7 +47,13 @@ endforeach()
 # simulated minutes at 10 times real time, 100 client connections of every
 # kind, asvsim-nav killed and restarted every simulated minute; loopback only
 # (a Unix socket in a private directory), about 20 s.
+# The RSS bound is the normal build's; a sanitizer's shadow memory is counted in RSS.
+set(ASVSIM_SOAK_RSS_MB 64)
+if(ASVSIM_SANITIZE)
+  set(ASVSIM_SOAK_RSS_MB 2048)
+endif()
 add_test(NAME soak_short
          COMMAND python3 "${PROJECT_SOURCE_DIR}/tools/soak.py" --asvsim "$<TARGET_FILE:asvsim>"
-                 --nav "$<TARGET_FILE:asvsim-nav>" --sim-minutes 3 --connections 100 --speed 10 --max-rss-mb 64)
+                 --nav "$<TARGET_FILE:asvsim-nav>" --sim-minutes 3 --connections 100 --speed 10
+                 --max-rss-mb ${ASVSIM_SOAK_RSS_MB})
 set_tests_properties(soak_short PROPERTIES TIMEOUT 60 LABELS reliability)
