@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <variant>
+
+#include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "service_test_support.hpp"
 
@@ -114,6 +117,20 @@ TEST(SubscribeBounds, ThousandsOfUnknownTopicsGetOneShortErrorAndTheKnownOnesAre
   auto ev = c.readType("events");
   ASSERT_TRUE(ev);
   EXPECT_EQ((*ev)["kind"], "world_edit");
+}
+
+TEST(NameBounds, ClientNamesAndSourcesRepeatedToEveryoneAreAtMost64Bytes) {
+  namespace proto = asvsim::protocol;
+  const std::string long_name(65, 'n');
+  auto hello = proto::decodeClientMessage(json{{"type", "hello"}, {"version", 1}, {"client", long_name}}.dump());
+  ASSERT_TRUE(std::holds_alternative<proto::DecodeError>(hello));
+  EXPECT_EQ(std::get<proto::DecodeError>(hello).field, "client");
+  auto act = proto::decodeClientMessage(
+      json{{"type", "actuators"}, {"rudder_deg", 0}, {"nl_rpm", 0}, {"nr_rpm", 0}, {"source", long_name}}.dump());
+  ASSERT_TRUE(std::holds_alternative<proto::DecodeError>(act));
+  EXPECT_EQ(std::get<proto::DecodeError>(act).field, "source");
+  EXPECT_TRUE(std::holds_alternative<proto::ClientMessage>(
+      proto::decodeClientMessage(json{{"type", "hello"}, {"version", 1}, {"client", std::string(64, 'n')}}.dump())));
 }
 
 TEST(SubscribeBounds, OneUnknownTopicIsNamedWithItsPosition) {

@@ -242,6 +242,9 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     if (!v) f.fail("version", "required field missing: expected an integer");
     h.version = static_cast<int>(*v);
     h.client = f.string("client").value_or("");
+    if (h.client.size() > kMaxNameBytes)
+      f.fail("client", "expected a name of at most " + std::to_string(kMaxNameBytes) + " bytes, found " +
+                           std::to_string(h.client.size()));
     const auto role = f.string("role").value_or("observer");
     if (role == "controller") h.role = Role::kController;
     else if (role == "observer") h.role = Role::kObserver;
@@ -258,6 +261,9 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     a.nl_rpm = f.requiredNumber("nl_rpm");
     a.nr_rpm = f.requiredNumber("nr_rpm");
     a.source = f.string("source").value_or("");
+    if (a.source.size() > kMaxNameBytes)
+      f.fail("source", "expected a name of at most " + std::to_string(kMaxNameBytes) + " bytes, found " +
+                           std::to_string(a.source.size()));
     a.priority = static_cast<int>(f.integer("priority", -1'000'000, 1'000'000).value_or(0));
     a.step = f.boolean("step").value_or(true);
     return a;

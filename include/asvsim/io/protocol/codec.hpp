@@ -29,6 +29,10 @@ inline constexpr int kMinVersion = 1;
 /// and the connection is closed.
 inline constexpr std::size_t kMaxLineBytes = 64 * 1024;
 
+/// Longest client name (`hello.client`) and command source (`actuators.source`)
+/// [bytes]: both are repeated in events and in the `peers` list to every subscriber.
+inline constexpr std::size_t kMaxNameBytes = 64;
+
 enum class Role { kController, kObserver };
 
 // ---- client -> server -------------------------------------------------------
