@@ -3,7 +3,8 @@
 #   fuzz: installs clang (tools/install-deps.sh --fuzz), builds the libFuzzer
 #         targets and runs each for ASVSIM_CI_FUZZ_SECONDS (default 30) s;
 #   asan: the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer;
-#   tsan: the service, batch and GUI threading tests under ThreadSanitizer.
+#   tsan: the service, batch and GUI threading tests under ThreadSanitizer;
+#   asan-service: the service and reliability tests under ASan + UBSan.
 # Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz").
 # Each stage prints its wall time; the first failing stage fails the script.
 set -euo pipefail
@@ -29,7 +30,8 @@ for stage in "${stages[@]}"; do
       ;;
     asan) bash tools/test-sanitizers.sh asan ;;
     tsan) bash tools/test-sanitizers.sh tsan ;;
-    *) echo "ci-extra: unknown stage $stage (expected fuzz, asan or tsan)" >&2; exit 2 ;;
+    asan-service) bash tools/test-sanitizers.sh asan-service ;;
+    *) echo "ci-extra: unknown stage $stage (expected fuzz, asan, tsan or asan-service)" >&2; exit 2 ;;
   esac
   echo "ci-extra: $stage took $((SECONDS - t0)) s"
 done

@@ -33,19 +33,24 @@ class LockstepServe {
   const fs::path& runDir() const { return run_; }
   Process& process() { return serve_; }
 
-  /// Steps n control periods; every message up to the n-th state.
+  /// Steps n control periods, one at a time (the laser's 8 kB lines of many
+  /// periods unread would be skipped beyond 256 KiB: docs/protocol.md section 6);
+  /// every message up to the n-th state.
   std::vector<json> step(int n) {
-    client_->send({{"type", "step"}, {"count", n}});
     std::vector<json> out;
     int states = 0;
     while (states < n) {
-      auto m = client_->read(10.0);
-      if (!m) {
-        ADD_FAILURE() << "no state after " << states << " of " << n;
-        break;
+      client_->send({{"type", "step"}, {"count", 1}});
+      const int target = states + 1;
+      while (states < target) {
+        auto m = client_->read(10.0);
+        if (!m) {
+          ADD_FAILURE() << "no state after " << states << " of " << n;
+          return out;
+        }
+        if ((*m)["type"] == "state") ++states;
+        out.push_back(*m);
       }
-      if ((*m)["type"] == "state") ++states;
-      out.push_back(*m);
     }
     return out;
   }
@@ -122,11 +127,7 @@ TEST(InjectFault, ALaserFaultAtALaterTimeBlanksTheScansOnlyWhileItLasts) {
   };
   // the boat 15 m ahead is in every scan outside the fault; inside, every beam reads the 30 m maximum
   int inside = 0, outside = 0, blank_outside = 0, seen_inside = 0;
-  // one period at a time: 8 kB laser lines beyond 256 KiB unread would be skipped (docs/protocol.md section 6)
-  std::vector<json> scans;
-  for (int k = 0; k < 60; ++k)  // to t = 3 s
-    for (const json& m : ofType(s.step(1), "laser")) scans.push_back(m);
-  for (const json& m : scans) {
+  for (const json& m : ofType(s.step(60), "laser")) {  // to t = 3 s
     const double t = m["t_s"].get<double>();
     if (std::abs(t - 1.0) < 1e-6 || std::abs(t - 1.5) < 1e-6) continue;  // a scan at the very edge
     if (t > 1.0 && t < 1.5) {

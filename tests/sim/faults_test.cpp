@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -169,6 +170,9 @@ struct SensorFaultCase {
   double (*value)(const SensorSuiteState&);  ///< a reading that changes as the vessel turns; null: none does
   std::uint64_t min_frozen_readings;         ///< readings from 2.5 s to 6.5 s while frozen (4 s at the rate)
 };
+
+// the case's name in test listings (ctest), not its bytes
+void PrintTo(const SensorFaultCase& c, std::ostream* os) { *os << c.name; }
 
 std::uint64_t gpsCount(const SensorSuiteState& s) { return s.gps_fixes; }
 double gpsLat(const SensorSuiteState& s) { return s.gps.position.lat_deg; }
