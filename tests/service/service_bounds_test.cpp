@@ -80,7 +80,11 @@ TEST(SubscribeBounds, ThousandsOfUnknownTopicsGetOneShortErrorAndTheKnownOnesAre
   LineClient c(server.endpoint("unix:"));
   c.hello("many-topics", "observer");
   json topics = json::array();
-  for (int i = 0; i < 5000; ++i) topics.push_back(i == 3 ? "events" : "u" + std::to_string(i));
+  // the first: 39 bytes and then two-byte characters, so a cut at 40 bytes would split one
+  std::string accented(39, 'a');
+  for (int k = 0; k < 20; ++k) accented += "\xc3\xa9";
+  topics.push_back(accented);
+  for (int i = 1; i < 5000; ++i) topics.push_back(i == 3 ? "events" : "u" + std::to_string(i));
   topics.push_back(std::string(10000, 'x'));  // a long one is cut in the reply
   const std::string line = json{{"type", "subscribe"}, {"topics", topics}}.dump();
   ASSERT_LT(line.size(), 65536u);
@@ -106,7 +110,8 @@ TEST(SubscribeBounds, ThousandsOfUnknownTopicsGetOneShortErrorAndTheKnownOnesAre
   EXPECT_LT(error_bytes, 1500u) << error;
   EXPECT_EQ(error["field"], "topics[0]");
   const std::string msg = error["message"];
-  EXPECT_NE(msg.find("5000 unknown topics: \"u0\" (topics[0]), \"u1\" (topics[1]), \"u2\" (topics[2]), \"u4\""),
+  EXPECT_NE(msg.find("5000 unknown topics: \"" + std::string(39, 'a') + "...\" (topics[0]), \"u1\" (topics[1]), \"u2\" "
+                     "(topics[2]), \"u4\""),
             std::string::npos)
       << msg;
   EXPECT_NE(msg.find("and 4992 more"), std::string::npos) << msg;

@@ -675,10 +675,15 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     }
     if (bad == 0) first_field = "topics[" + std::to_string(i) + "]";
     if (bad < kMaxTopicsNamedInError) {
-      // a name is echoed up to 40 bytes (as JSON escapes it), so the reply stays small
-      std::string name = m.topics[i].size() > 40 ? m.topics[i].substr(0, 40) + "..." : m.topics[i];
-      named += (bad ? ", " : "") + json(name).dump() + " (topics[" + std::to_string(i) + "]" +
-               (t ? ", not available yet" : "") + ")";
+      // a name is echoed up to 40 bytes, cut at a UTF-8 character boundary, so the reply stays small
+      std::string name = m.topics[i];
+      if (name.size() > 40) {
+        std::size_t cut = 40;
+        while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+        name = name.substr(0, cut) + "...";
+      }
+      named += (bad ? ", " : "") + json(name).dump(-1, ' ', false, json::error_handler_t::replace) + " (topics[" +
+               std::to_string(i) + "]" + (t ? ", not available yet" : "") + ")";
     }
     ++bad;
   }
