@@ -29,6 +29,7 @@ import os
 import random
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -61,12 +62,20 @@ class Soak:
         self.nav_restarts = 0
         self.nav_claims = 0
         self.done = False
+        self.ended = False  # the observer saw the run's end
         self.end_tick = round(a.sim_minutes * 60 / PERIOD_S)  # the control period of the last state
 
     def fail(self, what):
         self.failure_count += 1
         if len(self.failures) < 50:
             self.failures.append(what)
+
+    def fail_unless_ended(self, what):
+        """A client that connected as the run ended may get no answer at all: not a failure."""
+        if self.ended:
+            self.count("cut_by_the_end")
+        else:
+            self.fail(what)
 
     def count(self, key, n=1):
         self.counts[key] = self.counts.get(key, 0) + n
@@ -129,16 +138,21 @@ class Soak:
     # ---- clients --------------------------------------------------------------------
 
     async def connect(self):
-        # a busy server's listen backlog can be full for a moment (EAGAIN on a Unix socket): retry as a client would
-        until = time.monotonic() + 10.0
-        while True:
+        """A blocking connect in a worker thread, then the socket to asyncio: a non-blocking connect to a Unix
+        socket whose listen backlog is full fails with EAGAIN, which asyncio's loop can take for a connected
+        socket (a busy server accepts late; a blocking connect waits for room as a plain client would)."""
+        def blocking():
+            s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            s.settimeout(10.0)
             try:
-                return await asyncio.open_unix_connection(self.sock, limit=1 << 22)
-            except (BlockingIOError, ConnectionRefusedError):
-                if time.monotonic() > until:
-                    raise
-                self.count("connect_retries")
-                await asyncio.sleep(0.05)
+                s.connect(self.sock)
+            except BaseException:
+                s.close()
+                raise
+            s.setblocking(False)
+            return s
+        sock = await asyncio.get_running_loop().run_in_executor(None, blocking)
+        return await asyncio.open_unix_connection(sock=sock, limit=1 << 22)
 
     async def hello(self, w, name, role="observer"):
         w.write((json.dumps({"type": "hello", "version": 1, "client": name, "role": role}) + "\n").encode())
@@ -189,7 +203,7 @@ class Soak:
             try:
                 line = await asyncio.wait_for(r.readline(), 2.0)
             except asyncio.TimeoutError:
-                self.fail(f"{name}: nothing for 2 s")
+                self.fail_unless_ended(f"{name}: nothing for 2 s")
                 break
             if not line:
                 # the service closes every connection when the run ends, after the last state
@@ -209,7 +223,8 @@ class Soak:
             elif t == "error" and m.get("in_reply_to") not in ("add_boat", "move_boat", "remove_boat"):
                 self.fail(f"{name}: unexpected error {m}")
         w.close()
-        self.check_states(name, ticks)
+        if ticks or not self.ended:
+            self.check_states(name, ticks)
         self.count("good_edits" if edits else "good")
 
     def edit_line(self, boats):
@@ -242,12 +257,12 @@ class Soak:
         while True:
             m = await self.read_until(r, lambda m: m.get("type") in ("error", "pong"), 10.0)
             if m is None:
-                self.fail(f"garbage-{i}: no pong after the garbage")
+                self.fail_unless_ended(f"garbage-{i}: no pong after the garbage")
                 break
             if m["type"] == "pong":
                 break
             errors += 1
-        if errors == 0:
+        if errors == 0 and not self.ended:
             self.fail(f"garbage-{i}: no error for {n} bad lines")
         self.count("garbage_errors", errors)
         w.close()
@@ -262,7 +277,7 @@ class Soak:
             pass
         e = await self.read_until(r, lambda m: m.get("type") == "error", 10.0)
         if e is None or not e.get("fatal"):
-            self.fail(f"oversize-{i}: no fatal error for a 70 KiB line")
+            self.fail_unless_ended(f"oversize-{i}: no fatal error for a 70 KiB line")
         else:
             try:
                 rest = await asyncio.wait_for(r.read(), 10.0)
@@ -307,9 +322,12 @@ class Soak:
                 ticks.append(round(m["t_s"] / PERIOD_S))
                 self.sim_t = m["t_s"]
             elif t == "events":
+                if m["kind"] == "stopped":
+                    self.ended = True
                 if m["kind"] == "controller_claimed" and m.get("client") == "asvsim-nav":
                     self.nav_claims += 1
                 self.count("events_" + m["kind"])
+        self.ended = True
         self.check_states("observer", ticks, to_end=True)
 
     async def clients(self):
