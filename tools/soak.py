@@ -354,7 +354,13 @@ class Soak:
                         await self.vanish(i)
                     self.count("connections")
                 except (ConnectionError, OSError) as e:
-                    self.fail(f"{kind}-{i}: {e!r}")
+                    # the service resets the connections still open when the run ends (unread bytes: RST)
+                    await asyncio.sleep(0.2)
+                    if self.ended:
+                        self.count("cut_by_the_end")
+                        self.count("connections")
+                    else:
+                        self.fail(f"{kind}-{i}: {e!r}")
 
         tasks = []
         for i in range(self.a.connections):
