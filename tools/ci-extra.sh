@@ -5,20 +5,21 @@
 #   asan: the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   tsan: the service, batch and GUI threading tests under ThreadSanitizer;
 #   asan-service: the service and reliability tests under ASan + UBSan.
-# Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz").
+# Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz asan-service").
 # Each stage prints its wall time; the first failing stage fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 stages=("$@")
-if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz}"; fi
+if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz asan-service}"; fi
 fuzz_seconds="${ASVSIM_CI_FUZZ_SECONDS:-30}"
 export JOBS="${JOBS:-$(nproc)}"
 
 # scenario_loader is left out of the bounded CI run: yaml-cpp 0.7 (Debian 12)
 # runs away on some malformed YAML before asvsim sees a node (docs/reliability.md,
-# finding 3), and a 30 s run finds such an input often enough to make CI flaky.
-# `tools/fuzz.sh` runs it by hand.
+# finding 3; the one 60 s run hit it after 2 445 executions), so a bounded CI run
+# would keep failing on a known upstream bug. `tools/fuzz.sh 60 scenario_loader`
+# runs it by hand.
 fuzz_targets=(protocol_decoder laser_codec nmea_codec geojson_map png_map can_layout servo_packet)
 
 for stage in "${stages[@]}"; do
