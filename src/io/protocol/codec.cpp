@@ -245,6 +245,9 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     if (!v) f.fail("version", "required field missing: expected an integer");
     h.version = static_cast<int>(*v);
     h.client = f.string("client").value_or("");
+    if (h.client.size() > kMaxNameBytes)
+      f.fail("client", "expected a name of at most " + std::to_string(kMaxNameBytes) + " bytes, found " +
+                           std::to_string(h.client.size()));
     const auto role = f.string("role").value_or("observer");
     if (role == "controller") h.role = Role::kController;
     else if (role == "observer") h.role = Role::kObserver;
@@ -261,6 +264,9 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     a.nl_rpm = f.requiredNumber("nl_rpm");
     a.nr_rpm = f.requiredNumber("nr_rpm");
     a.source = f.string("source").value_or("");
+    if (a.source.size() > kMaxNameBytes)
+      f.fail("source", "expected a name of at most " + std::to_string(kMaxNameBytes) + " bytes, found " +
+                           std::to_string(a.source.size()));
     a.priority = static_cast<int>(f.integer("priority", -1'000'000, 1'000'000).value_or(0));
     a.step = f.boolean("step").value_or(true);
     return a;
@@ -343,10 +349,27 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     return m;
   }
   if (type == "remove_shallow") return RemoveShallow{f.requiredId("id")};
+  if (type == "inject_fault") {
+    const json* v = f.find("fault");
+    if (!v) f.fail("fault", "required field missing: expected an object with the keys of a scenario fault");
+    if (!v->is_object()) f.fail("fault", std::string("expected an object with the keys of a scenario fault, found ") + kindOf(*v));
+    if (v->size() > kMaxFaultFields)
+      f.fail("fault", "expected at most " + std::to_string(kMaxFaultFields) + " keys, found " + std::to_string(v->size()));
+    InjectFault m;
+    for (auto it = v->begin(); it != v->end(); ++it) {
+      const json& val = it.value();
+      FaultField field{it.key(), "", val.is_string()};
+      if (val.is_string()) field.value = val.get<std::string>();
+      else if (val.is_number() || val.is_boolean()) field.value = val.dump();
+      else f.fail("fault." + it.key(), std::string("expected a string, a number or a boolean, found ") + kindOf(val));
+      m.fault.push_back(std::move(field));
+    }
+    return m;
+  }
   f.fail("type", "unknown message type \"" + type +
                      "\"; expected hello, actuators, subscribe, unsubscribe, set_current, set_wind, set_waves, step, "
-                     "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow or "
-                     "remove_shallow");
+                     "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow, "
+                     "remove_shallow or inject_fault");
 }
 
 json waypointJson(const Waypoint& w) {
@@ -393,7 +416,7 @@ const char* typeName(const ClientMessage& m) {
   static const char* const names[] = {"hello",       "actuators",  "subscribe",      "unsubscribe", "set_current",
                                       "set_wind",    "set_waves",  "step",           "ping",        "move_to",
                                       "add_boat",    "move_boat",  "remove_boat",    "set_boat_speed", "add_shallow",
-                                      "move_shallow", "remove_shallow"};
+                                      "move_shallow", "remove_shallow", "inject_fault"};
   return names[m.index()];
 }
 
@@ -486,6 +509,17 @@ std::string encodeClientMessage(const ClientMessage& m) {
           j["length_m"] = msg.def.length_m;
           j["width_m"] = msg.def.width_m;
           j["depth_m"] = msg.def.depth_m;
+        } else if constexpr (std::is_same_v<T, InjectFault>) {
+          json fault = json::object();
+          for (const FaultField& field : msg.fault) {
+            if (field.is_string) {
+              fault[field.key] = field.value;
+            } else {
+              const json v = json::parse(field.value, nullptr, false);
+              fault[field.key] = v.is_discarded() ? json(field.value) : v;
+            }
+          }
+          j["fault"] = fault;
         }
       },
       m);

@@ -151,6 +151,26 @@ std::string prepareRunDir(const std::string& requested) {
 
 // ---- clients --------------------------------------------------------------------
 
+// the shortest of %g and %.17g that reads back as the same double
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+/// Bytes of laser requests handled at a time (64 requests, at most ~280 kB of replies).
+constexpr qint64 kLaserReadPiece = 256;
+
+/// How long a connection closed after a fatal error may take to read it [ms].
+constexpr int kFatalCloseGraceMs = 2000;
+
+// Qt stops reading from the socket when this much is buffered and unread
+void limitReadBuffer(QIODevice* dev) {
+  if (auto* l = qobject_cast<QLocalSocket*>(dev)) l->setReadBufferSize(static_cast<qint64>(kClientReadBufferBytes));
+  else if (auto* t = qobject_cast<QTcpSocket*>(dev)) t->setReadBufferSize(static_cast<qint64>(kClientReadBufferBytes));
+}
+
 struct Client {
   std::uint64_t id = 0;
   QIODevice* dev = nullptr;          ///< QLocalSocket or QTcpSocket, deleted with deleteLater
@@ -238,6 +258,8 @@ class Server : private AdapterHost {
   void handle(Client& c, const proto::AddShallow& m);
   void handle(Client& c, const proto::MoveShallow& m);
   void handle(Client& c, const proto::RemoveShallow& m);
+  void handle(Client& c, const proto::InjectFault& m);
+  void publishSimEvents();
   void worldObjectEdited(Client& c, const char* type, std::uint64_t id);
   void publishSensors();
   void startChild();
@@ -287,7 +309,6 @@ class Server : private AdapterHost {
   void publishPeers();
   std::unique_ptr<ScenarioRun> initial_run_;  ///< the run as it starts, for reset()
   std::uint64_t resets_ = 0;
-  void publishSimEvents();
   std::size_t sim_events_seen_ = 0;  ///< run_.state().events already published
   static constexpr std::size_t kMaxLoggedEvents = 10000;
   std::vector<json> event_log_;      ///< every published event, for summary.json
@@ -420,20 +441,46 @@ void Server::listenAll() {
 
 // a connection of the seed laser protocol: bytes in, the session's replies out
 void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
+  dev->setParent(nullptr);
+  if (laser_clients_.size() >= opt_.max_clients) {
+    // the seed protocol has no reply for this: the connection is closed at once
+    ++report_.clients_refused;
+    if (!opt_.quiet)
+      std::fprintf(stderr, "asvsim: serve: laser connection refused: %zu open, the most allowed (--max-clients)\n",
+                   laser_clients_.size());
+    if (auto* l = qobject_cast<QLocalSocket*>(dev)) l->abort();
+    else if (auto* t = qobject_cast<QTcpSocket*>(dev)) t->abort();
+    dev->deleteLater();
+    return;
+  }
+  limitReadBuffer(dev);
   const std::uint64_t id = next_laser_id_++;
   auto lc = std::make_unique<LaserClient>(LaserClient{
       dev, std::move(disconnect),
       laser_protocol::LaserSession(laser_protocol::laserParamsWire(*run_.model().sensors[*laser_vessel_].laser))});
-  dev->setParent(nullptr);
   auto onBytes = [this, id] {
     auto it = laser_clients_.find(id);
     if (it == laser_clients_.end()) return;
     LaserClient& c = *it->second;
-    const QByteArray in = c.dev->readAll();
     const SensorSuiteState& ss = run_.state().sensors[*laser_vessel_];
-    const std::string out = c.session.feed(std::string_view(in.constData(), static_cast<std::size_t>(in.size())),
-                                           ss.laser_scans > 0 ? &ss.laser : nullptr);
-    if (!out.empty()) c.dev->write(out.data(), static_cast<qint64>(out.size()));
+    // a data reply is ~250 times its 4-byte request: read in small pieces and drop a client that asks
+    // faster than it reads, as a native client beyond drop_client_bytes (a well-behaved one waits for each reply)
+    while (c.dev->bytesAvailable() > 0 && !c.session.closeAfterReply()) {
+      if (static_cast<std::size_t>(c.dev->bytesToWrite()) > opt_.drop_client_bytes) {
+        ++report_.clients_dropped_slow;
+        QObject::disconnect(c.dev, nullptr, &context_, nullptr);
+        if (auto* l = qobject_cast<QLocalSocket*>(c.dev)) l->abort();
+        else if (auto* t = qobject_cast<QTcpSocket*>(c.dev)) t->abort();
+        c.dev->deleteLater();
+        laser_clients_.erase(it);
+        return;
+      }
+      const QByteArray in = c.dev->read(kLaserReadPiece);
+      if (in.isEmpty()) break;
+      const std::string out = c.session.feed(std::string_view(in.constData(), static_cast<std::size_t>(in.size())),
+                                             ss.laser_scans > 0 ? &ss.laser : nullptr);
+      if (!out.empty()) c.dev->write(out.data(), static_cast<qint64>(out.size()));
+    }
     if (c.session.closeAfterReply()) c.disconnect();
   };
   QObject::connect(dev, &QIODevice::readyRead, &context_, onBytes);
@@ -453,6 +500,12 @@ void Server::adoptLaser(QIODevice* dev, std::function<void()> disconnect) {
 }
 
 void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint) {
+  // the connections that count against max_clients: open and not being closed
+  std::size_t open = 0;
+  for (const auto& [cid, other] : clients_)
+    if (!other->gone && !other->closing) ++open;
+  const bool refuse = open >= opt_.max_clients;
+  limitReadBuffer(dev);
   auto c = std::make_unique<Client>();
   c->id = next_client_id_++;
   c->dev = dev;
@@ -478,9 +531,17 @@ void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::functi
       if (t->state() != QAbstractSocket::ConnectedState) markGone(id);
     });
   }
-  clients_.emplace(id, std::move(c));
+  Client& added = *clients_.emplace(id, std::move(c)).first->second;
+  if (refuse) {
+    // one fatal error, then the connection is closed (its bytes are never read)
+    ++report_.clients_refused;
+    sendError(added, "", "too many clients: " + std::to_string(open) +
+                             " connections are open, the most this service accepts (asvsim serve --max-clients)",
+              "", true);
+    return;
+  }
   ++report_.clients_accepted;
-  max_concurrent_ = std::max<std::uint64_t>(max_concurrent_, clients_.size());
+  max_concurrent_ = std::max<std::uint64_t>(max_concurrent_, open + 1);
   // bytes may already be waiting
   QMetaObject::invokeMethod(&context_, [this, id] {
     auto it = clients_.find(id);
@@ -652,20 +713,40 @@ void Server::handle(Client& c, const proto::Actuators& m) {
 
 void Server::handle(Client& c, const proto::Subscribe& m) {
   std::vector<std::string> added;
+  // every unknown (or unavailable) name goes into one error, however many there are
+  std::size_t bad = 0;
+  std::string first_field, named;
   for (std::size_t i = 0; i < m.topics.size(); ++i) {
-    const std::string field = "topics[" + std::to_string(i) + "]";
     const TopicInfo* t = findTopic(m.topics[i]);
-    if (!t) {
-      sendError(c, field,
-                "unknown topic \"" + m.topics[i] +
-                    "\"; expected state, environment, events, status, laser, sonar_ping, sonar_sweep, gps, move_to "
-                    "or world",
-                "subscribe");
-    } else if (!t->available) {
-      sendError(c, field, "topic not available yet: \"" + m.topics[i] + "\" needs the world/sensors", "subscribe");
-    } else if (c.topics.insert(t->name).second) {
-      added.push_back(t->name);
+    if (t && t->available) {
+      if (c.topics.insert(t->name).second) added.push_back(t->name);
+      continue;
     }
+    if (bad == 0) first_field = "topics[" + std::to_string(i) + "]";
+    if (bad < kMaxTopicsNamedInError) {
+      // a name is echoed up to 40 bytes, cut at a UTF-8 character boundary, so the reply stays small
+      std::string name = m.topics[i];
+      if (name.size() > 40) {
+        std::size_t cut = 40;
+        while (cut > 0 && (static_cast<unsigned char>(name[cut]) & 0xC0) == 0x80) --cut;
+        name = name.substr(0, cut) + "...";
+      }
+      named += (bad ? ", " : "") + json(name).dump(-1, ' ', false, json::error_handler_t::replace) + " (topics[" +
+               std::to_string(i) + "]" + (t ? ", not available yet" : "") + ")";
+    }
+    ++bad;
+  }
+  if (bad > 0) {
+    std::string topics;
+    for (const TopicInfo& t : kTopics)
+      if (t.available) topics += std::string(topics.empty() ? "" : ", ") + t.name;
+    std::string more = bad > kMaxTopicsNamedInError
+                           ? " and " + std::to_string(bad - kMaxTopicsNamedInError) + " more"
+                           : std::string();
+    sendError(c, first_field,
+              std::string(bad == 1 ? "unknown topic " : std::to_string(bad) + " unknown topics: ") + named + more +
+                  "; expected " + topics,
+              "subscribe");
   }
   send(c, proto::encodeAck("subscribe", run_.timeSeconds()));
   // a new subscriber gets the present value at once (a lockstep client needs the state at t before stepping)
@@ -959,6 +1040,55 @@ void Server::handle(Client& c, const proto::RemoveShallow& m) {
   worldObjectEdited(c, "remove_shallow", m.id);
 }
 
+// ---- faults started at run time ------------------------------------------------------
+
+void Server::handle(Client& c, const proto::InjectFault& m) {
+  // the scenario loader's own reader checks the keys, so every fault kind it knows is accepted here
+  std::vector<std::pair<std::string, std::string>> fields;
+  bool has_start = false;
+  for (const proto::FaultField& f : m.fault) {
+    fields.emplace_back(f.key, f.value);
+    has_start = has_start || f.key == "t_s";
+  }
+  const double now_s = run_.timeSeconds();
+  if (!has_start) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.17g", now_s);
+    fields.emplace_back("t_s", buf);
+  }
+  FaultDef def;
+  try {
+    def = parseFault(withDuration(scenario_, opt_), fields, "inject_fault");
+  } catch (const ScenarioError& e) {
+    sendError(c, e.keyPath(), e.message(), "inject_fault");
+    return;
+  }
+  if (def.t_s < now_s) {
+    sendError(c, "fault.t_s",
+              "expected a start time at or after the simulated time now (" + shortNumber(now_s) +
+                  " s), found " + shortNumber(def.t_s) + " s; leave t_s out to start at once",
+              "inject_fault");
+    return;
+  }
+  try {
+    run_.addFault(def);
+  } catch (const std::invalid_argument& e) {
+    sendError(c, "type", e.what(), "inject_fault");
+    return;
+  }
+  std::string detail = describeFault(def) + " on vessel " + std::to_string(def.vessel) + " from t = " +
+                       shortNumber(def.t_s) + " s";
+  detail += std::isfinite(def.duration_s) ? " for " + shortNumber(def.duration_s) + " s" : " to the end";
+  send(c, proto::encodeAck("inject_fault", now_s, std::nullopt, detail));
+  proto::Event e;
+  e.kind = "fault_injected";
+  e.t_s = now_s;
+  e.vessel = def.vessel;
+  e.client = c.name;
+  e.detail = detail;
+  publishEvent(e);
+}
+
 // ---- sensor topics: every reading queued during the tick, then the queues are cleared ----
 
 void Server::publishSensors() {
@@ -1050,9 +1180,17 @@ void Server::sendError(Client& c, std::string_view field, std::string_view messa
                        bool fatal) {
   ++report_.protocol_errors;
   send(c, proto::encodeError(field, message, in_reply_to, fatal));
-  if (fatal) {
+  if (fatal && !c.closing) {
     c.closing = true;
     c.disconnect();
+    // a peer that does not read keeps the graceful close waiting for its bytes: cut it after a while
+    const std::uint64_t id = c.id;
+    QTimer::singleShot(kFatalCloseGraceMs, &context_, [this, id] {
+      auto it = clients_.find(id);
+      if (it == clients_.end() || it->second->gone) return;
+      it->second->abort();
+      markGone(id);
+    });
   }
 }
 
@@ -1420,7 +1558,9 @@ void Server::writeSummary() {
   j["control_period_s"] = nsToSeconds(run_.model().control_period_ns);
   j["control_periods"] = report_.control_periods;
   j["resets"] = resets_;
+  // every `events` message of the run, in order (the first kMaxLoggedEvents; events_total counts them all)
   j["events"] = event_log_;
+  j["events_total"] = event_log_.size() + events_not_logged_;
   if (events_not_logged_ > 0) j["events_not_logged"] = events_not_logged_;
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(report_.state_hash));
@@ -1442,6 +1582,7 @@ void Server::writeSummary() {
   j["clients"] = {{"accepted", report_.clients_accepted},
                   {"max_concurrent", max_concurrent_},
                   {"dropped_slow", report_.clients_dropped_slow},
+                  {"refused", report_.clients_refused},
                   {"protocol_errors", report_.protocol_errors},
                   {"states_sent", report_.states_sent},
                   {"states_skipped", report_.states_skipped}};
