@@ -130,6 +130,11 @@ TEST(LandMap, BadFilesGiveClearErrors) {
   EXPECT_NE(loadError(dir / "missing.geojson").find("cannot open"), std::string::npos);
   writeText(dir / "bad.geojson", "{ not json");
   EXPECT_NE(loadError(dir / "bad.geojson").find("bad.geojson: not valid JSON"), std::string::npos);
+  // found by fuzz/geojson_map_fuzz.cpp in CI: a number beyond a double made nlohmann throw
+  // out_of_range (not parse_error), which escaped the loader
+  writeText(dir / "huge.geojson", R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[10.3295e491,43],[10.01,43],[10.01,43.01],[10,43]]]}}]})");
+  EXPECT_NE(loadError(dir / "huge.geojson").find("huge.geojson: not valid JSON"), std::string::npos)
+      << loadError(dir / "huge.geojson");
   writeText(dir / "open.geojson", R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[10,43],[10.01,43],[10.01,43.01],[10,43.02]]]}}]})");
   const std::string open = loadError(dir / "open.geojson");
   EXPECT_NE(open.find("features[0].geometry.coordinates[0]: linear ring is not closed"), std::string::npos) << open;

@@ -145,7 +145,7 @@ LandMap loadGeoJsonMap(const std::filesystem::path& file, const MapOptions& opt)
   json doc;
   try {
     doc = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double (1e491)
     throw MapLoadError(where(file) + "not valid JSON (" + e.what() + ")");
   }
   if (!doc.is_object() || doc.value("type", "") != "FeatureCollection")
