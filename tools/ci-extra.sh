@@ -13,6 +13,9 @@ cd "$(dirname "$0")/.."
 stages=("$@")
 if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz asan-service}"; fi
 fuzz_seconds="${ASVSIM_CI_FUZZ_SECONDS:-30}"
+# a fixed libFuzzer seed: CI's fuzz inputs are the same on every run and can be
+# replayed; exploring with new seeds is the long runs' job (docs/reliability.md)
+export ASVSIM_FUZZ_SEED="${ASVSIM_FUZZ_SEED:-1}"
 export JOBS="${JOBS:-$(nproc)}"
 
 # scenario_loader is left out of the bounded CI run: yaml-cpp 0.7 (Debian 12)

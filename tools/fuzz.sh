@@ -6,6 +6,9 @@
 # Usage: tools/fuzz.sh [seconds] [target...]   (targets: protocol_decoder
 # scenario_loader geojson_map png_map can_layout servo_packet laser_codec nmea_codec; default all). Crashes are written to
 # build/fuzz/crashes/<target>/; the exit code is 1 if any target crashed.
+# ASVSIM_FUZZ_SEED=N fixes libFuzzer's random seed (-seed=N): with the same
+# seed corpus the same inputs come in the same order, so a CI failure can be
+# replayed (tools/ci-extra.sh sets it); unset, every run explores anew.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
@@ -61,6 +64,9 @@ PY
   esac
 }
 
+seed_arg=()
+if [ -n "${ASVSIM_FUZZ_SEED:-}" ]; then seed_arg=(-seed="$ASVSIM_FUZZ_SEED"); fi
+
 status=0
 for t in "${targets[@]}"; do
   seed "$t"
@@ -68,7 +74,7 @@ for t in "${targets[@]}"; do
   log="build/fuzz/fuzz_$t.log"
   echo "fuzz: $t for ${seconds}s"
   # -rss_limit_mb: the map loaders build a coast index; a huge map is a slow input, not a bug
-  if ! "build/fuzz/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=65536 \
+  if ! "build/fuzz/fuzz/fuzz_$t" "${seed_arg[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="build/fuzz/crashes/$t/" "$corpus/$t" >"$log" 2>&1; then
     echo "fuzz: $t FAILED (see $log and build/fuzz/crashes/$t/)"
     status=1
