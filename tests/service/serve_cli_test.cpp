@@ -55,7 +55,13 @@ void expectRealtimeRunReports(const json& sum, const std::string& err, bool may_
   EXPECT_EQ(sum["reason"], "duration");
   const json& t = sum["timing"];
   EXPECT_EQ(t["period_ms"]["count"], 199);
-  EXPECT_NEAR(t["period_ms"]["mean"].get<double>(), 2.5, 0.05);  // 50 ms at --speed 20
+  // pacing by absolute deadlines: no step starts before its deadline (by
+  // construction, whatever the machine); how late is the machine's business
+  // and is measured by tools/service_timing.sh, not asserted here
+  EXPECT_GE(t["lateness_ms"]["min"].get<double>(), 0.0) << t.dump();
+  EXPECT_EQ(t["lateness_ms"]["count"], 200);
+  // 200 periods of 2.5 ms (50 ms at --speed 20) cannot pass in less wall time
+  EXPECT_GE(t["wall_s"].get<double>() + t["lateness_ms"]["max"].get<double>() * 1e-3, 199 * 2.5e-3) << t.dump();
   const json& s = t["scheduling"];
   EXPECT_EQ(s["priority_requested"], 10);
   if (s["priority"] == 10) {

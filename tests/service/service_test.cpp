@@ -347,7 +347,7 @@ TEST(RunDir, SocketAndDirectoryArePrivateAndSignalsStopCleanly) {
   const json sum = server.summary();
   EXPECT_EQ(sum["reason"], "signal");
   EXPECT_GT(sum["timing"]["period_ms"]["count"].get<int>(), 2);
-  EXPECT_NEAR(sum["timing"]["period_ms"]["mean"].get<double>(), 50.0, 5.0);
+  EXPECT_GE(sum["timing"]["lateness_ms"]["min"].get<double>(), 0.0);  // never before its deadline
   EXPECT_FALSE(fs::exists(sock));
 }
 
