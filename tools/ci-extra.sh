@@ -18,12 +18,7 @@ fuzz_seconds="${ASVSIM_CI_FUZZ_SECONDS:-30}"
 export ASVSIM_FUZZ_SEED="${ASVSIM_FUZZ_SEED:-1}"
 export JOBS="${JOBS:-$(nproc)}"
 
-# scenario_loader is left out of the bounded CI run: yaml-cpp 0.7 (Debian 12)
-# runs away on some malformed YAML before asvsim sees a node (docs/reliability.md,
-# finding 3; the one 60 s run hit it after 2 445 executions), so a bounded CI run
-# would keep failing on a known upstream bug. `tools/fuzz.sh 60 scenario_loader`
-# runs it by hand.
-fuzz_targets=(protocol_decoder laser_codec nmea_codec geojson_map png_map can_layout servo_packet)
+fuzz_targets=(protocol_decoder scenario_loader laser_codec nmea_codec geojson_map png_map can_layout servo_packet)
 
 for stage in "${stages[@]}"; do
   t0=$SECONDS

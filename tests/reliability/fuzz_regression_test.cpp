@@ -10,6 +10,7 @@
 #include <string>
 
 #include "asvsim/io/can/can_codec.hpp"
+#include "asvsim/scenario/scenario.hpp"
 #include "asvsim/world/land_map.hpp"
 
 namespace asvsim {
@@ -43,6 +44,29 @@ TEST(FuzzRegression, AGeoJsonPositionFarOutsideTheMapIsRefusedNotAHang) {
     EXPECT_NE(std::string(e.what()).find("is a position far outside the map?"), std::string::npos) << e.what();
   }
   std::filesystem::remove(file);
+}
+
+TEST(FuzzRegression, YamlThatSentYamlCppsLoadAllIntoAnEndlessLoopIsAScenarioError) {
+  // yaml-cpp 0.7's LoadAll never returned on these (upstream #1319): it kept
+  // allocating null documents. The loader now asks for at most two documents.
+  std::ifstream in(std::string(ASVSIM_SOURCE_DIR) + "/fuzz/regressions/yaml_cpp_runaway.yaml", std::ios::binary);
+  ASSERT_TRUE(in) << "fuzz/regressions/yaml_cpp_runaway.yaml";
+  const std::string found((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string& text : {found, std::string(",\n"), std::string("[:"), std::string("{:"), std::string("a: [")}) {
+    try {
+      (void)parseScenario(text, "fuzz.yaml");
+      ADD_FAILURE() << "expected a ScenarioError for " << text.substr(0, 40);
+    } catch (const ScenarioError& e) {
+      EXPECT_NE(std::string(e.what()).find("fuzz.yaml:"), std::string::npos) << e.what();
+    }
+  }
+  // two documents are still told apart from one, and named where the second starts
+  try {
+    (void)parseScenario("name: a\n---\nname: b\n", "two.yaml");
+    ADD_FAILURE() << "expected a ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("found a second one here"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -11,7 +11,11 @@
 #include <mutex>
 #include <set>
 #include <span>
+#include <sstream>
 #include <string_view>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "asvsim/core/data_dir.hpp"
 #include "asvsim/core/units.hpp"
@@ -984,21 +988,53 @@ FaultDef parseFault(const Scenario& scenario, const std::vector<std::pair<std::s
   }
 }
 
-Scenario parseScenario(const std::string& yaml_text, const std::string& source,
-                       const std::vector<std::string>& overrides) {
-  std::vector<YAML::Node> docs;
+namespace {
+
+// Sees where each YAML document starts and nothing else.
+class DocumentStarts final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  std::vector<YAML::Mark> starts;
+};
+
+// The one YAML document of a scenario file. Not YAML::LoadAll: in yaml-cpp
+// 0.7 it loops without end, allocating, on some malformed text (upstream
+// jbeder/yaml-cpp#1319, fixed after 0.8; docs/reliability.md finding 3).
+// The parser is asked for at most two documents, so it always ends.
+YAML::Node loadOneDocument(const std::string& yaml_text, const std::string& source) {
   try {
-    docs = YAML::LoadAll(yaml_text);
+    std::istringstream in(yaml_text);
+    YAML::Parser parser(in);
+    DocumentStarts seen;
+    if (parser.HandleNextDocument(seen) && parser.HandleNextDocument(seen) && seen.starts.size() > 1) {
+      const YAML::Mark mark = seen.starts[1];
+      // a "second document" where the first began is yaml-cpp stuck on a token it cannot place
+      if (mark.pos <= seen.starts[0].pos)
+        throw ScenarioError(source, lineOf(mark), columnOf(mark), "",
+                            "expected valid YAML, found a syntax error: a token that starts no node");
+      throw ScenarioError(source, lineOf(mark), columnOf(mark), "",
+                          "expected one YAML document, found a second one here");
+    }
+    return YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(source, lineOf(e.mark), columnOf(e.mark), "",
                         "expected valid YAML, found a syntax error: " + e.msg);
   }
-  if (docs.size() > 1) {
-    const YAML::Mark mark = docs[1].Mark();
-    throw ScenarioError(source, lineOf(mark), columnOf(mark), "",
-                        "expected one YAML document, found " + std::to_string(docs.size()));
-  }
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+}
+
+}  // namespace
+
+Scenario parseScenario(const std::string& yaml_text, const std::string& source,
+                       const std::vector<std::string>& overrides) {
+  YAML::Node root = loadOneDocument(yaml_text, source);
 
   std::vector<Override> parsed;
   for (const std::string& text : overrides) {
