@@ -14,50 +14,20 @@
 #include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
 #include "asvsim/io/ardupilot/sim_json.hpp"
 #include "service/service_test_support.hpp"
+#include "support/sim_json_reader.hpp"
 
 namespace asvsim::testing {
 namespace {
 
-
-// SIM_JSON.cpp's reading of one state line
-struct SitlState {
-  double timestamp = 0.0;
-  float gyro[3]{}, accel[3]{}, vel[3]{}, att[3]{}, quat[4]{};
-  double pos[3]{};
-  bool ok = false;
-};
-
-SitlState parseLikeSimJson(std::string buffer) {
-  SitlState s;
-  for (char& c : buffer)
-    if (c == '\n') c = '\0';
-  // the text between the last two NULs
-  const std::size_t p2 = buffer.rfind('\0');
-  if (p2 == std::string::npos || p2 == 0) return s;
-  const std::size_t p1 = buffer.rfind('\0', p2 - 1);
-  if (p1 == std::string::npos) return s;
-  const char* json = buffer.c_str() + p1 + 1;
-  const auto find = [&](const char* section, const char* key) -> const char* {
-    const char* p = std::strstr(json, section);
-    if (!p) return nullptr;
-    p += std::strlen(section) + 1;
-    p = std::strstr(p, key);
-    if (!p) return nullptr;
-    return p + std::strlen(key) + 2;  // past `key":`
-  };
-  const char* p = find("", "timestamp");
-  if (!p) return s;
-  s.timestamp = std::atof(p);
-  bool ok = true;
-  ok &= (p = find("imu", "gyro")) && std::sscanf(p, "[%f, %f, %f]", &s.gyro[0], &s.gyro[1], &s.gyro[2]) == 3;
-  ok &= (p = find("imu", "accel_body")) && std::sscanf(p, "[%f, %f, %f]", &s.accel[0], &s.accel[1], &s.accel[2]) == 3;
-  ok &= (p = find("", "position")) && std::sscanf(p, "[%lf, %lf, %lf]", &s.pos[0], &s.pos[1], &s.pos[2]) == 3;
-  ok &= (p = find("", "attitude")) && std::sscanf(p, "[%f, %f, %f]", &s.att[0], &s.att[1], &s.att[2]) == 3;
-  ok &= (p = find("", "quaternion")) &&
-        std::sscanf(p, "[%f, %f, %f, %f]", &s.quat[0], &s.quat[1], &s.quat[2], &s.quat[3]) == 4;
-  ok &= (p = find("", "velocity")) && std::sscanf(p, "[%f, %f, %f]", &s.vel[0], &s.vel[1], &s.vel[2]) == 3;
-  s.ok = ok;
-  return s;
+// the service in lock-step with the ArduPilot adapter on udp://127.0.0.1:PORT, and a TCP listener
+service::ServiceOptions lockstepWithArduPilot(std::uint16_t port) {
+  ardupilot::ArduPilotOptions ao;
+  ardupilot::parseArduPilotEndpoint("udp://127.0.0.1:" + std::to_string(port), ao);
+  service::ServiceOptions opt;
+  opt.clock = service::ClockMode::kLockstep;
+  opt.listen.push_back(service::parseListenAddress("tcp:127.0.0.1:0"));
+  opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+  return opt;
 }
 
 class Sitl {
@@ -107,12 +77,7 @@ TEST(ArduPilotSitl, LockStepRepliesAndSkidSteering) {
   Scenario sc = stillWaterScenario(120.0);
   sc.world.map_source = "none";
   ardupilot::prepareScenarioForArduPilot(sc, 1200.0);
-  ardupilot::ArduPilotOptions ao;
-  ardupilot::parseArduPilotEndpoint("udp://127.0.0.1:" + std::to_string(port), ao);
-  service::ServiceOptions opt;
-  opt.clock = service::ClockMode::kLockstep;
-  opt.listen.push_back(service::parseListenAddress("tcp:127.0.0.1:0"));
-  opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+  const service::ServiceOptions opt = lockstepWithArduPilot(port);
   ServedScenario served(sc, opt, tmp.path / "run");
   Sitl sitl(port);
   const double dt = 1.0 / 1200.0;
@@ -227,12 +192,7 @@ environment:
   Scenario sc = loadScenario(yaml.string());
   ardupilot::prepareScenarioForArduPilot(sc, 1200.0);
   const std::uint16_t port = freeLoopbackPort(SOCK_DGRAM);
-  ardupilot::ArduPilotOptions ao;
-  ardupilot::parseArduPilotEndpoint("udp://127.0.0.1:" + std::to_string(port), ao);
-  service::ServiceOptions opt;
-  opt.clock = service::ClockMode::kLockstep;
-  opt.listen.push_back(service::parseListenAddress("tcp:127.0.0.1:0"));
-  opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+  const service::ServiceOptions opt = lockstepWithArduPilot(port);
   const fs::path run = tmp.path / "run";
   ServedScenario served(sc, opt, run);
   Sitl sitl(port);

@@ -18,29 +18,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/process_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using asvsim::testing::cliExitCode;
+using asvsim::testing::slurp;
 
-fs::path dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("asvsim_batch_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-int cli(const std::string& args, const fs::path& err_file) {
-  const std::string cmd = std::string(ASVSIM_CLI) + " " + args + " 2>" + err_file.string() + " >/dev/null";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+fs::path dir(const std::string& name) { return asvsim::testing::freshTestDir("batch_test", name); }
 
 const std::string kScenario = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/campaign-harbour.yaml";
 // a short campaign: 6 seeds of 60 s
@@ -54,8 +40,8 @@ int lineCount(const std::string& text) {
 
 TEST(Batch, ResultsDoNotDependOnTheNumberOfJobs) {
   const fs::path a = dir("jobs1"), b = dir("jobs2");
-  ASSERT_EQ(cli(kCampaign + " --jobs 1 --out " + a.string(), a / "err"), 0) << slurp(a / "err");
-  ASSERT_EQ(cli(kCampaign + " --jobs 2 --out " + b.string(), b / "err"), 0) << slurp(b / "err");
+  ASSERT_EQ(cliExitCode(kCampaign + " --jobs 1 --out " + a.string(), a / "err"), 0) << slurp(a / "err");
+  ASSERT_EQ(cliExitCode(kCampaign + " --jobs 2 --out " + b.string(), b / "err"), 0) << slurp(b / "err");
   const std::string ra = slurp(a / "results.csv");
   EXPECT_EQ(lineCount(ra), 7);  // header + 6 runs
   EXPECT_EQ(ra, slurp(b / "results.csv"));
@@ -70,23 +56,23 @@ TEST(Batch, ResultsDoNotDependOnTheNumberOfJobs) {
 
 TEST(Batch, MergedShardsEqualTheWholeCampaign) {
   const fs::path whole = dir("whole");
-  ASSERT_EQ(cli(kCampaign + " --jobs 2 --out " + whole.string(), whole / "err"), 0) << slurp(whole / "err");
+  ASSERT_EQ(cliExitCode(kCampaign + " --jobs 2 --out " + whole.string(), whole / "err"), 0) << slurp(whole / "err");
   std::string shard_dirs;
   for (int i = 0; i < 3; ++i) {
     const fs::path s = dir("shard" + std::to_string(i));
-    ASSERT_EQ(cli(kCampaign + " --jobs 1 --shard " + std::to_string(i) + "/3 --out " + s.string(), s / "err"), 0);
+    ASSERT_EQ(cliExitCode(kCampaign + " --jobs 1 --shard " + std::to_string(i) + "/3 --out " + s.string(), s / "err"), 0);
     EXPECT_EQ(lineCount(slurp(s / "results.csv")), 3);  // header + runs i and i + 3
     shard_dirs.append(" ").append(s.string());
   }
   const fs::path merged = dir("merged");
-  ASSERT_EQ(cli("merge" + shard_dirs + " --out " + merged.string(), merged / "err"), 0) << slurp(merged / "err");
+  ASSERT_EQ(cliExitCode("merge" + shard_dirs + " --out " + merged.string(), merged / "err"), 0) << slurp(merged / "err");
   EXPECT_EQ(slurp(merged / "results.csv"), slurp(whole / "results.csv"));
   EXPECT_EQ(slurp(merged / "summary.json"), slurp(whole / "summary.json"));
 }
 
 TEST(Batch, InterruptedCampaignResumesWithoutRedoingOrLosingRows) {
   const fs::path whole = dir("ref");
-  ASSERT_EQ(cli(kCampaign + " --jobs 2 --out " + whole.string(), whole / "err"), 0);
+  ASSERT_EQ(cliExitCode(kCampaign + " --jobs 2 --out " + whole.string(), whole / "err"), 0);
 
   // start the same campaign with one job and longer runs' worth of work queued, stop it with SIGINT
   const fs::path out = dir("interrupted");
@@ -125,13 +111,13 @@ TEST(Batch, InterruptedCampaignResumesWithoutRedoingOrLosingRows) {
 
   // a torn last line (a crash in the middle of a write) is dropped, not misread
   { std::ofstream(out / "results.partial.csv", std::ios::app) << "5,6,ok,,60,0,1"; }
-  ASSERT_EQ(cli(kCampaign + " --jobs 2 --resume --out " + out.string() + " --quiet", out / "err2"), 0) << slurp(out / "err2");
+  ASSERT_EQ(cliExitCode(kCampaign + " --jobs 2 --resume --out " + out.string() + " --quiet", out / "err2"), 0) << slurp(out / "err2");
   EXPECT_EQ(slurp(out / "results.csv"), ref);
 }
 
 TEST(Batch, AFailingRunIsReportedInItsRowAndTheCampaignGoesOn) {
   const fs::path out = dir("failing");
-  ASSERT_EQ(cli("batch " + kScenario +
+  ASSERT_EQ(cliExitCode("batch " + kScenario +
                     " --seeds 1..2 --set duration_s=20 --sweep environment.current.speed_kn=1,9 --jobs 2 --quiet --out " +
                     out.string(),
                 out / "err"),
@@ -157,10 +143,10 @@ TEST(Batch, AFailingRunIsReportedInItsRowAndTheCampaignGoesOn) {
 
 TEST(Batch, BadArgumentsAreRejected) {
   const fs::path out = dir("badargs");
-  EXPECT_EQ(cli("batch " + kScenario + " --seeds 5..1 --out " + out.string(), out / "err"), 2);
+  EXPECT_EQ(cliExitCode("batch " + kScenario + " --seeds 5..1 --out " + out.string(), out / "err"), 2);
   EXPECT_NE(slurp(out / "err").find("--seeds"), std::string::npos);
-  EXPECT_EQ(cli("batch " + kScenario + " --shard 3/3 --out " + out.string(), out / "err"), 2);
-  EXPECT_EQ(cli("batch " + kScenario + " --sweep nokey --out " + out.string(), out / "err"), 2);
+  EXPECT_EQ(cliExitCode("batch " + kScenario + " --shard 3/3 --out " + out.string(), out / "err"), 2);
+  EXPECT_EQ(cliExitCode("batch " + kScenario + " --sweep nokey --out " + out.string(), out / "err"), 2);
 }
 
 }  // namespace

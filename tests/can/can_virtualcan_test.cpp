@@ -1,9 +1,7 @@
 // The hybrid configuration over Qt's virtual CAN bus, two processes: this test
-// plays the vessel's navigation on the bus (QCanBus, virtualcan plugin) and
-// runs `asvsim serve --can virtualcan:tcp://127.0.0.1:PORT/can0` as a child.
-// The virtualcan plugin's bus is a TCP server that the first device opened on
-// a machine starts; the test opens its device first, on a free private port,
-// so it owns the server and it goes away with the test (no shared 35468).
+// plays the vessel's navigation on the bus (QCanBus, virtualcan plugin; the
+// test owns the bus server, support/can_peer.hpp) and runs
+// `asvsim serve --can virtualcan:tcp://127.0.0.1:PORT/can0` as a child.
 // The navigation sends rudder/rpm frames and the vessel turns to starboard;
 // the state frames, decoded with docs/asvsim.dbc, equal the simulated state
 // of the same instant (timeseries.csv, by the t_ms signal); when the commands
@@ -13,9 +11,6 @@
 
 #include <gtest/gtest.h>
 
-#include <QCanBus>
-#include <QCanBusDevice>
-#include <QCanBusFrame>
 #include <QCoreApplication>
 
 #include <map>
@@ -23,98 +18,88 @@
 
 #include "can/dbc.hpp"
 #include "service/service_test_support.hpp"
+#include "support/can_peer.hpp"
 
 namespace asvsim::testing {
 namespace {
 
-void pump(double seconds) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < until) {
-    QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+const std::string kScenario = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
+
+// `asvsim serve 4.1-autopilot.yaml --can virtualcan:URL --can-timeout 0.5 ...`, ending by itself
+std::vector<std::string> serveOnBus(const VirtualCanPeer& bus, const fs::path& run, const char* duration_s,
+                                    const std::vector<std::string>& more = {}) {
+  std::vector<std::string> argv{ASVSIM_CLI, "serve", kScenario, "--can", "virtualcan:" + bus.url(), "--duration",
+                                duration_s, "--max-wall", "40", "--can-timeout", "0.5", "--run-dir", run.string()};
+  argv.insert(argv.end(), more.begin(), more.end());
+  return argv;
+}
+
+// runs the bus's events until the served run ends by itself, calling `each` every period_s; kills it
+// after timeout_s
+void runUntilExit(Process& serve, double timeout_s, double period_s, const std::function<void()>& each = {}) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (!serve.waitExit(0.0) && std::chrono::steady_clock::now() < until) {
+    if (each) each();
+    pumpEvents(period_s);
   }
+  serve.kill();
 }
 
-QCanBusFrame frame(std::uint32_t id, const can::Payload& p) {
-  return QCanBusFrame(id, QByteArray(reinterpret_cast<const char*>(p.data()), static_cast<qsizetype>(p.size())));
-}
+// Each test: its own QCoreApplication (Qt's virtualcan plugin keeps its bus
+// client per process, and ctest runs each test in a process of its own), the
+// frames of docs/asvsim.dbc, and the bus with this test as the navigation.
+class CanVirtualcan : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!haveVirtualCan()) GTEST_SKIP() << "no virtualcan plugin";
+    ASSERT_TRUE(cmd && att);
+    bus = std::make_unique<VirtualCanPeer>();
+    ASSERT_TRUE(bus->connected()) << bus->error();
+  }
 
-TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
-  int argc = 1;
-  char name[] = "can_virtualcan_test";
-  char* argv[] = {name, nullptr};
-  QCoreApplication app(argc, argv);
-  if (!QCanBus::instance()->plugins().contains("virtualcan")) GTEST_SKIP() << "no virtualcan plugin";
-
-  const auto dbc = readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
+  int argc_ = 1;
+  char name_[20] = "can_virtualcan_test";
+  char* argv_[2] = {name_, nullptr};
+  QCoreApplication app_{argc_, argv_};
+  const std::vector<can::FrameLayout> dbc = readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
   const can::FrameLayout* cmd = findFrame(dbc, 0x100);
-  const can::FrameLayout* pos = findFrame(dbc, 0x200);
-  const can::FrameLayout* mot = findFrame(dbc, 0x201);
   const can::FrameLayout* att = findFrame(dbc, 0x202);
-  ASSERT_TRUE(cmd && pos && mot && att);
+  std::unique_ptr<VirtualCanPeer> bus;
+};
 
-  const std::string url = "tcp://127.0.0.1:" + std::to_string(freeLoopbackPort(SOCK_STREAM)) + "/can0";
-  QString err;
-  std::unique_ptr<QCanBusDevice> bus(QCanBus::instance()->createDevice("virtualcan", QString::fromStdString(url), &err));
-  ASSERT_TRUE(bus) << err.toStdString();
-  ASSERT_TRUE(bus->connectDevice());
-  for (int i = 0; i < 400 && bus->state() != QCanBusDevice::ConnectedState; ++i) pump(0.005);
-  ASSERT_EQ(bus->state(), QCanBusDevice::ConnectedState);
-
+TEST_F(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   // one state per simulated instant, assembled from the three frames
-  std::map<std::uint32_t, can::Payload> latest;
-  std::vector<std::map<std::string, double>> states;
-  QObject::connect(bus.get(), &QCanBusDevice::framesReceived, [&] {
-    for (const QCanBusFrame& f : bus->readAllFrames()) {
-      const QByteArray b = f.payload();
-      latest[f.frameId()] = can::Payload(b.begin(), b.end());
-      if (f.frameId() != att->id || !latest.count(pos->id) || !latest.count(mot->id)) continue;
-      std::map<std::string, double> s;
-      for (const can::FrameLayout* fl : {pos, mot, att})
-        for (const can::Signal& sig : fl->signal_defs) s[sig.name] = can::decodeSignal(sig, latest[fl->id]);
-      states.push_back(s);
-    }
-  });
+  CanStateRecords st{findFrame(dbc, 0x200), findFrame(dbc, 0x201), att};
+  ASSERT_TRUE(st.position && st.motion);
+  const std::vector<std::map<std::string, double>>& states = st.records;
+  bus->onFrame([&](const QCanBusFrame& f) { st.add(f); });
 
   TempDir tmp("can");
   const fs::path run = tmp.path / "run";
   const fs::path log = tmp.path / "serve.log";
-  const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-    ::execl(ASVSIM_CLI, ASVSIM_CLI, "serve", scen.c_str(), "--can", ("virtualcan:" + url).c_str(), "--duration", "9",
-            "--max-wall", "40", "--can-timeout", "0.5", "--run-dir", run.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  Process serve(serveOnBus(*bus, run, "9"), log);
 
   // the navigation starts once the simulator is on the bus
-  for (int i = 0; i < 1000 && states.empty(); ++i) pump(0.01);
+  for (int i = 0; i < 1000 && states.empty(); ++i) pumpEvents(0.01);
   ASSERT_FALSE(states.empty()) << slurp(log);
-  bus->writeFrame(frame(0x123, can::Payload(8, 0)));        // someone else's id
-  bus->writeFrame(frame(cmd->id, can::Payload(5, 0)));      // the command id with a wrong length
-  QCanBusFrame ext = frame(cmd->id, can::Payload(8, 0));    // the command id in the 29-bit format
+  bus->send(0x123, can::Payload(8, 0));                      // someone else's id
+  bus->send(cmd->id, can::Payload(5, 0));                    // the command id with a wrong length
+  QCanBusFrame ext = canFrame(cmd->id, can::Payload(8, 0));  // the command id in the 29-bit format
   ext.setExtendedFrameFormat(true);
-  bus->writeFrame(ext);
+  bus->device().writeFrame(ext);
   const can::Payload go = can::encodeFrame(*cmd, {{"rudder_deg", 20.0}, {"nl_rpm", 600.0}, {"nr_rpm", 600.0}});
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(4);
   int sent = 0;
   while (std::chrono::steady_clock::now() < until) {
-    if (bus->writeFrame(frame(cmd->id, go))) ++sent;
-    pump(0.05);
+    if (bus->send(cmd->id, go)) ++sent;
+    pumpEvents(0.05);
   }
   const std::size_t states_when_stopped = states.size();
   // then silence: the command timeout must stop the motors; the run ends by itself (duration 9 s)
-  int status = 0;
-  for (int i = 0; i < 3000 && ::waitpid(pid, &status, WNOHANG) != pid; ++i) pump(0.01);
-  if (::waitpid(pid, &status, WNOHANG) == 0) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  bus->disconnectDevice();
-  pump(0.05);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
+  runUntilExit(serve, 30.0, 0.01);
+  bus->close();
+  pumpEvents(0.05);
+  ASSERT_EQ(serve.exitCode(), 0) << slurp(log);
 
   const auto rows = readTimeseriesByMs(run / "timeseries.csv");
   const json sum = json::parse(slurp(run / "summary.json"));
@@ -165,67 +150,32 @@ TEST(CanVirtualcan, NavigationOnTheBusDrivesTheVesselAndReadsItsState) {
   EXPECT_NE(slurp(log).find("command_timeout"), std::string::npos) << slurp(log);
 }
 
-// (Each TEST here needs its own process — Qt's virtualcan plugin keeps its bus
-// client per process — as ctest runs them: one process per test.)
 // A `can_node_silent` scenario fault (docs/scenarios.md, Faults): from t = 2 s
 // for 1.5 s the simulator's CAN node neither sends its state frames nor takes
 // the navigation's commands (direction both). The navigation keeps sending;
 // on the bus the state frames stop and come back, the vessel's command times
 // out and resumes, and the event log has the fault's start and end around it.
-TEST(CanVirtualcan, NodeSilentFaultStopsStateFramesAndCommands) {
-  int argc = 1;
-  char name[] = "can_virtualcan_test";
-  char* argv[] = {name, nullptr};
-  QCoreApplication app(argc, argv);
-  if (!QCanBus::instance()->plugins().contains("virtualcan")) GTEST_SKIP() << "no virtualcan plugin";
-  const auto dbc = readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
-  const can::FrameLayout* cmd = findFrame(dbc, 0x100);
-  const can::FrameLayout* att = findFrame(dbc, 0x202);
-  ASSERT_TRUE(cmd && att);
-  const std::string url = "tcp://127.0.0.1:" + std::to_string(freeLoopbackPort(SOCK_STREAM)) + "/can0";
-  QString err;
-  std::unique_ptr<QCanBusDevice> bus(QCanBus::instance()->createDevice("virtualcan", QString::fromStdString(url), &err));
-  ASSERT_TRUE(bus) << err.toStdString();
-  ASSERT_TRUE(bus->connectDevice());
-  for (int i = 0; i < 400 && bus->state() != QCanBusDevice::ConnectedState; ++i) pump(0.005);
-  ASSERT_EQ(bus->state(), QCanBusDevice::ConnectedState);
+TEST_F(CanVirtualcan, NodeSilentFaultStopsStateFramesAndCommands) {
   std::vector<long long> state_ms;  // t_ms of every attitude frame
-  QObject::connect(bus.get(), &QCanBusDevice::framesReceived, [&] {
-    for (const QCanBusFrame& f : bus->readAllFrames()) {
-      if (f.frameId() != att->id) continue;
-      const QByteArray b = f.payload();
-      state_ms.push_back(std::llround(can::decodeSignal(*att->find("t_ms"), can::Payload(b.begin(), b.end()))));
-    }
+  bus->onFrame([&](const QCanBusFrame& f) {
+    if (f.frameId() != att->id) return;
+    const QByteArray b = f.payload();
+    state_ms.push_back(std::llround(can::decodeSignal(*att->find("t_ms"), can::Payload(b.begin(), b.end()))));
   });
 
   TempDir tmp("can_silent");
   const fs::path run = tmp.path / "run";
   const fs::path log = tmp.path / "serve.log";
-  const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-    ::execl(ASVSIM_CLI, ASVSIM_CLI, "serve", scen.c_str(), "--can", ("virtualcan:" + url).c_str(), "--duration", "6",
-            "--max-wall", "40", "--can-timeout", "0.5", "--run-dir", run.c_str(), "--set",
-            "faults=[{kind: can_node_silent, t_s: 2, duration_s: 1.5, direction: both}]", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  for (int i = 0; i < 1000 && state_ms.empty(); ++i) pump(0.01);
+  Process serve(serveOnBus(*bus, run, "6",
+                           {"--set", "faults=[{kind: can_node_silent, t_s: 2, duration_s: 1.5, direction: both}]"}),
+                log);
+  for (int i = 0; i < 1000 && state_ms.empty(); ++i) pumpEvents(0.01);
   ASSERT_FALSE(state_ms.empty()) << slurp(log);
   // the navigation sends 600/600 rpm at 20 Hz until the run ends
   const can::Payload go = can::encodeFrame(*cmd, {{"rudder_deg", 0.0}, {"nl_rpm", 600.0}, {"nr_rpm", 600.0}});
-  int status = 0;
-  for (int i = 0; i < 2000 && ::waitpid(pid, &status, WNOHANG) != pid; ++i) {
-    bus->writeFrame(frame(cmd->id, go));
-    pump(0.05);
-  }
-  if (::waitpid(pid, &status, WNOHANG) == 0) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  bus->disconnectDevice();
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
+  runUntilExit(serve, 100.0, 0.05, [&] { bus->send(cmd->id, go); });
+  bus->close();
+  ASSERT_EQ(serve.exitCode(), 0) << slurp(log);
 
   // no state frame while the node is silent (the fault starts with the period after t = 2.00 and ends with
   // the period after t = 3.50), and frames on both sides of the gap
@@ -260,14 +210,8 @@ TEST(CanVirtualcan, NodeSilentFaultStopsStateFramesAndCommands) {
 
 TEST(CanCli, BadBusAndLayoutAreBadFlags) {
   TempDir tmp("can_cli");
-  const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
   const fs::path err = tmp.path / "err.txt";
-  const auto runCli = [&](const std::string& args) {
-    const int st = std::system((std::string(ASVSIM_CLI) + " serve " + scen + " --clock fast --duration 1 --run-dir " +
-                                (tmp.path / "run").string() + " " + args + " 2>" + err.string() + " >/dev/null")
-                                   .c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  };
+  const auto runCli = [&](const std::string& args) { return serveExitCode(kScenario, tmp.path / "run", args, err); };
   EXPECT_EQ(runCli("--can nosuchplugin:can0"), 2);
   EXPECT_NE(slurp(err).find("no CAN plugin \"nosuchplugin\""), std::string::npos) << slurp(err);
   EXPECT_EQ(runCli("--can can0"), 2);
@@ -281,7 +225,8 @@ TEST(CanCli, BadBusAndLayoutAreBadFlags) {
   EXPECT_NE(slurp(err).find("state_hz must be >= 0"), std::string::npos) << slurp(err);
   // the vessel on the bus must exist, and each --can-vessel needs its --can
   EXPECT_EQ(runCli("--can virtualcan:can0 --can-vessel 3"), 2);
-  EXPECT_NE(slurp(err).find("vessel 3 is not in the scenario (it has 1)"), std::string::npos) << slurp(err);
+  EXPECT_NE(slurp(err).find("can virtualcan:can0: vessel 3 is not in the scenario (it has 1)"), std::string::npos)
+      << slurp(err);
   EXPECT_EQ(runCli("--can virtualcan:can0 --can-vessel 0 --can-vessel 0"), 2);
   EXPECT_NE(slurp(err).find("--can-vessel: 2 given for 1 --can bus(es)"), std::string::npos) << slurp(err);
   // two buses on one vessel: refused like CAN and ArduPilot on one vessel

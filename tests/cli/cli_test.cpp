@@ -15,42 +15,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/process_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct CliResult {
-  int exit_code = -1;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using asvsim::testing::CliResult;
+using asvsim::testing::runCli;
+using asvsim::testing::slurp;
 
 fs::path freshDirPath(const std::string& name) {
   return fs::temp_directory_path() / ("asvsim_cli_test_" + std::to_string(::getpid())) / name;
 }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = freshDirPath(name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-CliResult runCli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(ASVSIM_CLI) + " " + args + " 2>" + err.string() + " >/dev/null";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  return r;
-}
+fs::path freshDir(const std::string& name) { return asvsim::testing::freshTestDir("cli_test", name); }
 
 std::string scenarioPath(const std::string& rel) { return std::string(ASVSIM_SOURCE_DIR) + "/scenarios/" + rel; }
 

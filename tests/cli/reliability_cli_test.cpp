@@ -23,43 +23,20 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/process_support.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
+using asvsim::testing::CliResult;
+using asvsim::testing::runCli;
+using asvsim::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("asvsim_reliability_test_" + std::to_string(::getpid())) / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path freshDir(const std::string& name) { return asvsim::testing::freshTestDir("reliability_test", name); }
 
 void writeFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
-}
-
-struct CliResult {
-  int exit_code = -1;
-  int signal = 0;
-  std::string err;
-};
-
-CliResult runCli(const std::string& args, const fs::path& dir) {
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(ASVSIM_CLI) + " " + args + " 2>" + err.string() + " >/dev/null";
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  return r;
 }
 
 // starts `asvsim run` in the background; stderr to dir/stderr.txt

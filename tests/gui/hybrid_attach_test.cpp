@@ -32,8 +32,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -42,9 +40,6 @@
 #include <vector>
 
 #include <QApplication>
-#include <QCanBus>
-#include <QCanBusDevice>
-#include <QCanBusFrame>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -64,9 +59,14 @@
 #include "connection_panel.hpp"
 #include "main_window.hpp"
 #include "remote_source.hpp"
+#include "support/can_peer.hpp"
+#include "support/gpsd_support.hpp"
+#include "support/process_support.hpp"
+#include "support/sim_json_reader.hpp"
 
 using namespace asvsim;
 using namespace asvsim::gui;
+using namespace asvsim::testing;
 using nlohmann::json;
 
 namespace {
@@ -75,90 +75,6 @@ constexpr double kEpoch = 1700000000.0;  // --nmea-epoch: simulated t = 0 is 202
 constexpr int kRate = 1200;              // --ardupilot-rate = SIM_RATE_HZ of the SITL side (ArduPilot's default)
 constexpr double kStraightS = 8.0;       // ArduPilot: both throttles full ahead until then
 constexpr double kEndS = 14.0;           // ... then left ahead, right at trim, until then
-
-std::string slurp(const QString& path) {
-  std::ifstream in(path.toStdString());
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::uint16_t freePort(int type) {
-  const int fd = ::socket(AF_INET, type, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-/// timeseries.csv rows keyed by t in whole milliseconds
-std::map<long long, std::map<std::string, double>> readCsv(const QString& path) {
-  std::map<long long, std::map<std::string, double>> rows;
-  std::istringstream in(slurp(path));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ',') && i < cols.size(); ++i) row[cols[i]] = std::stod(c);
-    rows[std::llround(row["t_s"] * 1000.0)] = row;
-  }
-  return rows;
-}
-
-double isoToUnix(const std::string& iso) {
-  std::tm tm{};
-  int sec = 0;
-  std::sscanf(iso.c_str(), "%d-%d-%dT%d:%d:%d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &sec);
-  double frac = 0.0;
-  const std::size_t dot = iso.find('.');
-  if (dot != std::string::npos) frac = std::stod("0" + iso.substr(dot, iso.find('Z') - dot));
-  tm.tm_year -= 1900;
-  tm.tm_mon -= 1;
-  tm.tm_sec = sec;
-  return static_cast<double>(timegm(&tm)) + frac;
-}
-
-// SIM_JSON.cpp's reading of a reply: the text between the last two newlines,
-// each key found with strstr, vectors with sscanf("[%f, %f, %f]")
-struct SitlReply {
-  bool ok = false;
-  double t = 0.0;
-  float pos[3]{}, vel[3]{}, att[3]{}, gyro[3]{};
-};
-
-SitlReply parseReply(std::string b) {
-  SitlReply r;
-  for (char& c : b)
-    if (c == '\n') c = '\0';
-  const std::size_t p2 = b.rfind('\0');
-  if (p2 == std::string::npos || p2 == 0) return r;
-  const std::size_t p1 = b.rfind('\0', p2 - 1);
-  if (p1 == std::string::npos) return r;
-  const char* js = b.c_str() + p1 + 1;
-  const auto at = [&](const char* key) -> const char* {
-    const char* p = std::strstr(js, key);
-    return p ? p + std::strlen(key) + 2 : nullptr;
-  };
-  const char* p = at("timestamp");
-  if (!p) return r;
-  r.t = std::atof(p);
-  bool ok = true;
-  ok &= (p = at("position")) && std::sscanf(p, "[%f, %f, %f]", &r.pos[0], &r.pos[1], &r.pos[2]) == 3;
-  ok &= (p = at("velocity")) && std::sscanf(p, "[%f, %f, %f]", &r.vel[0], &r.vel[1], &r.vel[2]) == 3;
-  ok &= (p = at("attitude")) && std::sscanf(p, "[%f, %f, %f]", &r.att[0], &r.att[1], &r.att[2]) == 3;
-  ok &= (p = at("gyro")) && std::sscanf(p, "[%f, %f, %f]", &r.gyro[0], &r.gyro[1], &r.gyro[2]) == 3;
-  r.ok = ok;
-  return r;
-}
 
 /// ArduPilot SITL's side in its own thread: one frame per 1/kRate s of wall
 /// time, each waiting for the physics' reply (SIM_JSON.cpp's recv_fdm).
@@ -177,9 +93,9 @@ class SitlThread {
   double lastT() const { return last_t_; }
 
   // results, read after join()
-  std::vector<SitlReply> at_straight_end, at_end;
+  std::vector<SitlState> at_straight_end, at_end;
   int frames = 0, replies = 0, malformed = 0, bad_steps = 0;
-  SitlReply last;
+  SitlState last;
 
  private:
   void run() {
@@ -208,14 +124,14 @@ class SitlThread {
       const ssize_t got = ::recv(fd, buf, sizeof buf, 0);
       if (got <= 0) continue;
       ++replies;
-      const SitlReply r = parseReply(std::string(buf, static_cast<std::size_t>(got)));
+      const SitlState r = parseLikeSimJson(std::string(buf, static_cast<std::size_t>(got)));
       if (!r.ok) {
         ++malformed;
         continue;
       }
-      if (std::abs(r.t - prev_t - 1.0 / kRate) > 1e-6) ++bad_steps;
-      prev_t = r.t;
-      last_t_ = r.t;
+      if (std::abs(r.timestamp - prev_t - 1.0 / kRate) > 1e-6) ++bad_steps;
+      prev_t = r.timestamp;
+      last_t_ = r.timestamp;
       last = r;
       if (k == static_cast<int>(kStraightS * kRate) - 1) at_straight_end.push_back(r);
     }
@@ -265,10 +181,6 @@ struct EndOnExit {
   }
 };
 
-bool havePrograms() {
-  return std::system("command -v gpsd >/dev/null 2>&1 && command -v gpspipe >/dev/null 2>&1") == 0;
-}
-
 }  // namespace
 
 class HybridAttachTest : public QObject {
@@ -276,8 +188,8 @@ class HybridAttachTest : public QObject {
 
  private slots:
   void allThreeAdaptersWithTheGuiAttached() {
-    if (!QCanBus::instance()->plugins().contains("virtualcan")) QSKIP("no virtualcan plugin");
-    if (!havePrograms()) QSKIP("gpsd/gpspipe not installed (tools/install-deps.sh)");
+    if (!haveVirtualCan()) QSKIP("no virtualcan plugin");
+    if (!haveGpsd()) QSKIP("gpsd/gpspipe not installed (tools/install-deps.sh)");
     QTemporaryDir dir(QDir::tempPath() + "/asvsim_hybrid_XXXXXX");
     QVERIFY(dir.isValid());
     const QString scen = dir.path() + "/hybrid.yaml";
@@ -288,50 +200,32 @@ class HybridAttachTest : public QObject {
     }
     const Scenario scenario = loadScenario(scen.toStdString());
 
-    const auto dbc = testing::readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
-    const can::FrameLayout *cmd = nullptr, *pos = nullptr, *mot = nullptr, *att = nullptr;
-    for (const auto& f : dbc) {
-      if (f.id == 0x100) cmd = &f;
-      if (f.id == 0x200) pos = &f;
-      if (f.id == 0x201) mot = &f;
-      if (f.id == 0x202) att = &f;
-    }
-    QVERIFY(cmd && pos && mot && att);
+    const auto dbc = readDbc(std::string(ASVSIM_SOURCE_DIR) + "/docs/asvsim.dbc");
+    const can::FrameLayout* cmd = findFrame(dbc, 0x100);
+    CanStateRecords can_states{findFrame(dbc, 0x200), findFrame(dbc, 0x201), findFrame(dbc, 0x202)};
+    QVERIFY(cmd && can_states.position && can_states.motion && can_states.attitude);
 
     // the CAN bus first: the test owns the virtualcan server on a private port
-    const std::string bus_url = "tcp://127.0.0.1:" + std::to_string(freePort(SOCK_STREAM)) + "/can0";
-    QString err;
-    std::unique_ptr<QCanBusDevice> bus(QCanBus::instance()->createDevice("virtualcan", QString::fromStdString(bus_url), &err));
-    QVERIFY2(bus, qPrintable(err));
-    QVERIFY(bus->connectDevice());
-    QTRY_COMPARE_WITH_TIMEOUT(bus->state(), QCanBusDevice::ConnectedState, 5000);
-    std::map<std::uint32_t, can::Payload> latest;
-    std::vector<std::map<std::string, double>> can_states;
-    QObject::connect(bus.get(), &QCanBusDevice::framesReceived, [&] {
-      for (const QCanBusFrame& f : bus->readAllFrames()) {
-        const QByteArray b = f.payload();
-        latest[f.frameId()] = can::Payload(b.begin(), b.end());
-        if (f.frameId() != att->id || !latest.count(pos->id) || !latest.count(mot->id)) continue;
-        std::map<std::string, double> s;
-        for (const can::FrameLayout* fl : {pos, mot, att})
-          for (const can::Signal& sig : fl->signal_defs) s[sig.name] = can::decodeSignal(sig, latest[fl->id]);
-        can_states.push_back(s);
-      }
-    });
+    VirtualCanPeer bus;
+    QVERIFY2(bus.connected(), bus.error().c_str());
+    const std::string& bus_url = bus.url();
+    bus.onFrame([&](const QCanBusFrame& f) { can_states.add(f); });
 
     // gpsd on private ports, reading the NMEA stream
-    const std::uint16_t nmea_port = freePort(SOCK_DGRAM), gpsd_port = freePort(SOCK_STREAM);
+    const std::uint16_t nmea_port = freeLoopbackPort(SOCK_DGRAM), gpsd_port = freeLoopbackPort(SOCK_STREAM);
     QProcess gpsd;
     const EndOnExit end_gpsd{gpsd};
     gpsd.setProcessChannelMode(QProcess::MergedChannels);
     gpsd.setStandardOutputFile(dir.path() + "/gpsd.log");
-    gpsd.start("timeout", {"60", "gpsd", "-N", "-n", "-b", "-S", QString::number(gpsd_port),
-                           QString("udp://127.0.0.1:%1").arg(nmea_port)});
+    QStringList gpsd_args;
+    for (const std::string& a : gpsdCommand(gpsd_port, nmea_port, 60)) gpsd_args << QString::fromStdString(a);
+    const QString gpsd_program = gpsd_args.takeFirst();
+    gpsd.start(gpsd_program, gpsd_args);
     QVERIFY(gpsd.waitForStarted(5000));
-    QTest::qWait(500);  // gpsd binds its UDP source
+    QTest::qWait(kGpsdBindMs);
 
     // the service with the three adapters
-    const std::uint16_t ap_port = freePort(SOCK_DGRAM);
+    const std::uint16_t ap_port = freeLoopbackPort(SOCK_DGRAM);
     const QString socket = dir.path() + "/s.sock", run = dir.path() + "/run";
     QProcess server;
     const EndOnExit end_server{server};
@@ -346,7 +240,7 @@ class HybridAttachTest : public QObject {
                               "--ardupilot-rate", QString::number(kRate)});
     QVERIFY(server.waitForStarted(10000));
     QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(run + "/endpoints.json") || server.state() != QProcess::Running, 20000);
-    QVERIFY2(QFile::exists(run + "/endpoints.json"), slurp(dir.path() + "/serve.log").c_str());
+    QVERIFY2(QFile::exists(run + "/endpoints.json"), slurp((dir.path() + "/serve.log").toStdString()).c_str());
 
     // gpspipe: JSON reports, AIS scaled to degrees and knots, for a bounded time
     QProcess gpspipe;
@@ -356,7 +250,7 @@ class HybridAttachTest : public QObject {
     QVERIFY(gpspipe.waitForStarted(5000));
 
     // the window attached to the service
-    auto w = std::make_unique<MainWindow>(scenario, slurp(scen), scen.toStdString(),
+    auto w = std::make_unique<MainWindow>(scenario, slurp(scen.toStdString()), scen.toStdString(),
                                           std::make_unique<RemoteSource>("unix:" + socket, scenario));
     w->resize(1400, 900);
     w->show();
@@ -373,9 +267,7 @@ class HybridAttachTest : public QObject {
     QTimer nav;
     const can::Payload go = can::encodeFrame(*cmd, {{"rudder_deg", 20.0}, {"nl_rpm", 600.0}, {"nr_rpm", 600.0}});
     QObject::connect(&nav, &QTimer::timeout, [&] {
-      if (bus->writeFrame(QCanBusFrame(cmd->id, QByteArray(reinterpret_cast<const char*>(go.data()),
-                                                           static_cast<qsizetype>(go.size())))))
-        ++can_sent;
+      if (bus.send(cmd->id, go)) ++can_sent;
     });
     nav.start(50);
 
@@ -462,14 +354,14 @@ class HybridAttachTest : public QObject {
     QTest::qWait(300);
     server.terminate();
     QVERIFY(server.waitForFinished(10000));
-    const std::string log = slurp(dir.path() + "/serve.log");
+    const std::string log = slurp((dir.path() + "/serve.log").toStdString());
     QVERIFY2(server.exitStatus() == QProcess::NormalExit && server.exitCode() == 0, log.c_str());
     QVERIFY(gpspipe.waitForFinished(30000));
     const QByteArray pipe_out = gpspipe.readAllStandardOutput();
     gpsd.terminate();  // SIGTERM to `timeout`, which passes it on to gpsd
     QVERIFY(gpsd.waitForFinished(5000));
     w.reset();
-    bus->disconnectDevice();
+    bus.close();
 
     // ArduPilot: every frame answered with a well-formed line, one period per frame, skid steering
     QCOMPARE(sitl.frames, static_cast<int>(kEndS * kRate));
@@ -477,18 +369,18 @@ class HybridAttachTest : public QObject {
     QCOMPARE(sitl.malformed, 0);
     QCOMPARE(sitl.bad_steps, 0);
     QCOMPARE(sitl.at_straight_end.size(), std::size_t{1});
-    const SitlReply& straight = sitl.at_straight_end[0];
+    const SitlState& straight = sitl.at_straight_end[0];
     QVERIFY2(straight.vel[0] > 1.0, qPrintable(QString::number(straight.vel[0])));  // north at full throttle
     QVERIFY(std::abs(straight.att[2]) < 1e-6);                                       // no yaw with equal throttles
     QVERIFY(std::abs(straight.pos[1] - 60.0) < 1e-3);                                // NED from the origin: the rover starts 60 m east
     QVERIFY2(sitl.last.gyro[2] > 0.05 && sitl.last.att[2] > 0.2, qPrintable(QString::number(sitl.last.att[2])));
 
     // CAN: the state frames decode to vessel 0's simulated state at the same t_ms; vessel 0 turned to starboard
-    const auto rows0 = readCsv(run + "/timeseries.csv");
-    const auto rows1 = readCsv(run + "/timeseries_1_rover.csv");
+    const auto rows0 = readTimeseriesByMs((run + "/timeseries.csv").toStdString());
+    const auto rows1 = readTimeseriesByMs((run + "/timeseries_1_rover.csv").toStdString());
     QVERIFY(!rows0.empty() && !rows1.empty());
     int compared = 0;
-    for (const auto& s : can_states) {
+    for (const auto& s : can_states.records) {
       const auto it = rows0.find(std::llround(s.at("t_ms")));
       if (it == rows0.end()) continue;
       const auto& r = it->second;
@@ -500,8 +392,9 @@ class HybridAttachTest : public QObject {
       ++compared;
     }
     // state frames at 20 Hz of simulated time (not at the 1200 Hz control rate)
-    QVERIFY2(compared >= 20 * 10, qPrintable(QString("%1 of %2").arg(compared).arg(can_states.size())));
-    QVERIFY2(can_states.size() <= static_cast<std::size_t>(20 * kEndS) + 2, qPrintable(QString::number(can_states.size())));
+    QVERIFY2(compared >= 20 * 10, qPrintable(QString("%1 of %2").arg(compared).arg(can_states.records.size())));
+    QVERIFY2(can_states.records.size() <= static_cast<std::size_t>(20 * kEndS) + 2,
+             qPrintable(QString::number(can_states.records.size())));
     const auto& end0 = rows0.rbegin()->second;
     QVERIFY(std::abs(end0.at("rudder_deg") - 20.0) < 1e-6);
     QVERIFY(std::abs(end0.at("nl_rpm") - 600.0) < 1.0);
@@ -513,7 +406,7 @@ class HybridAttachTest : public QObject {
     QVERIFY(std::abs(mid1.at("y_m") - 60.0) < 1e-6);
 
     // arbitration: each adapter claimed its own vessel once, nobody took one from another
-    const json sum = json::parse(slurp(run + "/summary.json"));
+    const json sum = json::parse(slurp((run + "/summary.json").toStdString()));
     // for the record, not a check (the machine is shared): the service's cost per ArduPilot frame
     qInfo("service: %s periods/s over %s s, step %s ms mean, %s ms max; %s states to the clients, %s skipped",
           sum["timing"]["periods_per_wall_s"].dump().c_str(), sum["timing"]["wall_s"].dump().c_str(),

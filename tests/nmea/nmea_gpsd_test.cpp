@@ -16,61 +16,12 @@
 #include "asvsim/io/nmea/nmea.hpp"
 #include "asvsim/io/nmea/nmea_adapter.hpp"
 #include "service/service_test_support.hpp"
+#include "support/gpsd_support.hpp"
 
 namespace asvsim::testing {
 namespace {
 
 constexpr double kEpoch = 1700000000.0;  // 2023-11-14T22:13:20Z
-
-// a free port: bind 0, read it back, close (the race with other programs is accepted)
-std::uint16_t freePort(int type) {
-  const int fd = ::socket(AF_INET, type, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-bool haveProgram(const char* name) {
-  return std::system((std::string("command -v ") + name + " >/dev/null 2>&1").c_str()) == 0;
-}
-
-// a child process that is always reaped (SIGTERM, then SIGKILL)
-class Child {
- public:
-  explicit Child(const std::vector<std::string>& argv, const fs::path& log) {
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-      if (FILE* f = std::freopen(log.c_str(), "a", stdout)) (void)f;
-      std::vector<char*> args;
-      for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-      args.push_back(nullptr);
-      ::execvp(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Child() {
-    if (pid_ <= 0) return;
-    ::kill(pid_, SIGTERM);
-    for (int i = 0; i < 200; ++i) {
-      if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    ::kill(pid_, SIGKILL);
-    ::waitpid(pid_, nullptr, 0);
-  }
-  Child(const Child&) = delete;
-  Child& operator=(const Child&) = delete;
-
- private:
-  pid_t pid_ = -1;
-};
 
 // one vessel going straight at ~1 m/s on heading 30 deg, 500 rpm on both propellers
 Scenario cruising(double duration_s) {
@@ -84,30 +35,13 @@ Scenario cruising(double duration_s) {
   return sc;
 }
 
-// timeseries.csv keyed by t in milliseconds
-double isoToUnix(const std::string& iso) {
-  std::tm tm{};
-  double frac = 0.0;
-  int sec = 0;
-  std::sscanf(iso.c_str(), "%d-%d-%dT%d:%d:%d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &sec);
-  const std::size_t dot = iso.find('.');
-  if (dot != std::string::npos) frac = std::stod("0" + iso.substr(dot, iso.find('Z') - dot));
-  tm.tm_year -= 1900;
-  tm.tm_mon -= 1;
-  tm.tm_sec = sec;
-  return static_cast<double>(timegm(&tm)) + frac;
-}
-
 TEST(NmeaGpsd, GpspipeReportsTheSimulatedFix) {
-  if (!haveProgram("gpsd") || !haveProgram("gpspipe")) GTEST_SKIP() << "gpsd/gpspipe not installed (tools/install-deps.sh)";
+  if (!haveGpsd()) GTEST_SKIP() << "gpsd/gpspipe not installed (tools/install-deps.sh)";
   TempDir tmp("gpsd");
-  const std::uint16_t udp = freePort(SOCK_DGRAM);
-  const std::uint16_t gpsd_port = freePort(SOCK_STREAM);
-  // gpsd ends by itself: `timeout` bounds it even if this test dies
-  Child gpsd({"timeout", "40", "gpsd", "-N", "-n", "-b", "-S", std::to_string(gpsd_port),
-              "udp://127.0.0.1:" + std::to_string(udp)},
-             tmp.path / "gpsd.log");
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // gpsd binds its UDP source
+  const std::uint16_t udp = freeLoopbackPort(SOCK_DGRAM);
+  const std::uint16_t gpsd_port = freeLoopbackPort(SOCK_STREAM);
+  Process gpsd(gpsdCommand(gpsd_port, udp, 40), tmp.path / "gpsd.log", Process::Log::kStdoutToo);
+  std::this_thread::sleep_for(std::chrono::milliseconds(kGpsdBindMs));
 
   nmea::NmeaOptions no;
   no.epoch_unix_s = kEpoch;
@@ -157,7 +91,7 @@ TEST(NmeaGpsd, GpspipeReportsTheSimulatedFix) {
 
 TEST(NmeaTcp, ListenerClientsGetValidSentencesAtTheirRates) {
   TempDir tmp("nmea_tcp");
-  const std::uint16_t port = freePort(SOCK_STREAM);
+  const std::uint16_t port = freeLoopbackPort(SOCK_STREAM);
   nmea::NmeaOptions no;
   no.epoch_unix_s = kEpoch;
   no.ais_hz = 1.0;
@@ -242,12 +176,7 @@ TEST(NmeaCli, PortInUseIsABadFlag) {
   ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
   const std::string scen = std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.1-autopilot.yaml";
   const fs::path err = tmp.path / "err.txt";
-  const auto runCli = [&](const std::string& args) {
-    const int st = std::system((std::string(ASVSIM_CLI) + " serve " + scen + " --clock fast --duration 1 --run-dir " +
-                                (tmp.path / "run").string() + " " + args + " 2>" + err.string() + " >/dev/null")
-                                   .c_str());
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  };
+  const auto runCli = [&](const std::string& args) { return serveExitCode(scen, tmp.path / "run", args, err); };
   EXPECT_EQ(runCli("--nmea tcp-listen://127.0.0.1:" + std::to_string(ntohs(a.sin_port))), 2);
   EXPECT_NE(slurp(err).find("cannot listen"), std::string::npos) << slurp(err);
   ::close(fd);

@@ -1,7 +1,8 @@
 #pragma once
 // Test support for the service: a served scenario in a child process (fork,
 // then runService in the child, so tests need not wait for the YAML loader),
-// and a line client over plain POSIX sockets.
+// and a line client over plain POSIX sockets. The pieces without GoogleTest
+// (files, ports, timeseries.csv, Process) are in support/process_support.hpp.
 
 #include <gtest/gtest.h>
 
@@ -35,68 +36,17 @@
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
+#include "support/process_support.hpp"
 
 namespace asvsim::testing {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-inline std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// A loopback port that was free a moment ago (SOCK_STREAM or SOCK_DGRAM).
-inline std::uint16_t freeLoopbackPort(int socket_type) {
-  const int fd = ::socket(AF_INET, socket_type, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
-  socklen_t len = sizeof a;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-/// The rows of a timeseries.csv keyed by their time in whole milliseconds.
-inline std::map<long long, std::map<std::string, double>> readTimeseriesByMs(const fs::path& p) {
-  std::map<long long, std::map<std::string, double>> rows;
-  std::istringstream in(slurp(p));
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> cols;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) cols.push_back(c);
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, double> row;
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ',') && i < cols.size(); ++i) row[cols[i]] = std::stod(c);
-    rows[std::llround(row["t_s"] * 1000.0)] = row;
-  }
-  return rows;
-}
-
-/// A private temporary directory (0700), removed at the end.
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) {
-    std::string t = (fs::temp_directory_path() / ("asvsim_svc_" + name + "_XXXXXX")).string();
-    path = ::mkdtemp(t.data());
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-/// One surge/yaw vessel in still water, the scenario's own controller idle.
 /// A scenario file shipped with the project, by its path from the source root.
 inline Scenario shipped(const std::string& rel) { return loadScenario(std::string(ASVSIM_SOURCE_DIR) + "/" + rel); }
 
+/// One surge/yaw vessel in still water, the scenario's own controller idle.
 inline Scenario stillWaterScenario(double duration_s) {
   Scenario sc;
   sc.name = "service-test";
@@ -116,32 +66,8 @@ inline Scenario stillWaterScenario(double duration_s) {
 /// `runService` in a forked child. The destructor stops it (SIGTERM, then SIGKILL).
 class ServedScenario {
  public:
-  ServedScenario(const Scenario& sc, service::ServiceOptions opt, const fs::path& run_dir) : run_dir_(run_dir) {
-    opt.run_dir = run_dir.string();
-    opt.quiet = true;
-    if (opt.max_wall_s == 0.0) opt.max_wall_s = 60.0;  // a server started by a test always ends by itself
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      const std::string err = (run_dir.parent_path() / (run_dir.filename().string() + ".stderr")).string();
-      if (FILE* f = std::freopen(err.c_str(), "w", stderr)) (void)f;
-      int argc = 1;
-      char name[] = "asvsim-serve-test";
-      char* argv[] = {name, nullptr};
-      int rc = 0;
-      {
-        QCoreApplication app(argc, argv);
-        try {
-          const auto r = service::runService(sc, opt);
-          std::fprintf(stderr, "%s\n", service::reportLine(r).c_str());
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "error: %s\n", e.what());
-          rc = 3;
-        }
-      }
-      std::fflush(stderr);
-      ::_exit(rc);
-    }
+  ServedScenario(const Scenario& sc, service::ServiceOptions opt, const fs::path& run_dir)
+      : run_dir_(run_dir), child_([&] { return serve(sc, opt, run_dir); }) {
     // wait for the endpoints file
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (std::chrono::steady_clock::now() < until) {
@@ -149,10 +75,7 @@ class ServedScenario {
         endpoints_ = json::parse(slurp(run_dir / "endpoints.json"))["endpoints"];
         return;
       }
-      int status = 0;
-      if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-        exited_ = true;
-        status_ = status;
+      if (child_.waitExit(0.0)) {
         ADD_FAILURE() << "the server exited before listening";
         return;
       }
@@ -160,16 +83,6 @@ class ServedScenario {
     }
     ADD_FAILURE() << "the server did not start listening";
   }
-  ~ServedScenario() {
-    if (exited_ || pid_ <= 0) return;
-    ::kill(pid_, SIGTERM);
-    if (!waitExit(5.0)) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status_, 0);
-    }
-  }
-  ServedScenario(const ServedScenario&) = delete;
-  ServedScenario& operator=(const ServedScenario&) = delete;
 
   const json& endpoints() const { return endpoints_; }
   std::string endpoint(const std::string& prefix) const {
@@ -178,81 +91,41 @@ class ServedScenario {
     return "";
   }
   /// Waits for the child to end by itself; true when it did (exit status in exitCode()).
-  bool waitExit(double timeout_s) {
-    if (exited_) return true;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < until) {
-      if (::waitpid(pid_, &status_, WNOHANG) == pid_) {
-        exited_ = true;
-        return true;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
-  int exitCode() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
+  bool waitExit(double timeout_s) { return child_.waitExit(timeout_s); }
+  int exitCode() const { return child_.exitCode(); }
   json summary() const { return json::parse(slurp(run_dir_ / "summary.json")); }
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_.pid(); }
 
  private:
+  // the child's main: the service with the test's options, stderr to RUN_DIR.stderr
+  static int serve(const Scenario& sc, service::ServiceOptions opt, const fs::path& run_dir) {
+    opt.run_dir = run_dir.string();
+    opt.quiet = true;
+    if (opt.max_wall_s == 0.0) opt.max_wall_s = 60.0;  // a server started by a test always ends by itself
+    const std::string err = (run_dir.parent_path() / (run_dir.filename().string() + ".stderr")).string();
+    if (FILE* f = std::freopen(err.c_str(), "w", stderr)) (void)f;
+    int argc = 1;
+    char name[] = "asvsim-serve-test";
+    char* argv[] = {name, nullptr};
+    int rc = 0;
+    {
+      QCoreApplication app(argc, argv);
+      try {
+        const auto r = service::runService(sc, opt);
+        std::fprintf(stderr, "%s\n", service::reportLine(r).c_str());
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        rc = 3;
+      }
+    }
+    std::fflush(stderr);
+    return rc;
+  }
+
   fs::path run_dir_;
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
+  Process child_;
   json endpoints_;
 };
-
-/// A child process (argv[0] a path), output to `log`; SIGTERM then SIGKILL on destruction.
-class Process {
- public:
-  Process(std::vector<std::string> argv, const fs::path& log) {
-    std::fflush(nullptr);
-    pid_ = ::fork();
-    if (pid_ == 0) {
-      if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
-      std::vector<char*> args;
-      for (std::string& a : argv) args.push_back(a.data());
-      args.push_back(nullptr);
-      ::execv(args[0], args.data());
-      ::_exit(127);
-    }
-  }
-  ~Process() {
-    if (pid_ <= 0 || exited_) return;
-    ::kill(pid_, SIGTERM);
-    if (!waitExit(5.0)) {
-      ::kill(pid_, SIGKILL);
-      ::waitpid(pid_, &status_, 0);
-    }
-  }
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
-  bool waitExit(double timeout_s) {
-    if (exited_) return true;
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < until) {
-      if (::waitpid(pid_, &status_, WNOHANG) == pid_) return exited_ = true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return false;
-  }
-  int exitCode() const { return WIFEXITED(status_) ? WEXITSTATUS(status_) : -1; }
-  pid_t pid() const { return pid_; }
-
- private:
-  pid_t pid_ = -1;
-  bool exited_ = false;
-  int status_ = 0;
-};
-
-inline bool waitForFile(const fs::path& p, double timeout_s) {
-  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < until) {
-    if (fs::exists(p)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return false;
-}
 
 /// A blocking line client over a Unix-domain or TCP socket ("unix:PATH", "tcp:HOST:PORT").
 class LineClient {
