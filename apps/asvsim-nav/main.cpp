@@ -37,6 +37,7 @@
 #include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
+#include "asvsim/scenario/vessel_index.hpp"
 #include "asvsim/sim/simulation.hpp"
 
 namespace {
@@ -183,9 +184,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "asvsim-nav: error: %s\n", e.what());
     return kExitBadInput;
   }
-  if (a.vessel >= scenario.vessels.size()) {
-    std::fprintf(stderr, "asvsim-nav: error: --vessel %zu: the scenario has %zu vessel(s)\n", a.vessel,
-                 scenario.vessels.size());
+  if (const std::string e = asvsim::vesselIndexError(a.vessel, scenario.vessels.size()); !e.empty()) {
+    std::fprintf(stderr, "asvsim-nav: error: --vessel: %s\n", e.c_str());
     return kExitBadInput;
   }
   const asvsim::SimModel model = asvsim::makeModel(scenario);

@@ -183,6 +183,10 @@ TEST(NmeaCli, PortInUseIsABadFlag) {
   EXPECT_EQ(runCli("--nmea serial:/dev/ttyS0"), 2);
   EXPECT_NE(slurp(err).find("expected udp://HOST:PORT or tcp-listen://HOST:PORT"), std::string::npos) << slurp(err);
   EXPECT_EQ(runCli("--nmea udp://127.0.0.1:9"), 0) << slurp(err);  // nobody listening: sentences are lost, the run goes on
+  // the reported vessel must exist
+  EXPECT_EQ(runCli("--nmea udp://127.0.0.1:9 --nmea-vessel 1"), 2);
+  EXPECT_NE(slurp(err).find("--nmea-vessel: vessel 1 is not in the scenario (it has 1)"), std::string::npos)
+      << slurp(err);
 }
 
 }  // namespace

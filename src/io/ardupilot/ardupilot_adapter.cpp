@@ -11,6 +11,7 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
+#include "asvsim/scenario/vessel_index.hpp"
 
 namespace asvsim::ardupilot {
 namespace {
@@ -35,8 +36,8 @@ class ArduPilotAdapter final : public service::Adapter {
 
   void start(service::AdapterHost& host) override {
     host_ = &host;
-    if (opt_.vessel >= host.run().model().vessels.size())
-      throw ServiceError("--ardupilot: vessel " + std::to_string(opt_.vessel) + " is not in the scenario");
+    if (const std::string e = vesselIndexError(opt_.vessel, host.run().model().vessels.size()); !e.empty())
+      throw ServiceError("--ardupilot-vessel: " + e);
     QHostAddress addr;
     if (opt_.host == "localhost") addr = QHostAddress(QHostAddress::LocalHost);
     else if (!addr.setAddress(QString::fromStdString(opt_.host)))

@@ -11,6 +11,7 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
+#include "asvsim/scenario/vessel_index.hpp"
 #include "asvsim/sim/faults.hpp"
 
 namespace asvsim::can {
@@ -24,8 +25,8 @@ class CanAdapter final : public service::Adapter {
 
   void start(service::AdapterHost& host) override {
     host_ = &host;
-    if (layout_.vessel >= host.run().model().vessels.size())
-      throw ServiceError("--can: vessel " + std::to_string(layout_.vessel) + " is not in the scenario");
+    if (const std::string e = vesselIndexError(layout_.vessel, host.run().model().vessels.size()); !e.empty())
+      throw ServiceError("--can-vessel: " + e);
     QString err;
     const QStringList plugins = QCanBus::instance()->plugins();
     if (!plugins.contains(QString::fromStdString(ep_.plugin)))

@@ -16,6 +16,7 @@
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/nmea/nmea.hpp"
 #include "asvsim/io/service/service.hpp"
+#include "asvsim/scenario/vessel_index.hpp"
 #include "asvsim/sensors/nav_sensors.hpp"
 
 namespace asvsim::nmea {
@@ -46,9 +47,8 @@ class NmeaAdapter final : public service::Adapter {
 
   void start(service::AdapterHost& host) override {
     host_ = &host;
-    if (opt_.vessel >= host.run().model().vessels.size())
-      throw ServiceError("--nmea-vessel " + std::to_string(opt_.vessel) + ": the scenario has " +
-                         std::to_string(host.run().model().vessels.size()) + " vessel(s)");
+    if (const std::string e = vesselIndexError(opt_.vessel, host.run().model().vessels.size()); !e.empty())
+      throw ServiceError("--nmea-vessel: " + e);
     epoch_s_ = opt_.epoch_unix_s ? *opt_.epoch_unix_s
                                  : std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() -
                                        host.run().timeSeconds();

@@ -47,6 +47,7 @@
 #include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/protocol/laser_codec.hpp"
 #include "asvsim/io/recorder.hpp"
+#include "asvsim/scenario/vessel_index.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
 
@@ -209,8 +210,8 @@ class Server : private AdapterHost {
     }
     // every reading is queued for the sensor topics and drained each tick, as runScenario's recorder does
     run_.setRecording(any_laser, any_sonar);
-    if (options.nav_vessel >= run_.state().vessels.size())
-      throw ServiceError("--nav: the scenario has no vessel " + std::to_string(options.nav_vessel));
+    if (const std::string e = vesselIndexError(options.nav_vessel, run_.state().vessels.size()); !e.empty())
+      throw ServiceError("--nav-vessel: " + e);
     if (options.nav == NavMode::kExternal) {
       // the navigation program drives; until it connects the vessel waits with motors at 0
       run_.setCommandOverride(options.nav_vessel, ActuatorCommand{});
@@ -1615,9 +1616,8 @@ ServiceReport Server::run() {
     if (!v) continue;
     const AdapterStatus st = a->status();
     const std::string who = st.kind + " " + st.endpoint;
-    if (*v >= run_.model().vessels.size())
-      throw ServiceError(who + ": vessel " + std::to_string(*v) + " is not in the scenario (it has " +
-                         std::to_string(run_.model().vessels.size()) + ")");
+    if (const std::string e = vesselIndexError(*v, run_.model().vessels.size()); !e.empty())
+      throw ServiceError(who + ": " + e);
     if (const auto it = commanded.find(*v); it != commanded.end())
       throw ServiceError(who + " and " + it->second + " would both command vessel " + std::to_string(*v) + " (" +
                          run_.model().vessels[*v].name +
