@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <initializer_list>
 #include <limits>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "asvsim/core/units.hpp"
 
@@ -226,15 +228,20 @@ void readAddPosition(const Fields& f, double& x_m, double& y_m, std::optional<La
   }
 }
 
-// a move gives x_m and/or y_m (the other is kept), or lat_deg and lon_deg
+// a move_boat or move_shallow: the item's id; x_m and/or y_m (the other is kept), or lat_deg and lon_deg;
+// and its angle (heading_deg, axis_deg), unset to keep it
 template <class T>
-void readMovePosition(const Fields& f, T& m) {
+T decodeMove(const Fields& f, std::optional<double> T::*angle_deg, const char* angle_key) {
+  T m;
+  m.id = f.requiredId("id");
   if (f.find("lat_deg") || f.find("lon_deg")) {
     m.at = std::get<LatLon>(*f.position("", true));
-    return;
+  } else {
+    m.x_m = f.ranged("x_m", -kMaxPositionM, kMaxPositionM);
+    m.y_m = f.ranged("y_m", -kMaxPositionM, kMaxPositionM);
   }
-  m.x_m = f.ranged("x_m", -kMaxPositionM, kMaxPositionM);
-  m.y_m = f.ranged("y_m", -kMaxPositionM, kMaxPositionM);
+  m.*angle_deg = f.number(angle_key);
+  return m;
 }
 
 ClientMessage decodeObject(const json& obj, const std::string& type) {
@@ -315,13 +322,7 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     d.heading_rad = degToRad(wrap360(d.heading_rad));
     return a;
   }
-  if (type == "move_boat") {
-    MoveBoat m;
-    m.id = f.requiredId("id");
-    readMovePosition(f, m);
-    m.heading_deg = f.number("heading_deg");
-    return m;
-  }
+  if (type == "move_boat") return decodeMove(f, &MoveBoat::heading_deg, "heading_deg");
   if (type == "remove_boat") return RemoveBoat{f.requiredId("id")};
   if (type == "set_boat_speed") {
     SetBoatSpeed m;
@@ -341,13 +342,7 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
     d.depth_m = f.number("depth_m").value_or(d.depth_m);
     return a;
   }
-  if (type == "move_shallow") {
-    MoveShallow m;
-    m.id = f.requiredId("id");
-    readMovePosition(f, m);
-    m.axis_deg = f.number("axis_deg");
-    return m;
-  }
+  if (type == "move_shallow") return decodeMove(f, &MoveShallow::axis_deg, "axis_deg");
   if (type == "remove_shallow") return RemoveShallow{f.requiredId("id")};
   if (type == "inject_fault") {
     const json* v = f.find("fault");
@@ -783,32 +778,34 @@ void putNumber(std::string& out, const char* key, double v) {
   out.append(buf, r.ptr);
 }
 
-std::string boatItem(const WorldBoat& b) {
-  const BoatDef& d = b.now;
-  std::string s = "{\"id\":" + std::to_string(b.id);
-  putNumber(s, ",\"x_m\":", d.x_m);
-  putNumber(s, ",\"y_m\":", d.y_m);
-  putNumber(s, ",\"heading_deg\":", wrap360(radToDeg(d.heading_rad)));
-  putNumber(s, ",\"speed_mps\":", d.speed_mps);
-  putNumber(s, ",\"length_m\":", d.length_m);
-  putNumber(s, ",\"width_m\":", d.width_m);
-  putNumber(s, ",\"height_m\":", d.height_m);
-  putNumber(s, ",\"draft_m\":", d.draft_m);
+// {"id":ID,"key":value,...}: `fields` are the keys with their leading comma and quotes, in order
+std::string item(std::uint64_t id, std::initializer_list<std::pair<const char*, double>> fields) {
+  std::string s = "{\"id\":" + std::to_string(id);
+  for (const auto& [key, v] : fields) putNumber(s, key, v);
   s.push_back('}');
   return s;
 }
 
+std::string boatItem(const WorldBoat& b) {
+  const BoatDef& d = b.now;
+  return item(b.id, {{",\"x_m\":", d.x_m},
+                     {",\"y_m\":", d.y_m},
+                     {",\"heading_deg\":", wrap360(radToDeg(d.heading_rad))},
+                     {",\"speed_mps\":", d.speed_mps},
+                     {",\"length_m\":", d.length_m},
+                     {",\"width_m\":", d.width_m},
+                     {",\"height_m\":", d.height_m},
+                     {",\"draft_m\":", d.draft_m}});
+}
+
 std::string shallowItem(const WorldShallow& sh) {
   const ShallowDef& d = sh.def;
-  std::string s = "{\"id\":" + std::to_string(sh.id);
-  putNumber(s, ",\"x_m\":", d.x_m);
-  putNumber(s, ",\"y_m\":", d.y_m);
-  putNumber(s, ",\"axis_deg\":", wrap360(radToDeg(d.axis_rad)));
-  putNumber(s, ",\"length_m\":", d.length_m);
-  putNumber(s, ",\"width_m\":", d.width_m);
-  putNumber(s, ",\"depth_m\":", d.depth_m);
-  s.push_back('}');
-  return s;
+  return item(sh.id, {{",\"x_m\":", d.x_m},
+                      {",\"y_m\":", d.y_m},
+                      {",\"axis_deg\":", wrap360(radToDeg(d.axis_rad))},
+                      {",\"length_m\":", d.length_m},
+                      {",\"width_m\":", d.width_m},
+                      {",\"depth_m\":", d.depth_m}});
 }
 
 }  // namespace
