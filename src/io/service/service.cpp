@@ -10,6 +10,7 @@
 #include <sched.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/eventfd.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -357,6 +358,13 @@ class Server : private AdapterHost {
   QTimer fast_timer_;
   std::thread pacer_;
   std::atomic<bool> pacer_stop_{false};
+  /// the pacer thread's one door into the event loop: an eventfd it adds one
+  /// to per tick, read by a notifier on the loop's thread (a kernel object,
+  /// no allocation per tick, and a hand-over ThreadSanitizer understands,
+  /// which a queued Qt call across threads is not: docs/reliability.md)
+  int tick_fd_ = -1;
+  std::unique_ptr<QSocketNotifier> tick_notifier_;
+  std::uint64_t next_tick_ = 1;
   /// the pacer thread posts a tick this long before its deadline; the event
   /// loop thread waits out the rest (waitUntilNs)
   static constexpr std::int64_t kWakeLeadNs = 1'000'000;
@@ -1389,12 +1397,22 @@ void Server::startClock() {
     case ClockMode::kRealtime: {
       applyRealtimeScheduling();
       if (opt_.pacer == Pacer::kThread) {
+        tick_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+        if (tick_fd_ < 0) throw ServiceError(std::string("eventfd for the realtime pacer: ") + std::strerror(errno));
+        tick_notifier_ = std::make_unique<QSocketNotifier>(tick_fd_, QSocketNotifier::Read);
+        QObject::connect(tick_notifier_.get(), &QSocketNotifier::activated, &context_, [this] {
+          // the ticks that came since the last read, in order (a loop that fell behind catches up)
+          std::uint64_t n = 0;
+          if (::read(tick_fd_, &n, sizeof n) != static_cast<ssize_t>(sizeof n)) return;
+          for (std::uint64_t i = 0; i < n; ++i) onRealtimeTick(next_tick_++);
+        });
         pacer_ = std::thread([this] {
           makeThreadRealtime(opt_.rt_priority);  // its outcome is the event loop thread's, reported once
+          const std::uint64_t one = 1;
           for (std::uint64_t k = 1; !pacer_stop_.load(); ++k) {
             sleepUntilNs(deadlineNs(k) - kWakeLeadNs);
             if (pacer_stop_.load()) break;
-            QMetaObject::invokeMethod(&context_, [this, k] { onRealtimeTick(k); }, Qt::QueuedConnection);
+            if (::write(tick_fd_, &one, sizeof one) != static_cast<ssize_t>(sizeof one)) break;
           }
         });
       } else {
@@ -1678,6 +1696,9 @@ ServiceReport Server::run() {
 
   pacer_stop_ = true;
   if (pacer_.joinable()) pacer_.join();
+  tick_notifier_.reset();
+  if (tick_fd_ >= 0) ::close(tick_fd_);
+  tick_fd_ = -1;
   restoreScheduling();
   for (auto& a : opt_.adapters) {
     a->stop();
