@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <set>
 #include <cmath>
 
 #include <QCoreApplication>
@@ -56,7 +57,15 @@ constexpr StateField kStateFields[] = {
 };
 
 /// Topics the window can draw, in the order they are asked for.
-const QStringList kWantedTopics = {"state", "environment", "events", "laser", "sonar_ping", "gps", "status", "world"};
+const QStringList kWantedTopics = {"state", "environment", "events", "laser", "sonar_ping", "gps", "status", "world", "mission"};
+
+/// Topics the window asks for at most kDisplayHz messages a second of wall time
+/// (subscribe max_hz, docs/protocol.md): a served run faster than real time
+/// (--clock fast, ArduPilot lockstep at 1200 Hz) sends thousands of states a
+/// second, and the window shows one snapshot per 33 ms anyway. sonar_ping is
+/// not limited: every scanline goes into the sweep picture.
+const QStringList kDisplayRateTopics = {"state", "laser", "gps"};
+constexpr double kDisplayHz = 30.0;
 
 QStringList stringList(const QJsonValue& v) {
   QStringList out;
@@ -252,6 +261,10 @@ class RemoteClient : public QObject {
       QJsonParseError err{};
       const QJsonDocument doc = QJsonDocument::fromJson(line, &err);
       if (!doc.isObject()) continue;
+      if (doc.object().value("type").toString() == "mission") {  // parsed by the codec
+        onMission(line);
+        continue;
+      }
       handle(doc.object());
     }
   }
@@ -277,6 +290,7 @@ class RemoteClient : public QObject {
       tracks_.clear();
       history_.clear();
       events_.clear();
+      reached_listed_.clear();
       next_history_s_ = 0.0;
     }
     t_s_ = t;
@@ -290,13 +304,27 @@ class RemoteClient : public QObject {
     const QStringList offered = stringList(o.value("topics"));
     QStringList want, missing;
     for (const QString& t2 : kWantedTopics) (offered.contains(t2) ? want : missing) << t2;
-    subscribed_ = want;
     world_topic_ = want.contains("world");
     world_ = protocol::WorldAssembler{};
-    protocol::Subscribe s;
-    for (const QString& t2 : want) s.topics.push_back(t2.toStdString());
-    const std::string line = protocol::encodeClientMessage(s);
-    dev_->write(line.data(), static_cast<qint64>(line.size()));
+    mission_known_ = false;
+    // two subscriptions: the high-rate topics at the display's rate in wall time, the rest as they come
+    // (a server without rate limits ignores max_hz and sends everything, as before)
+    subscriptions_.clear();
+    protocol::Subscribe limited, plain;
+    limited.max_hz = kDisplayHz;
+    limited.rate_clock = protocol::RateClock::kWall;
+    QStringList limited_names, plain_names;
+    for (const QString& t2 : want) {
+      const bool lim = kDisplayRateTopics.contains(t2);
+      (lim ? limited : plain).topics.push_back(t2.toStdString());
+      (lim ? limited_names : plain_names) << t2;
+    }
+    for (const auto& [sub, names] : {std::pair{&limited, &limited_names}, std::pair{&plain, &plain_names}}) {
+      if (sub->topics.empty()) continue;
+      subscriptions_.push_back(*names);
+      const std::string line = protocol::encodeClientMessage(*sub);
+      dev_->write(line.data(), static_cast<qint64>(line.size()));
+    }
     const QString server = QString("%1, clock %2%3, protocol %4")
                                .arg(o.value("server").toString(), clock_name_,
                                     clock_name_ == "realtime" ? QString(" ×%1").arg(speed_) : QString(),
@@ -324,9 +352,10 @@ class RemoteClient : public QObject {
     const QString field = o.value("field").toString();
     const QString msg = o.value("message").toString();
     if (o.value("in_reply_to").toString() == "subscribe" && field.startsWith("topics[")) {
-      // "topic not available": drawn without it
+      // "topic not available": drawn without it (the error comes before the ack of its subscribe)
       const int i = field.mid(7).chopped(1).toInt();
-      const QString topic = i >= 0 && i < subscribed_.size() ? subscribed_[i] : field;
+      const QStringList& names = subscriptions_.empty() ? QStringList{} : subscriptions_.front();
+      const QString topic = i >= 0 && i < names.size() ? names[i] : field;
       setInfo([&](ConnectionInfo& c) {
         c.topics.removeAll(topic);
         if (!c.unavailable.contains(topic)) c.unavailable << topic;
@@ -438,6 +467,7 @@ class RemoteClient : public QObject {
 
   void onAck(const QJsonObject& o) {
     const QString what = o.value("in_reply_to").toString();
+    if (what == "subscribe" && !subscriptions_.empty()) subscriptions_.erase(subscriptions_.begin());
     if (what == "add_shallow" && !pending_shallows_.empty() && !world_topic_) {
       ShallowView sv{ShallowId{}, pending_shallows_.front()};
       pending_shallows_.erase(pending_shallows_.begin());
@@ -446,6 +476,8 @@ class RemoteClient : public QObject {
     } else if (what == "move_to" && !pending_moves_.empty()) {
       const MoveTo m = pending_moves_.front();
       pending_moves_.erase(pending_moves_.begin());
+      // the server's `mission` for vessel 0 follows and is the one drawn
+      if (mission_known_) return;
       if (m.flag == MoveToFlag::kNewWp) waypoints_.clear();
       WaypointView wv;
       wv.mode = m.mode;
@@ -455,6 +487,45 @@ class RemoteClient : public QObject {
       waypoints_.push_back(wv);
       dirty_ = true;
     }
+  }
+
+  /// A `mission` line: vessel 0's mission as the served navigation holds it. With
+  /// source "navigation" it replaces what is drawn; otherwise (a navigation in
+  /// another process, or none) the moveTos this window sent are drawn, as acked.
+  void onMission(const QByteArray& line) {
+    const auto m = protocol::decodeMission(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
+    if (!m || m->vessel != 0) return;
+    const bool known = m->source == "navigation";
+    if (!known) {
+      if (mission_known_) waypoints_.clear();  // the served mission no longer applies
+      mission_known_ = false;
+      dirty_ = true;
+      return;
+    }
+    mission_known_ = true;
+    waypoints_.clear();
+    for (const MissionLeg& l : m->legs) {
+      WaypointView wv;
+      wv.mode = l.mode;
+      wv.wp1 = l.wp1;
+      wv.wp2 = l.wp2;
+      wv.tolerance_m = l.params.tolerance_m;
+      wv.reached = l.status == MissionLeg::Status::kReached;
+      wv.active = l.status == MissionLeg::Status::kActive;
+      waypoints_.push_back(wv);
+      // a waypoint reached is listed with the events, as in-process
+      if (wv.reached && reached_listed_.insert(l.index).second) {
+        SimEvent e;
+        e.t_s = l.t_reached_s;
+        e.kind = "waypoint";
+        e.vessel = 0;
+        e.x_m = l.wp2.x_m;
+        e.y_m = l.wp2.y_m;
+        e.other = "waypoint " + std::to_string(l.index + 1) + " reached";
+        events_.push_back(e);
+      }
+    }
+    dirty_ = true;
   }
 
   /// A `world` line: every boat and shallow of the served world, in one or more parts.
@@ -628,7 +699,9 @@ class RemoteClient : public QObject {
   std::uint64_t received_ = 0, received_last_second_ = 0;
   QElapsedTimer clock_;
   double rt_t0_ = 0.0, rt_factor_ = 0.0;
-  QStringList subscribed_;
+  std::vector<QStringList> subscriptions_;  ///< the topics of each subscribe not acked yet, in order
+  bool mission_known_ = false;  ///< the server reports vessel 0's mission (topic mission, source navigation)
+  std::set<std::size_t> reached_listed_;  ///< mission legs whose arrival is in events_
 
   // from the scenario file
   std::shared_ptr<const LandMap> map_;

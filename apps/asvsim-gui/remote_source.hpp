@@ -4,9 +4,11 @@
 /// over the native protocol (docs/protocol.md). A client object in its own
 /// QThread owns the socket (QLocalSocket for unix:PATH, QTcpSocket for
 /// tcp:HOST:PORT), says hello as an observer, subscribes to the topics it can
-/// draw that the server offers, parses the lines and publishes a Snapshot like
-/// the in-process worker does (at most about 30 times a second). The boats and
-/// shallows come from the server's `world` topic; the land map, georeference,
+/// draw that the server offers (the high-rate ones, state, laser and gps, at
+/// most 30 a second of wall time: subscribe max_hz), parses the lines and
+/// publishes a Snapshot like the in-process worker does (at most about 30 times
+/// a second). The boats and shallows come from the server's `world` topic,
+/// vessel 0's mission from its `mission` topic; the land map, georeference,
 /// hull sizes, field grids and sensor geometry come from the scenario file
 /// given on the command line (version 1's `welcome` does not name the scenario
 /// or its map). World edits go out as protocol messages; the rest is disabled

@@ -237,7 +237,9 @@ int main(int argc, char** argv) {
       break;
     }
   }
-  conn.send(proto::encodeClientMessage(proto::Subscribe{{"state", "move_to"}}));
+  proto::Subscribe subscribe;
+  subscribe.topics = {"state", "move_to"};
+  conn.send(proto::encodeClientMessage(subscribe));
   if (!a.quiet)
     std::fprintf(stderr, "asvsim-nav: connected to %s, driving vessel %zu with %zu moveTo(s)\n", a.connect.c_str(),
                  a.vessel, mission.size());

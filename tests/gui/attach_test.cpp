@@ -13,6 +13,8 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QPushButton>
 #include <QTemporaryDir>
@@ -54,12 +56,12 @@ std::string slurp(const QString& path) {
 class Server {
  public:
   /// Realtime at 5x: the 4.2 run's 280 s take 56 s of wall time, --max-wall 45 ends it sooner.
-  /// `extra`: more arguments (e.g. `--set key=value`).
-  Server(const QString& socket, const QString& run_dir, const QStringList& extra = {}) {
+  /// `extra`: more arguments (e.g. `--set key=value`); `run`: the clock and duration.
+  Server(const QString& socket, const QString& run_dir, const QStringList& extra = {},
+         const QStringList& run = {"--clock", "realtime", "--speed", "5", "--duration", "280"}) {
     proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    proc_.start(ASVSIM_CLI, QStringList{"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir, "--clock",
-                                        "realtime", "--speed", "5", "--duration", "280", "--max-wall", "45", "--quiet"} +
-                                extra);
+    proc_.start(ASVSIM_CLI, QStringList{"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir} + run +
+                                QStringList{"--max-wall", "45", "--quiet"} + extra);
     ready_ = proc_.waitForStarted(10000);
     QElapsedTimer t;
     t.start();
@@ -73,6 +75,11 @@ class Server {
     ready_ = ready_ && QFile::exists(run_dir + "/endpoints.json");
   }
   ~Server() { kill(); }
+  /// SIGTERM: the server stops as at its end and writes summary.json.
+  bool stop() {
+    proc_.terminate();
+    return proc_.waitForFinished(10000) && proc_.exitCode() == 0;
+  }
   bool ready() const { return ready_; }
   void kill() {
     if (proc_.state() != QProcess::NotRunning) {
@@ -97,9 +104,10 @@ class AttachTest : public QObject {
   int runs_ = 0;
 
   QString socket() const { return dir_.path() + "/s.sock"; }
-  QString startServer(const QStringList& extra = {}) {
+  QString startServer(const QStringList& extra = {},
+                      const QStringList& clock = {"--clock", "realtime", "--speed", "5", "--duration", "280"}) {
     const QString run = dir_.path() + QString("/run%1").arg(++runs_);
-    server_ = std::make_unique<Server>(socket(), run, extra);
+    server_ = std::make_unique<Server>(socket(), run, extra, clock);
     return run;
   }
   void attach() {
@@ -287,6 +295,102 @@ class AttachTest : public QObject {
     QVERIFY(std::abs(it->t_s - 1.0) < 1e-9);
     QVERIFY(!isContact(*it));
     QVERIFY(std::hypot(it->x_m, it->y_m) > 0.1);  // the vessel had left the origin
+  }
+
+  void theServedMissionIsDrawnAndItsReachedWaypointTurnsGrey() {
+    // a server whose vessel runs the reference navigation in-process (an empty mission: it drifts
+    // with the 2 kn current until a moveTo comes)
+    w_.reset();
+    server_.reset();
+    startServer({"--nav=internal"});
+    QVERIFY(server_->ready());
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 0.2, 10000);
+    QVERIFY(w_->source().connection().topics.contains("mission"));
+    QVERIFY(w_->snapshot()->waypoints.empty());
+    // two moveTos placed with the mouse (ADD_WP, the dialog's defaults): about 80 and 250 px north of the vessel
+    MapView* map = w_->mapView();
+    map->setFollow(false);
+    for (int z = 0; z < 20 && map->scale() < 2.7; ++z) map->setZoomLevel(z);
+    w_->commandPanel()->show_track->setChecked(false);  // the track would cross the flags
+    QTest::mouseClick(w_->commandPanel()->move_to, Qt::LeftButton);
+    QCOMPARE(map->tool(), MapView::Tool::kMoveTo);
+    QApplication::processEvents();
+    const Sample v0 = w_->snapshot()->vessels.at(0).sample;
+    const QPointF vessel_px = map->toScreen(v0.x_m, v0.y_m);
+    const QPoint at1 = (vessel_px + QPointF(0, -80)).toPoint(), at2 = (vessel_px + QPointF(0, -250)).toPoint();
+    QVERIFY2(at2.y() > 20, qPrintable(QString("map %1 px high").arg(map->height())));
+    const Vec2 goal1 = map->toWorld(at1), goal2 = map->toWorld(at2);
+    onDialog<MoveToDialog>([](MoveToDialog* d) { d->accept(); });
+    QTest::mouseClick(map, Qt::LeftButton, Qt::NoModifier, at1);
+    onDialog<MoveToDialog>([](MoveToDialog* d) { d->accept(); });
+    QTest::mouseClick(map, Qt::LeftButton, Qt::NoModifier, at2);
+
+    // the server's mission: the first leg running, the second waiting (active comes only from the mission topic)
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->waypoints.size() == 2 && w_->snapshot()->waypoints[0].active),
+                             10000);
+    std::vector<WaypointView> wps = w_->snapshot()->waypoints;
+    QVERIFY(std::abs(wps[0].wp2.x_m - goal1.x) < 0.0051 && std::abs(wps[0].wp2.y_m - goal1.y) < 0.0051);
+    QVERIFY(std::abs(wps[1].wp2.x_m - goal2.x) < 0.0051 && std::abs(wps[1].wp2.y_m - goal2.y) < 0.0051);
+    QVERIFY(!wps[0].reached && !wps[1].reached && !wps[1].active);
+    // both drawn: the flag of a waypoint to go is magenta
+    const QColor to_go(200, 30, 160), reached(120, 120, 120);
+    const auto flagColour = [&](const WaypointView& w) {
+      return map->grab().toImage().pixelColor((map->toScreen(w.wp2.x_m, w.wp2.y_m) + QPointF(4, -14)).toPoint());
+    };
+    QCOMPARE(flagColour(wps[0]), to_go);
+    QCOMPARE(flagColour(wps[1]), to_go);
+
+    // the vessel arrives: the first is reached (listed with the events), the second runs
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->waypoints.size() == 2 && w_->snapshot()->waypoints[0].reached &&
+                              w_->snapshot()->waypoints[1].active),
+                             30000);
+    const auto listed = [this](const QString& text) {
+      w_->refresh();
+      for (int i = 0; i < w_->eventList()->count(); ++i)
+        if (w_->eventList()->item(i)->text().contains(text)) return true;
+      return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(listed("waypoint 1 reached"), 5000);
+    // once the vessel has sailed clear of the first flag, it is drawn grey; the second stays magenta
+    wps = w_->snapshot()->waypoints;
+    const QPointF flag1 = map->toScreen(wps[0].wp2.x_m, wps[0].wp2.y_m) + QPointF(4, -14);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), [&] {
+                               const Sample& v = w_->snapshot()->vessels.at(0).sample;
+                               const QPointF d = map->toScreen(v.x_m, v.y_m) - flag1;
+                               return std::hypot(d.x(), d.y()) > 40.0;
+                             }()),
+                             20000);
+    QCOMPARE(flagColour(wps[0]), reached);
+    QCOMPARE(flagColour(wps[1]), to_go);
+  }
+
+  void aServerFasterThanRealTimeIsShownAtTheDisplayRate() {
+    // --clock fast: thousands of control periods a second; the window subscribes state at 30 Hz of wall time
+    w_.reset();
+    server_.reset();
+    const QString run = startServer({}, {"--clock", "fast", "--duration", "20000"});
+    QVERIFY(server_->ready());
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > 50.0, 20000);
+    const double t0 = shownT();
+    QTRY_VERIFY_WITH_TIMEOUT(shownT() > t0 + 50.0, 20000);  // the window follows the served time
+    const ConnectionInfo c = w_->source().connection();
+    QVERIFY(c.topics.contains("state"));
+    QVERIFY(server_->stop());
+    QFile f(run + "/summary.json");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonObject sum = QJsonDocument::fromJson(f.readAll()).object();
+    const QJsonObject clients = sum.value("clients").toObject();
+    const double periods = sum.value("control_periods").toDouble();
+    const double sent = clients.value("states_sent").toDouble();
+    // the window is the only state subscriber: it got a small part of the states, the newest each time,
+    // and the server counted the ones a newer state replaced
+    QVERIFY2(periods > 1000.0 && sent < 0.1 * periods,
+             qPrintable(QString("%1 states sent over %2 periods").arg(sent).arg(periods)));
+    QVERIFY(clients.value("rate_limited").toDouble() > 0.5 * periods);
   }
 
   void killingTheServerShowsLostThenReconnects() {

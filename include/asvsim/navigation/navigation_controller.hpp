@@ -21,9 +21,11 @@
 #include <cstddef>
 #include <deque>
 #include <limits>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
+#include <utility>
 
 #include "asvsim/control/autopilot.hpp"
 #include "asvsim/navigation/guidance.hpp"
@@ -82,6 +84,23 @@ struct GuidanceStatus {
   CurrentEstimate current;      ///< filtered current estimate [m/s]
 };
 
+/// One moveTo of the mission as the navigation holds it, for displays and
+/// the service's `mission` topic (docs/protocol.md).
+struct MissionLeg {
+  enum class Status {
+    kReached,  ///< arrived inside the tolerance radius (and heading tolerance)
+    kActive,   ///< the leg now running
+    kPending,  ///< waiting in the buffer behind the running leg
+  };
+  std::size_t index = 0;  ///< order of the moveTo among all received, 0-based (LegResult::index)
+  MoveToMode mode = MoveToMode::kWaypoint;
+  PointNed wp1;           ///< start of the line [m] (kFollowLine only)
+  PointNed wp2;           ///< the goal [m]
+  MoveToParams params;    ///< as resolved (the navigation's defaults when the moveTo carried none)
+  Status status = Status::kPending;
+  double t_reached_s = std::numeric_limits<double>::quiet_NaN();  ///< kReached: when [s]
+};
+
 /// The reference navigation as a Controller.
 class NavigationController final : public Controller {
  public:
@@ -108,6 +127,14 @@ class NavigationController final : public Controller {
   /// True while a leg runs; false before the first and after the last waypoint.
   bool active() const { return leg_.has_value(); }
   const GuidanceStatus& status() const { return status_; }
+
+  /// The mission since the latest NEW_WP (or since the start): the legs
+  /// reached, the running one, then those waiting, in the order received.
+  /// A leg aborted by a NEW_WP, and the waiting ones it cleared, are gone.
+  std::vector<MissionLeg> mission() const;
+  /// Grows whenever mission() changes (a moveTo received, a leg started or
+  /// ended), so a reader can tell a new mission from the one it has.
+  std::uint64_t missionRevision() const { return mission_revision_; }
 
  private:
   struct Pending {
@@ -143,6 +170,9 @@ class NavigationController final : public Controller {
   std::deque<Pending> buffer_;
   std::optional<Leg> leg_;
   std::vector<LegResult> results_;
+  /// legs reached since the latest NEW_WP, with when (for mission())
+  std::vector<std::pair<Pending, double>> reached_;
+  std::uint64_t mission_revision_ = 0;
   std::size_t received_ = 0;
   AutopilotState autopilot_state_;
   double ilos_integral_m_ = 0.0;

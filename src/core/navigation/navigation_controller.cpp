@@ -42,8 +42,10 @@ void NavigationController::send(const MoveTo& m) {
   if (m.flag == MoveToFlag::kNewWp) {
     if (leg_) finishLeg(last_t_s_, last_state_, false, true);
     buffer_.clear();
+    reached_.clear();
   }
   buffer_.push_back(p);
+  ++mission_revision_;
 }
 
 void NavigationController::startLeg(const ControllerInput& in) {
@@ -63,6 +65,7 @@ void NavigationController::startLeg(const ControllerInput& in) {
   leg.points.push_back(leg.move.wp2);
   leg_ = std::move(leg);
   ilos_integral_m_ = 0.0;
+  ++mission_revision_;
 }
 
 LegResult NavigationController::summarise(const Leg& leg, double t_end_s, double distance_m, double heading_rad) const {
@@ -109,9 +112,35 @@ void NavigationController::finishLeg(double t_s, const VesselState& s, bool reac
   r.finished = true;
   r.reached = reached;
   r.aborted = aborted;
-  if (reached) r.t_reached_s = t_s;
+  if (reached) {
+    r.t_reached_s = t_s;
+    reached_.emplace_back(leg_->move, t_s);
+  }
   results_.push_back(r);
   leg_.reset();
+  ++mission_revision_;
+}
+
+std::vector<MissionLeg> NavigationController::mission() const {
+  std::vector<MissionLeg> out;
+  out.reserve(reached_.size() + buffer_.size() + 1);
+  const auto add = [&out](const Pending& p, MissionLeg::Status status) {
+    MissionLeg l;
+    l.index = p.index;
+    l.mode = p.mode;
+    l.wp1 = p.wp1;
+    l.wp2 = p.wp2;
+    l.params = p.params;
+    l.status = status;
+    out.push_back(l);
+  };
+  for (const auto& [p, t_s] : reached_) {
+    add(p, MissionLeg::Status::kReached);
+    out.back().t_reached_s = t_s;
+  }
+  if (leg_) add(leg_->move, MissionLeg::Status::kActive);
+  for (const Pending& p : buffer_) add(p, MissionLeg::Status::kPending);
+  return out;
 }
 
 std::vector<LegResult> NavigationController::legResults() const {

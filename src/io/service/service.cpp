@@ -17,6 +17,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -30,6 +32,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <thread>
 
 #include <QCoreApplication>
@@ -105,8 +108,21 @@ struct TopicInfo {
 constexpr TopicInfo kTopics[] = {
     {"state", true},  {"environment", true}, {"events", true},      {"status", true},  {"laser", true},
     {"sonar_ping", true}, {"sonar_sweep", true}, {"gps", true}, {"move_to", true},
-    {"world", true},
+    {"world", true}, {"mission", true},
 };
+
+/// Index of a rate-limited topic in proto::kRateLimitedTopics, or -1.
+constexpr std::size_t kRateTopics = std::size(proto::kRateLimitedTopics);
+int rateTopicIndex(const std::string& name) {
+  for (std::size_t i = 0; i < kRateTopics; ++i)
+    if (name == proto::kRateLimitedTopics[i]) return static_cast<int>(i);
+  return -1;
+}
+constexpr int kRateState = 0, kRateLaser = 1, kRateSonarPing = 2, kRateGps = 3;
+static_assert(std::string_view(proto::kRateLimitedTopics[kRateState]) == "state" &&
+              std::string_view(proto::kRateLimitedTopics[kRateLaser]) == "laser" &&
+              std::string_view(proto::kRateLimitedTopics[kRateSonarPing]) == "sonar_ping" &&
+              std::string_view(proto::kRateLimitedTopics[kRateGps]) == "gps");
 
 const TopicInfo* findTopic(const std::string& name) {
   for (const TopicInfo& t : kTopics)
@@ -171,6 +187,19 @@ void limitReadBuffer(QIODevice* dev) {
   else if (auto* t = qobject_cast<QTcpSocket*>(dev)) t->setReadBufferSize(static_cast<qint64>(kClientReadBufferBytes));
 }
 
+/// A subscription's rate limit on one topic (subscribe max_hz).
+struct RateLimit {
+  double interval_s = 0.0;  ///< 1 / max_hz, in the clock below [s]
+  proto::RateClock clock = proto::RateClock::kWall;
+};
+
+/// Per client, topic and vessel: when the last message went out and the newest one held back.
+struct HeldMessage {
+  double last_sent_s = -std::numeric_limits<double>::infinity();  ///< in the limit's clock [s]
+  bool pending = false;
+  std::string line;
+};
+
 struct Client {
   std::uint64_t id = 0;
   QIODevice* dev = nullptr;          ///< QLocalSocket or QTcpSocket, deleted with deleteLater
@@ -181,6 +210,9 @@ struct Client {
   bool greeted = false;
   proto::Role role = proto::Role::kObserver;
   std::set<std::string> topics;
+  /// rate limits of the rate-limited topics (proto::kRateLimitedTopics order); none: every message
+  std::array<std::optional<RateLimit>, kRateTopics> limits;
+  std::vector<std::array<HeldMessage, kRateTopics>> held;  ///< per vessel
   std::string inbuf;
   bool closing = false;  ///< no more reading (a fatal error was sent)
   bool gone = false;     ///< disconnected, waiting to be reaped
@@ -223,6 +255,10 @@ class Server : private AdapterHost {
     }
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
+    mission_sent_.resize(run_.state().vessels.size());
+    held_timer_.setSingleShot(true);
+    held_timer_.setTimerType(Qt::PreciseTimer);
+    QObject::connect(&held_timer_, &QTimer::timeout, &context_, [this] { flushHeld(false); });
     initial_run_ = std::make_unique<ScenarioRun>(run_);
   }
 
@@ -267,6 +303,18 @@ class Server : private AdapterHost {
   void worldEditDone(Client& c, const std::optional<WorldEditError>& err, const char* type);
 
   bool send(Client& c, const std::string& line, bool droppable = false);
+  /// A message of a rate-limited topic: sent at once without a limit or when the
+  /// limit's interval has passed since the last one (or `force`); else held back,
+  /// replacing an older held one, and sent when the interval has passed (wall
+  /// clock, by held_timer_) or when the run stops.
+  bool sendLimited(Client& c, int topic, std::size_t vessel, double t_sim_s, const std::string& line, bool force = false);
+  void flushHeld(bool all);
+  void scheduleHeldFlush(double due_wall_s);
+  /// Publishes a vessel's `mission` where it changed (a moveTo received, a leg started
+  /// or ended, a navigation client came or went).
+  void checkMissions();
+  proto::MissionReport missionOf(std::size_t vessel, std::uint64_t* revision) const;
+  void sendMissions(Client& c);
   void sendError(Client& c, std::string_view field, std::string_view message, std::string_view in_reply_to,
                  bool fatal = false);
   void publishStates();
@@ -322,6 +370,14 @@ class Server : private AdapterHost {
   std::vector<std::optional<Driver>> drivers_;
   std::uint64_t env_every_ = 20;
   std::uint64_t world_seq_ = 0;      ///< `seq` of the latest world update
+  struct MissionSent {
+    std::string source;
+    std::uint64_t revision = 0;
+    bool valid = false;
+  };
+  std::vector<MissionSent> mission_sent_;  ///< per vessel: the mission last published
+  QTimer held_timer_;                      ///< sends held rate-limited messages (wall clock)
+  double held_due_s_ = 0.0;                ///< when held_timer_ fires [wall s]
   bool world_pending_ = false;       ///< an edit's world update is queued
   std::optional<std::size_t> laser_vessel_;  ///< the vessel the laser protocol serves (the first with a laser)
   std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
@@ -513,6 +569,7 @@ void Server::adopt(QIODevice* dev, std::function<void()> disconnect, std::functi
   c->abort = std::move(abort);
   c->name = "client-" + std::to_string(c->id);
   c->endpoint = std::move(endpoint);
+  c->held.resize(run_.model().vessels.size());
   const std::uint64_t id = c->id;
   // the server objects may outlive a client; the device goes with deleteLater in reap()
   dev->setParent(nullptr);
@@ -586,6 +643,8 @@ void Server::reap() {
       publishEvent(e);
     }
   }
+  // a navigation client (topic move_to) gone: the in-process navigation's mission is the one again
+  if (!stopping_) checkMissions();
 }
 
 // ---- input ----------------------------------------------------------------------
@@ -634,6 +693,8 @@ void Server::handleLine(Client& c, std::string_view line) {
     return;
   }
   std::visit([&](const auto& msg) { handle(c, msg); }, m);
+  // a moveTo, a navigation client's (un)subscription to move_to: the missions may have changed
+  if (!stopping_) checkMissions();
 }
 
 void Server::handle(Client& c, const proto::Hello& m) {
@@ -720,6 +781,12 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     const TopicInfo* t = findTopic(m.topics[i]);
     if (t && t->available) {
       if (c.topics.insert(t->name).second) added.push_back(t->name);
+      // the latest subscribe of a topic sets its limit (none: every message)
+      if (const int r = rateTopicIndex(t->name); r >= 0) {
+        if (m.max_hz) c.limits[static_cast<std::size_t>(r)] = RateLimit{1.0 / *m.max_hz, m.rate_clock};
+        else c.limits[static_cast<std::size_t>(r)].reset();
+        for (auto& per_vessel : c.held) per_vessel[static_cast<std::size_t>(r)].pending = false;
+      }
       continue;
     }
     if (bad == 0) first_field = "topics[" + std::to_string(i) + "]";
@@ -755,11 +822,18 @@ void Server::handle(Client& c, const proto::Subscribe& m) {
     if (t == "environment") sendEnvironment(c);
     if (t == "status") send(c, peersLine());
     if (t == "world") publishWorld(&c);
+    if (t == "mission") sendMissions(c);
   }
 }
 
 void Server::handle(Client& c, const proto::Unsubscribe& m) {
-  for (const std::string& t : m.topics) c.topics.erase(t);
+  for (const std::string& t : m.topics) {
+    c.topics.erase(t);
+    if (const int r = rateTopicIndex(t); r >= 0) {
+      c.limits[static_cast<std::size_t>(r)].reset();
+      for (auto& per_vessel : c.held) per_vessel[static_cast<std::size_t>(r)] = HeldMessage{};
+    }
+  }
   send(c, proto::encodeAck("unsubscribe", run_.timeSeconds()));
 }
 
@@ -1104,14 +1178,17 @@ void Server::publishSensors() {
       if (c->topics.count("laser") && sp.laser) {
         if (laser_lines.empty())
           for (const LaserScan& scan : ss.laser_pending) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, scan));
-        for (const std::string& l : laser_lines) send(*c, l, true);
+        for (std::size_t i = 0; i < laser_lines.size(); ++i)
+          sendLimited(*c, kRateLaser, v, nsToSeconds(ss.laser_pending[i].stamp_ns), laser_lines[i]);
       }
       if (c->topics.count("sonar_ping"))
-        for (const auto& p : ss.sonar_pending) send(*c, proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping), true);
+        for (const auto& p : ss.sonar_pending)
+          sendLimited(*c, kRateSonarPing, v, nsToSeconds(p.t_ns), proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping));
       if (c->topics.count("sonar_sweep") && sp.sonar)
         for (const auto& w : ss.sweeps_pending)
           send(*c, proto::encodeSonarSweep(v, nsToSeconds(w.t_ns), sp.sonar->scanlines, sp.sonar->bins, w.matrix), true);
-      if (new_fix && c->topics.count("gps")) send(*c, proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps), true);
+      if (new_fix && c->topics.count("gps"))
+        sendLimited(*c, kRateGps, v, nsToSeconds(ss.gps_stamp_ns), proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps));
     }
     ss.laser_pending.clear();
     ss.sonar_pending.clear();
@@ -1195,9 +1272,120 @@ void Server::sendError(Client& c, std::string_view field, std::string_view messa
 }
 
 void Server::sendState(Client& c) {
+  // the present state goes out at once, limit or not (and starts the limit's interval)
   for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
-    if (send(c, proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]), true))
+    if (sendLimited(c, kRateState, v, run_.timeSeconds(),
+                    proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]), true))
       ++report_.states_sent;
+  }
+}
+
+bool Server::sendLimited(Client& c, int topic, std::size_t vessel, double t_sim_s, const std::string& line, bool force) {
+  const std::optional<RateLimit>& lim = c.limits[static_cast<std::size_t>(topic)];
+  if (!lim || vessel >= c.held.size()) return send(c, line, true);
+  HeldMessage& h = c.held[vessel][static_cast<std::size_t>(topic)];
+  const bool wall = lim->clock == proto::RateClock::kWall;
+  const double now = wall ? static_cast<double>(monotonicNs()) * 1e-9 : t_sim_s;
+  // the interval has passed (or simulated time went back, after a reset): the newest goes out
+  if (force || now - h.last_sent_s >= lim->interval_s - 1e-9 || now < h.last_sent_s) {
+    h.pending = false;
+    h.line.clear();
+    if (!send(c, line, true)) return false;
+    h.last_sent_s = now;
+    return true;
+  }
+  if (h.pending) ++report_.rate_limited;
+  h.pending = true;
+  h.line = line;
+  if (wall) scheduleHeldFlush(h.last_sent_s + lim->interval_s);
+  return false;
+}
+
+void Server::scheduleHeldFlush(double due_wall_s) {
+  if (held_timer_.isActive() && held_due_s_ <= due_wall_s) return;
+  held_due_s_ = due_wall_s;
+  const double left_ms = (due_wall_s - static_cast<double>(monotonicNs()) * 1e-9) * 1e3;
+  held_timer_.start(static_cast<int>(std::clamp(std::ceil(left_ms), 0.0, 3.6e6)));
+}
+
+void Server::flushHeld(bool all) {
+  // all: the run stops, every held message goes out; else those whose wall interval has passed
+  const double now = static_cast<double>(monotonicNs()) * 1e-9;
+  double next_due = std::numeric_limits<double>::infinity();
+  for (auto& [id, c] : clients_) {
+    if (c->gone) continue;
+    for (std::size_t v = 0; v < c->held.size(); ++v)
+      for (std::size_t t = 0; t < kRateTopics; ++t) {
+        HeldMessage& h = c->held[v][t];
+        const std::optional<RateLimit>& lim = c->limits[t];
+        if (!h.pending || !lim) continue;
+        const bool wall = lim->clock == proto::RateClock::kWall;
+        if (!all && !wall) continue;
+        const double due = h.last_sent_s + lim->interval_s;
+        if (!all && now < due - 1e-6) {
+          next_due = std::min(next_due, due);
+          continue;
+        }
+        h.pending = false;
+        if (send(*c, h.line, true)) {
+          if (t == kRateState) ++report_.states_sent;
+          if (wall) h.last_sent_s = now;
+        }
+        h.line.clear();
+      }
+  }
+  if (std::isfinite(next_due)) scheduleHeldFlush(next_due);
+  flushAll();
+}
+
+proto::MissionReport Server::missionOf(std::size_t vessel, std::uint64_t* revision) const {
+  // the mission of the navigation a move_to for this vessel goes to (section move_to)
+  *revision = 0;
+  for (const auto& [id, c] : clients_)
+    if (!c->gone && c->topics.count("move_to")) {
+      proto::MissionReport r;
+      r.vessel = vessel;
+      r.t_s = run_.timeSeconds();
+      r.source = "external";
+      return r;
+    }
+  if (const auto* nav = dynamic_cast<const NavigationController*>(run_.controller(vessel))) {
+    *revision = nav->missionRevision();
+    return proto::missionReport(vessel, run_.timeSeconds(), *nav);
+  }
+  proto::MissionReport r;
+  r.vessel = vessel;
+  r.t_s = run_.timeSeconds();
+  r.source = "none";
+  return r;
+}
+
+void Server::sendMissions(Client& c) {
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
+    std::uint64_t rev = 0;
+    send(c, proto::encodeMission(missionOf(v, &rev)));
+  }
+}
+
+void Server::checkMissions() {
+  bool forwarded = false;
+  for (const auto& [id, c] : clients_) forwarded = forwarded || (!c->gone && c->topics.count("move_to"));
+  for (std::size_t v = 0; v < mission_sent_.size(); ++v) {
+    const auto* nav = forwarded ? nullptr : dynamic_cast<const NavigationController*>(run_.controller(v));
+    const char* source = forwarded ? "external" : nav ? "navigation" : "none";
+    const std::uint64_t rev = nav ? nav->missionRevision() : 0;
+    MissionSent& sent = mission_sent_[v];
+    if (sent.valid && sent.source == source && sent.revision == rev) continue;
+    sent = MissionSent{source, rev, true};
+    std::string line;
+    for (auto& [id, c] : clients_) {
+      if (c->gone || !c->topics.count("mission")) continue;
+      if (line.empty()) {
+        std::uint64_t r = 0;
+        line = proto::encodeMission(missionOf(v, &r));
+      }
+      send(*c, line);
+    }
   }
 }
 
@@ -1208,8 +1396,8 @@ void Server::publishStates() {
     if (lines.empty())
       for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
         lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]));
-    for (const std::string& l : lines)
-      if (send(*c, l, true)) ++report_.states_sent;
+    for (std::size_t v = 0; v < lines.size(); ++v)
+      if (sendLimited(*c, kRateState, v, run_.timeSeconds(), lines[v])) ++report_.states_sent;
   }
 }
 
@@ -1302,6 +1490,7 @@ void Server::stepOnce() {
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
   publishSimEvents();
+  checkMissions();
   for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
   publishSensors();
   publishStates();
@@ -1421,6 +1610,8 @@ void Server::stop(const std::string& reason) {
   if (stopping_) return;
   stopping_ = true;
   report_.reason = reason;
+  held_timer_.stop();
+  flushHeld(true);  // a rate-limited client gets the latest of each topic before `stopped`
   proto::Event e;
   e.kind = "stopped";
   e.t_s = run_.timeSeconds();
@@ -1464,6 +1655,8 @@ void Server::reset() {
   publishSimEvents();
   run_.resetTo(*initial_run_);
   sim_events_seen_ = run_.state().events.size();
+  for (MissionSent& m : mission_sent_) m.valid = false;  // fresh controllers: their missions go out again
+  checkMissions();
   worldChanged();  // world subscribers get the world as it is at the start again
   for (std::size_t v = 0; v < drivers_.size(); ++v)
     if (drivers_[v]) run_.setCommandOverride(v, held[v]);
@@ -1585,7 +1778,8 @@ void Server::writeSummary() {
                   {"refused", report_.clients_refused},
                   {"protocol_errors", report_.protocol_errors},
                   {"states_sent", report_.states_sent},
-                  {"states_skipped", report_.states_skipped}};
+                  {"states_skipped", report_.states_skipped},
+                  {"rate_limited", report_.rate_limited}};
   json vessels = json::array();
   for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) {
     json final_state;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "asvsim/navigation/mission.hpp"
+#include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/sim/world_edit.hpp"
 
@@ -56,8 +57,23 @@ struct Actuators {
   bool step = true;              ///< lockstep: step one control period after applying
 };
 
+/// Which clock a subscription's rate limit counts in (docs/protocol.md, subscribe).
+enum class RateClock {
+  kWall,  ///< wall-clock seconds: what a display wants whatever the simulation's speed
+  kSim,   ///< simulated seconds: the same messages in every run, whatever the clock
+};
+
+/// Topics a `max_hz` applies to: those sent at the simulation's own rate.
+inline constexpr const char* kRateLimitedTopics[] = {"state", "laser", "sonar_ping", "gps"};
+/// Accepted `max_hz` range: (0, kMaxSubscribeHz].
+inline constexpr double kMaxSubscribeHz = 10000.0;
+
 struct Subscribe {
   std::vector<std::string> topics;
+  /// At most this many messages a second of each rate-limited topic named
+  /// here, per vessel (none: every message, as version 1 always did).
+  std::optional<double> max_hz;
+  RateClock rate_clock = RateClock::kWall;
 };
 
 struct Unsubscribe {
@@ -310,6 +326,31 @@ class WorldAssembler {
   WorldReport pending_;
   std::size_t next_part_ = 0;
 };
+
+/// `mission` (topic `mission`): a vessel's mission as the navigation that
+/// executes it holds it (docs/protocol.md section 5).
+struct MissionReport {
+  std::size_t vessel = 0;
+  double t_s = 0.0;
+  /// "navigation": the service's in-process navigation (legs below);
+  /// "external": a navigation program gets this vessel's move_to (its
+  /// mission is not known to the service); "none": no navigation.
+  std::string source = "none";
+  std::optional<std::size_t> active;  ///< `index` of the running leg; none between legs and after the last
+  std::vector<MissionLeg> legs;       ///< reached, running, waiting (MissionLeg::Status)
+  std::size_t reached_omitted = 0;    ///< reached legs left out before `legs` (the oldest)
+  std::size_t pending_omitted = 0;    ///< waiting legs left out after `legs` (the last)
+};
+/// Reached legs and legs ahead (running + waiting) a report carries at most;
+/// so a report always fits one line (kMaxLineBytes).
+inline constexpr std::size_t kMissionMaxReached = 32;
+inline constexpr std::size_t kMissionMaxAhead = 128;
+/// The report of a vessel's in-process navigation (source "navigation"),
+/// with the oldest reached and the last waiting legs cut to the bounds above.
+MissionReport missionReport(std::size_t vessel, double t_s, const NavigationController& nav);
+std::string encodeMission(const MissionReport& r);
+/// nullopt when the line is not a `mission` message or a field is missing.
+std::optional<MissionReport> decodeMission(std::string_view line);
 
 /// An `events` message: kind plus optional details.
 struct Event {

@@ -152,6 +152,8 @@ struct ServiceReport {
   std::uint64_t clients_accepted = 0, clients_dropped_slow = 0, protocol_errors = 0;
   std::uint64_t clients_refused = 0;  ///< connections beyond max_clients (native and laser)
   std::uint64_t states_sent = 0, states_skipped = 0;
+  /// messages of a rate-limited subscription (subscribe max_hz) replaced by a newer one before they could go out
+  std::uint64_t rate_limited = 0;
   std::string summary_path;     ///< RUN_DIR/summary.json
   std::vector<AdapterStatus> adapters;  ///< each adapter's status at the end
 };
