@@ -357,6 +357,49 @@ TEST(Navigation, NewWpReplacesTheBufferAtRunTime) {
   EXPECT_LT(std::hypot(run.sample(0).x_m, run.sample(0).y_m + 100.0), 20.0);
 }
 
+TEST(Navigation, MissionListsReachedRunningAndWaitingLegsAndItsRevisionMarksEachChange) {
+  Scenario sc = navScenario(300.0);
+  sc.vessels[0].control.mission = {waypoint({20.0, 0.0}), line({20.0, 0.0}, {20.0, 20.0})};
+  ScenarioRun run(sc);
+  auto* nav = dynamic_cast<NavigationController*>(run.mutableController(0));
+  ASSERT_NE(nav, nullptr);
+  using S = MissionLeg::Status;
+  std::vector<MissionLeg> m = nav->mission();
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].status, S::kPending);  // nothing runs before the first update
+  EXPECT_EQ(m[1].mode, MoveToMode::kFollowLine);
+  EXPECT_EQ(m[1].wp1.x_m, 20.0);
+  EXPECT_EQ(m[1].params.tolerance_m, MoveToParams{}.tolerance_m);
+  std::uint64_t rev = nav->missionRevision();
+  run.stepControlPeriod();
+  EXPECT_GT(nav->missionRevision(), rev);
+  EXPECT_EQ(nav->mission()[0].status, S::kActive);
+  // the leg just runs: the revision stays
+  rev = nav->missionRevision();
+  for (int i = 0; i < 20; ++i) run.stepControlPeriod();
+  EXPECT_EQ(nav->missionRevision(), rev);
+  // the first waypoint reached: it stays listed, reached, with when; the line runs
+  while (!run.done() && nav->mission()[0].status != S::kReached) run.stepControlPeriod();
+  m = nav->mission();
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0].status, S::kReached);
+  EXPECT_NEAR(m[0].t_reached_s, nav->legResults()[0].t_reached_s, 1e-12);
+  EXPECT_EQ(m[1].status, S::kActive);
+  // ADD_WP waits behind; NEW_WP clears everything (the reached leg too) and waits for the next update
+  nav->send(waypoint({0.0, 0.0}));
+  EXPECT_EQ(nav->mission().back().status, S::kPending);
+  EXPECT_EQ(nav->mission().size(), 3u);
+  rev = nav->missionRevision();
+  nav->send(waypoint({-10.0, 0.0}, MoveToFlag::kNewWp));
+  EXPECT_GT(nav->missionRevision(), rev);
+  m = nav->mission();
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].index, 3u);
+  EXPECT_EQ(m[0].status, S::kPending);
+  run.stepControlPeriod();
+  EXPECT_EQ(nav->mission()[0].status, S::kActive);
+}
+
 TEST(Navigation, NewWpInTheScenarioMissionClearsTheEntriesBeforeIt) {
   const NavigationController nav(NavigationParams{}, AutopilotParams{},
                                  {waypoint({10, 0}), waypoint({20, 0}), waypoint({30, 0}, MoveToFlag::kNewWp), waypoint({40, 0})});
