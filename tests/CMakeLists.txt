@@ -42,8 +42,10 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   set_target_properties(${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(${name} PRIVATE asvsim_gui_lib Qt6::Widgets Qt6::Test asvsim_warnings)
   # ASVSIM_CLI: the attach tests serve a scenario with `asvsim serve` in a child process
-  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>")
-  add_dependencies(${name} asvsim)
+  # ASVSIM_NAV: attach tests serve with `--nav` (asvsim-nav drives the vessel)
+  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>"
+                                             ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
+  add_dependencies(${name} asvsim asvsim-nav)
   # the imagery tests write their GeoTIFFs with GDAL
   if(name MATCHES "imagery")
     target_link_libraries(${name} PRIVATE GDAL::GDAL)

@@ -490,12 +490,14 @@ class RemoteClient : public QObject {
   }
 
   /// A `mission` line: vessel 0's mission as the served navigation holds it. With
-  /// source "navigation" it replaces what is drawn; otherwise (a navigation in
-  /// another process, or none) the moveTos this window sent are drawn, as acked.
+  /// source "navigation" or "client" it replaces what is drawn; otherwise (a
+  /// navigation program that does not report its mission, or none) the moveTos
+  /// this window sent are drawn, as acked.
   void onMission(const QByteArray& line) {
     const auto m = protocol::decodeMission(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
     if (!m || m->vessel != 0) return;
-    const bool known = m->source == "navigation";
+    // the in-process navigation's, or the one a navigation program (asvsim-nav) reported
+    const bool known = m->source == "navigation" || m->source == "client";
     if (!known) {
       if (mission_known_) waypoints_.clear();  // the served mission no longer applies
       mission_known_ = false;

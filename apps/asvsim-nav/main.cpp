@@ -224,7 +224,8 @@ int main(int argc, char** argv) {
   hello.client = "asvsim-nav";
   hello.role = proto::Role::kController;
   conn.send(proto::encodeClientMessage(hello));
-  double dt_s = 0.05;
+  double dt_s = 0.05, t0_s = 0.0;
+  bool report_mission = false;  // the server has the mission topic: it takes this navigation's reports
   for (;;) {
     auto line = conn.readLine();
     if (!line) {
@@ -234,12 +235,25 @@ int main(int argc, char** argv) {
     if (proto::messageType(*line) == "welcome") {
       const auto j = nlohmann::json::parse(*line, nullptr, false);
       dt_s = j.value("control_period_s", dt_s);
+      t0_s = j.value("t_s", t0_s);
+      if (const auto it = j.find("topics"); it != j.end() && it->is_array())
+        for (const auto& t : *it) report_mission = report_mission || t == "mission";
       break;
     }
   }
   proto::Subscribe subscribe;
   subscribe.topics = {"state", "move_to"};
   conn.send(proto::encodeClientMessage(subscribe));
+  // the mission it holds goes to the server whenever it changes, so displays can draw it (docs/protocol.md, mission)
+  std::uint64_t reported_revision = 0;
+  bool reported = false;
+  const auto reportMission = [&](double t_s) {
+    if (!report_mission || (reported && nav.missionRevision() == reported_revision)) return true;
+    reported = true;
+    reported_revision = nav.missionRevision();
+    return conn.send(proto::encodeClientMessage(proto::MissionMsg{proto::missionReport(a.vessel, t_s, nav)}));
+  };
+  reportMission(t0_s);
   if (!a.quiet)
     std::fprintf(stderr, "asvsim-nav: connected to %s, driving vessel %zu with %zu moveTo(s)\n", a.connect.c_str(),
                  a.vessel, mission.size());
@@ -251,7 +265,10 @@ int main(int argc, char** argv) {
       const auto view = proto::decodeStateView(*line);
       if (!view || view->vessel != a.vessel) continue;
       const asvsim::ControllerInput in{view->t_s, dt_s, &params, &view->state};
+      t0_s = view->t_s;  // the latest state's time: a report after a moveTo carries it
       const asvsim::ActuatorCommand cmd = nav.update(in);
+      // before the command: in lockstep the command steps, and the report is of this time
+      if (!reportMission(view->t_s)) break;
       proto::Actuators act;
       act.vessel = a.vessel;
       act.rudder_rad = cmd.rudder_rad;
@@ -271,6 +288,7 @@ int main(int argc, char** argv) {
         if (const auto* err = std::get_if<proto::DecodeError>(&r)) throw std::invalid_argument(err->message);
         nav.send(std::get<asvsim::MoveTo>(r));
         if (!a.quiet) std::fprintf(stderr, "asvsim-nav: moveTo received\n");
+        reportMission(t0_s);
       } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "asvsim-nav: moveTo rejected: %s\n", e.what());
       }

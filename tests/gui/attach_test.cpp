@@ -58,9 +58,10 @@ class Server {
   /// Realtime at 5x: the 4.2 run's 280 s take 56 s of wall time, --max-wall 45 ends it sooner.
   /// `extra`: more arguments (e.g. `--set key=value`); `run`: the clock and duration.
   Server(const QString& socket, const QString& run_dir, const QStringList& extra = {},
-         const QStringList& run = {"--clock", "realtime", "--speed", "5", "--duration", "280"}) {
+         const QStringList& run = {"--clock", "realtime", "--speed", "5", "--duration", "280"},
+         const QString& scenario = kScenario) {
     proc_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    proc_.start(ASVSIM_CLI, QStringList{"serve", kScenario, "--listen", "unix:" + socket, "--run-dir", run_dir} + run +
+    proc_.start(ASVSIM_CLI, QStringList{"serve", scenario, "--listen", "unix:" + socket, "--run-dir", run_dir} + run +
                                 QStringList{"--max-wall", "45", "--quiet"} + extra);
     ready_ = proc_.waitForStarted(10000);
     QElapsedTimer t;
@@ -102,18 +103,19 @@ class AttachTest : public QObject {
   std::unique_ptr<Server> server_;
   std::unique_ptr<MainWindow> w_;
   int runs_ = 0;
+  QString scenario_ = kScenario;  ///< served and attached with
 
   QString socket() const { return dir_.path() + "/s.sock"; }
   QString startServer(const QStringList& extra = {},
                       const QStringList& clock = {"--clock", "realtime", "--speed", "5", "--duration", "280"}) {
     const QString run = dir_.path() + QString("/run%1").arg(++runs_);
-    server_ = std::make_unique<Server>(socket(), run, extra, clock);
+    server_ = std::make_unique<Server>(socket(), run, extra, clock, scenario_);
     return run;
   }
   void attach() {
-    const std::string text = slurp(kScenario);
-    Scenario sc = loadScenario(kScenario.toStdString());
-    w_ = std::make_unique<MainWindow>(sc, text, kScenario.toStdString(),
+    const std::string text = slurp(scenario_);
+    Scenario sc = loadScenario(scenario_.toStdString());
+    w_ = std::make_unique<MainWindow>(sc, text, scenario_.toStdString(),
                                       std::make_unique<RemoteSource>("unix:" + socket(), sc));
     w_->resize(1400, 900);
     w_->show();
@@ -139,6 +141,7 @@ class AttachTest : public QObject {
   void cleanup() {
     w_.reset();
     server_.reset();
+    scenario_ = kScenario;
   }
 
   void propertiesShowTheServedVesselAdvancing() {
@@ -364,6 +367,39 @@ class AttachTest : public QObject {
                              20000);
     QCOMPARE(flagColour(wps[0]), reached);
     QCOMPARE(flagColour(wps[1]), to_go);
+  }
+
+  void theScenariosOwnMissionIsDrawnWhenAsvsimNavDrivesTheVessel() {
+    // the seed's virtual configuration: `asvsim serve 4.3 --nav`, the navigation in its own process
+    // (asvsim-nav, which reads the scenario's mission from the file and reports it to the server)
+    w_.reset();
+    server_.reset();
+    scenario_ = QString(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.3-waypoint.yaml";
+    startServer({"--nav", "--nav-program", ASVSIM_NAV});
+    QVERIFY(server_->ready());
+    attach();
+    QTRY_COMPARE_WITH_TIMEOUT(state(), QString("connected"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT((w_->refresh(), w_->snapshot()->waypoints.size() == 1 && w_->snapshot()->waypoints[0].active),
+                             15000);
+    const WaypointView wp = w_->snapshot()->waypoints[0];
+    QCOMPARE(wp.wp2.x_m, 271.892);  // 300 m at 25 deg, the scenario's waypoint
+    QCOMPARE(wp.wp2.y_m, 126.785);
+    QCOMPARE(wp.tolerance_m, 3.0);
+    // drawn there: its flag magenta (the vessel is 300 m away)
+    MapView* map = w_->mapView();
+    map->setFollow(false);
+    map->setCentre({wp.wp2.x_m, wp.wp2.y_m});
+    QApplication::processEvents();
+    const QPoint flag = (map->toScreen(wp.wp2.x_m, wp.wp2.y_m) + QPointF(4, -14)).toPoint();
+    QCOMPARE(map->grab().toImage().pixelColor(flag), QColor(200, 30, 160));
+    // the vessel heads for it: asvsim-nav drives (its controller_claimed is in the event list)
+    const auto listed = [this](const QString& text) {
+      w_->refresh();
+      for (int i = 0; i < w_->eventList()->count(); ++i)
+        if (w_->eventList()->item(i)->text().contains(text)) return true;
+      return false;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(listed("asvsim-nav"), 10000);
   }
 
   void aServerFasterThanRealTimeIsShownAtTheDisplayRate() {

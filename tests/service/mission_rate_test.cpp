@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 #include "asvsim/io/protocol/codec.hpp"
@@ -166,6 +167,58 @@ TEST(MissionTopic, SentOnSubscribeAndOnEveryChangeOfTheInProcessMission) {
   EXPECT_EQ((*back)["active"], 2);
 }
 
+TEST(MissionTopic, ANavigationProgramReportsItsMissionAndTheServerPassesItOn) {
+  // the seed's virtual configuration: asvsim-nav drives the vessel in lockstep, with a mission of two
+  // waypoints from its own file; a display sees the mission it holds
+  TempDir tmp("mission_nav");
+  ServiceOptions o = options(ClockMode::kLockstep, 60.0);
+  o.nav = service::NavMode::kExternal;
+  ServedScenario server(nearWaypointScenario(), o, tmp.path / "run");
+  LineClient gui(server.endpoint("unix:"));
+  gui.hello("gui", "observer");
+  gui.send({{"type", "subscribe"}, {"topics", {"mission", "events"}}});
+  ASSERT_TRUE(gui.readType("ack").has_value());
+  // a report from a client that is not a navigation program is refused
+  LineClient other(server.endpoint("unix:"));
+  other.hello("not-a-nav", "observer");
+  other.send(json::parse(proto::encodeMission(proto::MissionReport{})));
+  auto err = other.readType("error");
+  ASSERT_TRUE(err.has_value());
+  EXPECT_EQ((*err)["in_reply_to"], "mission");
+  EXPECT_EQ((*err)["field"], "type");
+  {
+    std::ofstream f(tmp.path / "moves.jsonl");
+    f << R"({"type":"move_to","wp2":{"x_m":10,"y_m":0}})" << "\n"
+      << R"({"type":"move_to","wp2":{"x_m":10,"y_m":10},"tolerance_m":2})" << "\n";
+  }
+  Process nav({ASVSIM_NAV, "--connect", server.endpoint("unix:"), "--scenario",
+               std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/4.3-waypoint.yaml", "--mission",
+               (tmp.path / "moves.jsonl").string(), "--quiet"},
+              tmp.path / "nav.log");
+  std::optional<json> first_reported, advanced;
+  bool external_seen = false;
+  while (auto m = gui.read(10.0)) {
+    if ((*m)["type"] == "events" && (*m)["kind"] == "stopped") break;
+    if ((*m)["type"] != "mission") continue;
+    if ((*m)["source"] == "external") external_seen = true;
+    if ((*m)["source"] != "client") continue;
+    if (!first_reported) first_reported = m;
+    if ((*m)["active"] == 1 && (*m)["legs"][0]["status"] == "reached") {
+      advanced = m;
+      break;
+    }
+  }
+  EXPECT_TRUE(external_seen) << "asvsim-nav subscribed to move_to before it reported";
+  ASSERT_TRUE(first_reported.has_value()) << slurp(tmp.path / "nav.log");
+  EXPECT_EQ((*first_reported)["client"], "asvsim-nav");
+  ASSERT_EQ((*first_reported)["legs"].size(), 2u);
+  EXPECT_EQ((*first_reported)["legs"][0]["wp2"]["x_m"].get<double>(), 10.0);
+  EXPECT_EQ((*first_reported)["legs"][1]["tolerance_m"].get<double>(), 2.0);
+  ASSERT_TRUE(advanced.has_value()) << "the first waypoint was never reported reached";
+  EXPECT_EQ((*advanced)["legs"][1]["status"], "active");
+  EXPECT_GT((*advanced)["legs"][0]["t_reached_s"].get<double>(), 1.0);
+}
+
 TEST(MissionTopic, AVesselWithoutNavigationHasSourceNone) {
   TempDir tmp("mission_none");
   ServedScenario server(stillWaterScenario(10.0), options(ClockMode::kLockstep, 10.0), tmp.path / "run");
@@ -209,6 +262,37 @@ TEST(MissionCodec, TheFullestReportFitsOneLineAndRoundTrips) {
   EXPECT_EQ(back->legs[5].params.tolerance_m, p.tolerance_m);
   EXPECT_EQ(back->legs[5].mode, MoveToMode::kFollowLine);
   EXPECT_EQ(back->pending_omitted, r.pending_omitted);
+
+  // the longest a report can be: every leg reached, follow-line, with an arrival heading, every number at its
+  // longest text (17 digits and a three-digit exponent)
+  proto::MissionReport worst;
+  worst.vessel = std::numeric_limits<std::size_t>::max();
+  worst.t_s = -1.2345678901234567e-300;
+  worst.active = std::numeric_limits<std::size_t>::max();
+  worst.source = std::string(proto::kMaxNameBytes, 's');
+  worst.client = std::string(proto::kMaxNameBytes, 'c');
+  worst.reached_omitted = worst.pending_omitted = std::numeric_limits<std::size_t>::max();
+  const double longest = -1.2345678901234567e-300;
+  MissionLeg l;
+  l.index = std::numeric_limits<std::size_t>::max();
+  l.mode = MoveToMode::kFollowLine;
+  l.status = MissionLeg::Status::kReached;
+  l.wp1 = l.wp2 = PointNed{longest, longest};
+  l.params.cruise_speed_mps = l.params.min_speed_mps = l.params.tolerance_m = longest;
+  l.params.speed_reference = SpeedReference::kGround;
+  l.params.max_yaw_rate_radps = l.params.arrival_heading_tolerance_rad = longest;
+  l.params.arrival_heading_rad = -1e-300;  // wrapped to [0, 360): 360 - 5.7e-299, 17 digits
+  l.t_reached_s = longest;
+  worst.legs.assign(proto::kMissionMaxReached + proto::kMissionMaxAhead, l);
+  const std::string longest_line = proto::encodeMission(worst);
+  EXPECT_LE(longest_line.size(), proto::kMaxLineBytes);
+  // and a navigation program may send it
+  auto d = proto::decodeClientMessage(longest_line);
+  ASSERT_TRUE(std::holds_alternative<proto::ClientMessage>(d)) << std::get<proto::DecodeError>(d).message;
+  EXPECT_EQ(std::get<proto::MissionMsg>(std::get<proto::ClientMessage>(d)).report.legs.size(), worst.legs.size());
+  worst.legs.push_back(l);
+  auto too_many = proto::decodeClientMessage(proto::encodeMission(worst));
+  ASSERT_TRUE(std::holds_alternative<proto::DecodeError>(too_many));
 }
 
 // ---- rate limits ------------------------------------------------------------------

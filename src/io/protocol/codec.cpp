@@ -237,8 +237,22 @@ void readMovePosition(const Fields& f, T& m) {
   m.y_m = f.ranged("y_m", -kMaxPositionM, kMaxPositionM);
 }
 
+std::optional<MissionReport> missionFromJson(const json& j);
+
 ClientMessage decodeObject(const json& obj, const std::string& type) {
   const Fields f(obj, type);
+  if (type == "mission") {
+    auto r = missionFromJson(obj);
+    if (!r)
+      f.fail("", "expected a mission report as the mission topic's (vessel, t_s, source, legs with index, wp2 {x_m, "
+                 "y_m}, tolerance_m; docs/protocol.md section 5)");
+    if (r->source.size() > kMaxNameBytes) f.fail("source", "expected at most " + std::to_string(kMaxNameBytes) + " bytes");
+    if (r->client.size() > kMaxNameBytes) f.fail("client", "expected at most " + std::to_string(kMaxNameBytes) + " bytes");
+    if (r->legs.size() > kMissionMaxReached + kMissionMaxAhead)
+      f.fail("legs", "expected at most " + std::to_string(kMissionMaxReached + kMissionMaxAhead) + " legs, found " +
+                         std::to_string(r->legs.size()));
+    return MissionMsg{std::move(*r)};
+  }
   if (type == "hello") {
     Hello h;
     const auto v = f.integer("version", 0, 1'000'000);
@@ -379,7 +393,7 @@ ClientMessage decodeObject(const json& obj, const std::string& type) {
   f.fail("type", "unknown message type \"" + type +
                      "\"; expected hello, actuators, subscribe, unsubscribe, set_current, set_wind, set_waves, step, "
                      "ping, move_to, add_boat, move_boat, remove_boat, set_boat_speed, add_shallow, move_shallow, "
-                     "remove_shallow or inject_fault");
+                     "remove_shallow, inject_fault or mission");
 }
 
 json waypointJson(const Waypoint& w) {
@@ -426,7 +440,7 @@ const char* typeName(const ClientMessage& m) {
   static const char* const names[] = {"hello",       "actuators",  "subscribe",      "unsubscribe", "set_current",
                                       "set_wind",    "set_waves",  "step",           "ping",        "move_to",
                                       "add_boat",    "move_boat",  "remove_boat",    "set_boat_speed", "add_shallow",
-                                      "move_shallow", "remove_shallow", "inject_fault"};
+                                      "move_shallow", "remove_shallow", "inject_fault", "mission"};
   return names[m.index()];
 }
 
@@ -454,7 +468,9 @@ std::string encodeClientMessage(const ClientMessage& m) {
   std::visit(
       [&j](const auto& msg) {
         using T = std::decay_t<decltype(msg)>;
-        if constexpr (std::is_same_v<T, Hello>) {
+        if constexpr (std::is_same_v<T, MissionMsg>) {
+          j = json::parse(encodeMission(msg.report));
+        } else if constexpr (std::is_same_v<T, Hello>) {
           j["version"] = msg.version;
           j["client"] = msg.client;
           j["role"] = msg.role == Role::kController ? "controller" : "observer";
@@ -801,12 +817,18 @@ std::string encodeMission(const MissionReport& r) {
          {"legs", std::move(legs)},
          {"reached_omitted", r.reached_omitted},
          {"pending_omitted", r.pending_omitted}};
+  if (!r.client.empty()) j["client"] = r.client;
   return line(j);
 }
 
 std::optional<MissionReport> decodeMission(std::string_view text) {
   const json j = json::parse(text.begin(), text.end(), nullptr, false);
   if (!j.is_object() || j.value("type", "") != "mission") return std::nullopt;
+  return missionFromJson(j);
+}
+
+namespace {
+std::optional<MissionReport> missionFromJson(const json& j) {
   const auto num = [](const json& o, const char* k, double& out) {
     auto it = o.find(k);
     if (it == o.end() || !it->is_number()) return false;
@@ -827,6 +849,7 @@ std::optional<MissionReport> decodeMission(std::string_view text) {
   if (!count(j, "vessel", r.vessel) || !num(j, "t_s", r.t_s) || !j.contains("source") || !j["source"].is_string())
     return std::nullopt;
   r.source = j["source"].get<std::string>();
+  if (auto it = j.find("client"); it != j.end() && it->is_string()) r.client = it->get<std::string>();
   count(j, "reached_omitted", r.reached_omitted);
   count(j, "pending_omitted", r.pending_omitted);
   if (auto it = j.find("active"); it != j.end() && it->is_number_unsigned()) r.active = it->get<std::size_t>();
@@ -854,6 +877,7 @@ std::optional<MissionReport> decodeMission(std::string_view text) {
   }
   return r;
 }
+}  // namespace
 
 std::string encodeEvent(const Event& e) {
   json j;

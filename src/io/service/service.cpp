@@ -256,6 +256,7 @@ class Server : private AdapterHost {
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
     mission_sent_.resize(run_.state().vessels.size());
+    mission_reported_.resize(run_.state().vessels.size());
     held_timer_.setSingleShot(true);
     held_timer_.setTimerType(Qt::PreciseTimer);
     QObject::connect(&held_timer_, &QTimer::timeout, &context_, [this] { flushHeld(false); });
@@ -295,6 +296,7 @@ class Server : private AdapterHost {
   void handle(Client& c, const proto::MoveShallow& m);
   void handle(Client& c, const proto::RemoveShallow& m);
   void handle(Client& c, const proto::InjectFault& m);
+  void handle(Client& c, const proto::MissionMsg& m);
   void publishSimEvents();
   void worldObjectEdited(Client& c, const char* type, std::uint64_t id);
   void publishSensors();
@@ -376,6 +378,15 @@ class Server : private AdapterHost {
     bool valid = false;
   };
   std::vector<MissionSent> mission_sent_;  ///< per vessel: the mission last published
+  struct MissionReported {
+    std::uint64_t client_id = 0;  ///< the navigation client that sent it (subscribed to move_to)
+    std::uint64_t seq = 0;        ///< grows with every report received
+    proto::MissionReport report;
+  };
+  std::vector<std::optional<MissionReported>> mission_reported_;  ///< per vessel: a navigation program's report
+  std::uint64_t mission_reports_ = 0;
+  /// The navigation client's report for a vessel, when it is live and still gets the move_to.
+  const MissionReported* reportedMission(std::size_t vessel) const;
   QTimer held_timer_;                      ///< sends held rate-limited messages (wall clock)
   double held_due_s_ = 0.0;                ///< when held_timer_ fires [wall s]
   bool world_pending_ = false;       ///< an edit's world update is queued
@@ -643,6 +654,8 @@ void Server::reap() {
       publishEvent(e);
     }
   }
+  for (auto& r : mission_reported_)
+    if (r && clients_.find(r->client_id) == clients_.end()) r.reset();
   // a navigation client (topic move_to) gone: the in-process navigation's mission is the one again
   if (!stopping_) checkMissions();
 }
@@ -1338,11 +1351,45 @@ void Server::flushHeld(bool all) {
   flushAll();
 }
 
+const Server::MissionReported* Server::reportedMission(std::size_t vessel) const {
+  const std::optional<MissionReported>& r = mission_reported_[vessel];
+  if (!r) return nullptr;
+  const auto it = clients_.find(r->client_id);
+  if (it == clients_.end() || it->second->gone || !it->second->topics.count("move_to")) return nullptr;
+  return &*r;
+}
+
+void Server::handle(Client& c, const proto::MissionMsg& m) {
+  // only a navigation program (it gets the move_to) knows the mission it executes
+  if (!c.topics.count("move_to")) {
+    sendError(c, "type",
+              "mission reports come from a navigation program: subscribe to topic move_to first (docs/protocol.md, "
+              "mission)",
+              "mission");
+    return;
+  }
+  if (m.report.vessel >= mission_reported_.size()) {
+    sendError(c, "vessel",
+              "expected a vessel index in [0, " + std::to_string(mission_reported_.size() - 1) + "], found " +
+                  std::to_string(m.report.vessel),
+              "mission");
+    return;
+  }
+  MissionReported r{c.id, ++mission_reports_, m.report};
+  r.report.source = "client";
+  r.report.client = c.name;
+  mission_reported_[m.report.vessel] = std::move(r);
+}
+
 proto::MissionReport Server::missionOf(std::size_t vessel, std::uint64_t* revision) const {
   // the mission of the navigation a move_to for this vessel goes to (section move_to)
   *revision = 0;
   for (const auto& [id, c] : clients_)
     if (!c->gone && c->topics.count("move_to")) {
+      if (const MissionReported* rep = reportedMission(vessel)) {
+        *revision = rep->seq;
+        return rep->report;
+      }
       proto::MissionReport r;
       r.vessel = vessel;
       r.t_s = run_.timeSeconds();
@@ -1372,8 +1419,9 @@ void Server::checkMissions() {
   for (const auto& [id, c] : clients_) forwarded = forwarded || (!c->gone && c->topics.count("move_to"));
   for (std::size_t v = 0; v < mission_sent_.size(); ++v) {
     const auto* nav = forwarded ? nullptr : dynamic_cast<const NavigationController*>(run_.controller(v));
-    const char* source = forwarded ? "external" : nav ? "navigation" : "none";
-    const std::uint64_t rev = nav ? nav->missionRevision() : 0;
+    const MissionReported* reported = forwarded ? reportedMission(v) : nullptr;
+    const char* source = reported ? "client" : forwarded ? "external" : nav ? "navigation" : "none";
+    const std::uint64_t rev = reported ? reported->seq : nav ? nav->missionRevision() : 0;
     MissionSent& sent = mission_sent_[v];
     if (sent.valid && sent.source == source && sent.revision == rev) continue;
     sent = MissionSent{source, rev, true};

@@ -178,6 +178,35 @@ struct InjectFault {
 /// Most keys in an inject_fault's `fault` object (a scenario fault has at most 6).
 inline constexpr std::size_t kMaxFaultFields = 32;
 
+/// `mission` (topic `mission`): a vessel's mission as the navigation that
+/// executes it holds it (docs/protocol.md section 5).
+struct MissionReport {
+  std::size_t vessel = 0;
+  double t_s = 0.0;
+  /// "navigation": the service's in-process navigation (legs below);
+  /// "client": a navigation program that gets this vessel's move_to and
+  /// reported its mission (legs below); "external": such a program that has
+  /// not reported it (no legs); "none": no navigation.
+  std::string source = "none";
+  std::string client;                 ///< source "client": the navigation program's name
+  std::optional<std::size_t> active;  ///< `index` of the running leg; none between legs and after the last
+  std::vector<MissionLeg> legs;       ///< reached, running, waiting (MissionLeg::Status)
+  std::size_t reached_omitted = 0;    ///< reached legs left out before `legs` (the oldest)
+  std::size_t pending_omitted = 0;    ///< waiting legs left out after `legs` (the last)
+};
+/// Reached legs and legs ahead (running + waiting) a report carries at most,
+/// and the longest `source` / `client` a navigation program may send: so a
+/// report always fits one line (kMaxLineBytes), every number at its longest
+/// (a leg is at most about 550 bytes).
+inline constexpr std::size_t kMissionMaxReached = 16;
+inline constexpr std::size_t kMissionMaxAhead = 96;
+/// `mission` from a navigation program (a client subscribed to topic
+/// `move_to`): the mission of the vessel it navigates, in the format of the
+/// `mission` topic, which the service passes on with source "client".
+struct MissionMsg {
+  MissionReport report;
+};
+
 inline std::uint64_t boatWireId(BoatId id) { return (std::uint64_t{id.generation} << 32) | id.index; }
 inline BoatId boatFromWireId(std::uint64_t w) {
   return BoatId{static_cast<std::uint32_t>(w & 0xFFFFFFFFu), static_cast<std::uint32_t>(w >> 32)};
@@ -189,7 +218,8 @@ inline ShallowId shallowFromWireId(std::uint64_t w) {
 
 using ClientMessage =
     std::variant<Hello, Actuators, Subscribe, Unsubscribe, SetCurrent, SetWind, SetWaves, Step, Ping, MoveToMsg,
-                 AddBoat, MoveBoat, RemoveBoat, SetBoatSpeed, AddShallow, MoveShallow, RemoveShallow, InjectFault>;
+                 AddBoat, MoveBoat, RemoveBoat, SetBoatSpeed, AddShallow, MoveShallow, RemoveShallow, InjectFault,
+                 MissionMsg>;
 
 /// The wire name of a client message ("hello", "actuators", ...).
 const char* typeName(const ClientMessage& m);
@@ -327,24 +357,6 @@ class WorldAssembler {
   std::size_t next_part_ = 0;
 };
 
-/// `mission` (topic `mission`): a vessel's mission as the navigation that
-/// executes it holds it (docs/protocol.md section 5).
-struct MissionReport {
-  std::size_t vessel = 0;
-  double t_s = 0.0;
-  /// "navigation": the service's in-process navigation (legs below);
-  /// "external": a navigation program gets this vessel's move_to (its
-  /// mission is not known to the service); "none": no navigation.
-  std::string source = "none";
-  std::optional<std::size_t> active;  ///< `index` of the running leg; none between legs and after the last
-  std::vector<MissionLeg> legs;       ///< reached, running, waiting (MissionLeg::Status)
-  std::size_t reached_omitted = 0;    ///< reached legs left out before `legs` (the oldest)
-  std::size_t pending_omitted = 0;    ///< waiting legs left out after `legs` (the last)
-};
-/// Reached legs and legs ahead (running + waiting) a report carries at most;
-/// so a report always fits one line (kMaxLineBytes).
-inline constexpr std::size_t kMissionMaxReached = 32;
-inline constexpr std::size_t kMissionMaxAhead = 128;
 /// The report of a vessel's in-process navigation (source "navigation"),
 /// with the oldest reached and the last waiting legs cut to the bounds above.
 MissionReport missionReport(std::size_t vessel, double t_s, const NavigationController& nav);
