@@ -163,7 +163,7 @@ class RemoteClient : public QObject {
 
   void send(const std::string& line) {
     if (!dev_ || !connected_) {
-      emit owner_->message("not connected: the edit was not sent");
+      owner_->postMessage("not connected: the edit was not sent");
       return;
     }
     dev_->write(line.data(), static_cast<qint64>(line.size()));
@@ -175,7 +175,7 @@ class RemoteClient : public QObject {
       std::lock_guard<std::mutex> lock(owner_->mutex_);
       f(owner_->info_);
     }
-    emit owner_->connectionChanged();
+    owner_->postConnectionChanged();
   }
 
   void connectNow() {
@@ -220,7 +220,7 @@ class RemoteClient : public QObject {
         c.state = ConnectionInfo::State::kLost;
         c.peers.clear();
       });
-      emit owner_->message(QString("connection to %1 lost").arg(address_));
+      owner_->postMessage(QString("connection to %1 lost").arg(address_));
       dirty_ = true;
     }
     scheduleRetry();
@@ -344,7 +344,7 @@ class RemoteClient : public QObject {
       c.detail = QString("client id %1").arg(o.value("client_id").toInteger());
       if (again) ++c.reconnects;
     });
-    emit owner_->message(QString("attached to %1 (%2)").arg(address_, server));
+    owner_->postMessage(QString("attached to %1 (%2)").arg(address_, server));
     dirty_ = true;
   }
 
@@ -365,7 +365,7 @@ class RemoteClient : public QObject {
     const QString in = o.value("in_reply_to").toString();
     if (in == "add_shallow" && !pending_shallows_.empty() && !world_topic_) pending_shallows_.erase(pending_shallows_.begin());
     if (in == "move_to" && !pending_moves_.empty()) pending_moves_.erase(pending_moves_.begin());
-    emit owner_->message(QString("server: %1%2%3").arg(o.value("in_reply_to").toString(), field.isEmpty() ? "" : " " + field + ": ", msg));
+    owner_->postMessage(QString("server: %1%2%3").arg(o.value("in_reply_to").toString(), field.isEmpty() ? "" : " " + field + ": ", msg));
   }
 
   void onState(const QJsonObject& o) {
@@ -739,23 +739,29 @@ class RemoteClient : public QObject {
 
 // ---------------------------------------------------------------------------
 
+// Every call between the window and the client goes through a CallQueue
+// (call_queue.hpp), none through a queued Qt call.
 RemoteSource::RemoteSource(QString address, const Scenario& scenario, QObject* parent) : SimSource(parent) {
   info_.state = ConnectionInfo::State::kConnecting;
   info_.address = address;
   client_ = new RemoteClient(this, address, scenario);
   client_->moveToThread(&thread_);
+  // the client's queue is not its child: the last call deletes the client
+  client_calls_ = new CallQueue;
+  client_calls_->moveToThread(&thread_);
   thread_.setObjectName("asvsim-attach");
   thread_.start();
-  QMetaObject::invokeMethod(client_, [c = client_] { c->init(); }, Qt::BlockingQueuedConnection);
+  client_calls_->postAndWait([c = client_] { c->init(); });
 }
 
 RemoteSource::~RemoteSource() {
-  QMetaObject::invokeMethod(client_, [c = client_] {
+  client_calls_->postAndWait([c = client_] {
     c->shutdown();
     delete c;  // with its sockets and timers, in their thread
-  }, Qt::BlockingQueuedConnection);
+  });
   thread_.quit();
   thread_.wait();
+  delete client_calls_;  // its thread has ended
 }
 
 bool RemoteSource::validAddress(const QString& a, QString* why) {
@@ -802,7 +808,7 @@ SourceCapabilities RemoteSource::capabilities() const {
 }
 
 void RemoteSource::sendLine(std::string line) {
-  QMetaObject::invokeMethod(client_, [c = client_, l = std::move(line)] { c->send(l); }, Qt::QueuedConnection);
+  client_calls_->post([c = client_, l = std::move(line)] { c->send(l); });
 }
 
 
@@ -817,19 +823,18 @@ void RemoteSource::addBoat(const BoatDef& d) {
 
 void RemoteSource::moveBoat(BoatId id, double x_m, double y_m) {
   if (!capabilities().boats) return emit message(capabilities().why_boats);
-  QMetaObject::invokeMethod(client_, [c = client_, w = protocol::boatWireId(id), x_m, y_m] { c->queueMove(w, x_m, y_m); },
-                            Qt::QueuedConnection);
+  client_calls_->post([c = client_, w = protocol::boatWireId(id), x_m, y_m] { c->queueMove(w, x_m, y_m); });
 }
 
 void RemoteSource::addShallow(const ShallowDef& d) {
   if (!capabilities().shallows) return emit message(capabilities().why_shallows);
-  QMetaObject::invokeMethod(client_, [c = client_, d] { c->expectShallow(d); }, Qt::QueuedConnection);
+  client_calls_->post([c = client_, d] { c->expectShallow(d); });
   sendLine(protocol::encodeClientMessage(protocol::AddShallow{d, std::nullopt}));
 }
 
 void RemoteSource::sendMoveTo(std::size_t vessel, const MoveTo& m) {
   if (!capabilities().move_to) return emit message(capabilities().why_move_to);
-  QMetaObject::invokeMethod(client_, [c = client_, m] { c->expectMoveTo(m); }, Qt::QueuedConnection);
+  client_calls_->post([c = client_, m] { c->expectMoveTo(m); });
   sendLine(protocol::encodeClientMessage(protocol::fromMoveTo(m, vessel)));
 }
 

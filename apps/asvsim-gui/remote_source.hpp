@@ -62,6 +62,7 @@ class RemoteSource : public SimSource {
 
   QThread thread_;
   RemoteClient* client_ = nullptr;
+  CallQueue* client_calls_ = nullptr;  ///< calls into the client's thread
   mutable std::mutex mutex_;  ///< guards snapshot_ and info_ (written by the client thread)
   SnapshotPtr snapshot_;
   ConnectionInfo info_;

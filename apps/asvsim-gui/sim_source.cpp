@@ -14,17 +14,28 @@ QString stateText(const ConnectionInfo& c) {
   return {};
 }
 
+void SimSource::postMessage(QString text) {
+  window_calls_->post([this, t = std::move(text)] { emit message(t); });
+}
+
+void SimSource::postConnectionChanged() {
+  window_calls_->post([this] { emit connectionChanged(); });
+}
+
+// Every call between the window and the worker goes through a CallQueue
+// (call_queue.hpp), none through a queued Qt call.
 InProcessSource::InProcessSource(Scenario scenario, std::string yaml_text, QObject* parent) : SimSource(parent) {
   worker_ = new SimWorker(std::move(scenario), std::move(yaml_text));
+  worker_->setMessageSink([this](QString text) { postMessage(std::move(text)); });
   worker_->moveToThread(&thread_);
   thread_.setObjectName("asvsim-sim");
+  // started() is emitted in the new thread, where the worker lives: a direct call
+  connect(&thread_, &QThread::started, worker_, &SimWorker::init);
   thread_.start();
-  QMetaObject::invokeMethod(worker_, &SimWorker::init, Qt::QueuedConnection);
-  connect(worker_, &SimWorker::message, this, &SimSource::message);
 }
 
 InProcessSource::~InProcessSource() {
-  QMetaObject::invokeMethod(worker_, &SimWorker::shutdown, Qt::BlockingQueuedConnection);
+  worker_->postAndWait([](SimWorker& w) { w.shutdown(); });
   thread_.quit();
   thread_.wait();
   delete worker_;
@@ -49,15 +60,11 @@ void InProcessSource::setWaves(const WaveEdit& e) { worker_->setWaves(e); }
 void InProcessSource::sendMoveTo(std::size_t vessel, const MoveTo& m) { worker_->sendMoveTo(vessel, m); }
 void InProcessSource::setRecording(const std::string& csv_path) { worker_->setRecording(csv_path); }
 void InProcessSource::load(Scenario scenario, std::string yaml_text) { worker_->load(std::move(scenario), std::move(yaml_text)); }
-void InProcessSource::start() { QMetaObject::invokeMethod(worker_, &SimWorker::start, Qt::QueuedConnection); }
-void InProcessSource::pause() { QMetaObject::invokeMethod(worker_, &SimWorker::pause, Qt::QueuedConnection); }
-void InProcessSource::stepOnce() { QMetaObject::invokeMethod(worker_, &SimWorker::stepOnce, Qt::QueuedConnection); }
-void InProcessSource::setSpeed(double factor) {
-  QMetaObject::invokeMethod(worker_, [w = worker_, factor] { w->setSpeed(factor); }, Qt::QueuedConnection);
-}
-void InProcessSource::reset() { QMetaObject::invokeMethod(worker_, &SimWorker::reset, Qt::QueuedConnection); }
-void InProcessSource::runFor(double seconds) {
-  QMetaObject::invokeMethod(worker_, [w = worker_, seconds] { w->runFor(seconds); }, Qt::BlockingQueuedConnection);
-}
+void InProcessSource::start() { worker_->post([](SimWorker& w) { w.start(); }); }
+void InProcessSource::pause() { worker_->post([](SimWorker& w) { w.pause(); }); }
+void InProcessSource::stepOnce() { worker_->post([](SimWorker& w) { w.stepOnce(); }); }
+void InProcessSource::setSpeed(double factor) { worker_->post([factor](SimWorker& w) { w.setSpeed(factor); }); }
+void InProcessSource::reset() { worker_->post([](SimWorker& w) { w.reset(); }); }
+void InProcessSource::runFor(double seconds) { worker_->postAndWait([seconds](SimWorker& w) { w.runFor(seconds); }); }
 
 }  // namespace asvsim::gui

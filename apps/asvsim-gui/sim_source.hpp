@@ -17,6 +17,7 @@
 #include "asvsim/navigation/mission.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/world_edit.hpp"
+#include "call_queue.hpp"
 #include "snapshot.hpp"
 
 namespace asvsim::gui {
@@ -92,10 +93,18 @@ class SimSource : public QObject {
   virtual void runFor(double seconds) = 0;
 
  signals:
-  /// A message for the status bar and the event list.
+  /// A message for the status bar and the event list (emitted in the window's thread).
   void message(QString text);
   /// The connection info changed (state, peers, rate).
   void connectionChanged();
+
+ protected:
+  /// Any thread: message(text) / connectionChanged(), emitted in this object's thread.
+  void postMessage(QString text);
+  void postConnectionChanged();
+
+ private:
+  CallQueue* window_calls_ = new CallQueue(this);
 };
 
 /// The simulation in this process: a SimWorker in its own QThread.

@@ -30,7 +30,7 @@ std::vector<Arrow> fieldArrows(const VectorFieldParams& p, const std::vector<Arr
 }  // namespace
 
 SimWorker::SimWorker(Scenario scenario, std::string yaml_text)
-    : scenario_(std::move(scenario)), yaml_text_(std::move(yaml_text)) {
+    : scenario_(std::move(scenario)), yaml_text_(std::move(yaml_text)), commands_(new CallQueue(this)) {
   rebuild();
   publish();
 }
@@ -66,8 +66,21 @@ void SimWorker::rebuild() {
 }
 
 void SimWorker::post(std::function<void(SimWorker&)> command) {
-  std::lock_guard<std::mutex> lock(commands_mutex_);
-  commands_.push_back(std::move(command));
+  commands_->post([this, c = std::move(command)] {
+    c(*this);
+    dirty_ = true;
+  });
+}
+
+void SimWorker::postAndWait(std::function<void(SimWorker&)> command) {
+  commands_->postAndWait([this, c = std::move(command)] {
+    c(*this);
+    dirty_ = true;
+  });
+}
+
+void SimWorker::say(const QString& text) {
+  if (message_sink_) message_sink_(text);
 }
 
 SnapshotPtr SimWorker::latest() const {
@@ -80,7 +93,7 @@ void SimWorker::addBoat(const BoatDef& def) {
     try {
       w.run().mutableState().world.addBoat(def);
     } catch (const std::exception& e) {
-      emit w.message(QString("boat not added: %1").arg(e.what()));
+      w.say(QString("boat not added: %1").arg(e.what()));
     }
   });
 }
@@ -100,26 +113,26 @@ void SimWorker::addShallow(const ShallowDef& def) {
     try {
       w.run().mutableState().world.addShallow(def);
     } catch (const std::exception& e) {
-      emit w.message(QString("shallow not added: %1").arg(e.what()));
+      w.say(QString("shallow not added: %1").arg(e.what()));
     }
   });
 }
 
 void SimWorker::setWind(const FieldEdit& e) {
   post([e](SimWorker& w) {
-    if (auto err = w.run().applyWindEdit(e)) emit w.message(QString::fromStdString(err->field + ": " + err->message));
+    if (auto err = w.run().applyWindEdit(e)) w.say(QString::fromStdString(err->field + ": " + err->message));
   });
 }
 
 void SimWorker::setCurrent(const FieldEdit& e) {
   post([e](SimWorker& w) {
-    if (auto err = w.run().applyCurrentEdit(e)) emit w.message(QString::fromStdString(err->field + ": " + err->message));
+    if (auto err = w.run().applyCurrentEdit(e)) w.say(QString::fromStdString(err->field + ": " + err->message));
   });
 }
 
 void SimWorker::setWaves(const WaveEdit& e) {
   post([e](SimWorker& w) {
-    if (auto err = w.run().applyWaveEdit(e)) emit w.message(QString::fromStdString(err->field + ": " + err->message));
+    if (auto err = w.run().applyWaveEdit(e)) w.say(QString::fromStdString(err->field + ": " + err->message));
   });
 }
 
@@ -147,7 +160,7 @@ void SimWorker::sendMoveTo(std::size_t vessel, const MoveTo& m) {
     try {
       nav->send(m);
     } catch (const std::exception& e) {
-      emit w.message(QString("moveTo rejected: %1").arg(e.what()));
+      w.say(QString("moveTo rejected: %1").arg(e.what()));
       return;
     }
     if (vessel == 0) {
@@ -167,7 +180,7 @@ void SimWorker::setRecording(const std::string& csv_path) {
     if (w.recorder_) {
       w.recorder_->flush();
       w.recorder_.reset();
-      emit w.message(QString("recording stopped: %1").arg(QString::fromStdString(w.recording_path_)));
+      w.say(QString("recording stopped: %1").arg(QString::fromStdString(w.recording_path_)));
       w.recording_path_.clear();
     }
     if (csv_path.empty()) return;
@@ -176,9 +189,9 @@ void SimWorker::setRecording(const std::string& csv_path) {
       w.recording_path_ = csv_path;
       for (std::size_t i = 0; i < std::min<std::size_t>(1, w.run().model().vessels.size()); ++i)
         w.recorder_->write(w.run().sample(i));
-      emit w.message(QString("recording to %1").arg(QString::fromStdString(csv_path)));
+      w.say(QString("recording to %1").arg(QString::fromStdString(csv_path)));
     } catch (const std::exception& e) {
-      emit w.message(QString("recording failed: %1").arg(e.what()));
+      w.say(QString("recording failed: %1").arg(e.what()));
     }
   });
 }
@@ -254,15 +267,7 @@ void SimWorker::runFor(double seconds) {
   publish();
 }
 
-void SimWorker::applyCommands() {
-  std::vector<std::function<void(SimWorker&)>> todo;
-  {
-    std::lock_guard<std::mutex> lock(commands_mutex_);
-    todo.swap(commands_);
-  }
-  for (auto& c : todo) c(*this);
-  if (!todo.empty()) dirty_ = true;
-}
+void SimWorker::applyCommands() { commands_->drain(); }
 
 void SimWorker::stepOne() {
   ScenarioRun& run = *run_;
@@ -317,7 +322,7 @@ void SimWorker::tick() {
     }
     if (run_->done()) {
       running_ = false;
-      emit message(QString("end of the run at t = %1 s").arg(run_->timeSeconds(), 0, 'f', 1));
+      say(QString("end of the run at t = %1 s").arg(run_->timeSeconds(), 0, 'f', 1));
     }
   }
   if (dirty_ && (!running_ || secondsBetween(last_publish_, Clock::now()) >= 0.033)) publish();
@@ -409,7 +414,6 @@ void SimWorker::publish() {
   }
   dirty_ = false;
   last_publish_ = Clock::now();
-  emit published();
 }
 
 }  // namespace asvsim::gui

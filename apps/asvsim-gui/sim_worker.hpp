@@ -3,9 +3,10 @@
 /// The simulation worker: a QObject that lives in its own QThread, owns the
 /// ScenarioRun and steps it at the chosen speed against absolute deadlines
 /// (simulated time = anchor + factor * wall time since the anchor, so a late
-/// tick catches up instead of drifting). GUI edits arrive as commands
-/// (post()) and are applied between control periods; after stepping the
-/// worker publishes a copied Snapshot (latest()).
+/// tick catches up instead of drifting). GUI edits and run controls arrive
+/// as commands (post(), a CallQueue) and are applied between control
+/// periods; after stepping the worker publishes a copied Snapshot (latest());
+/// its messages go out through the sink the owner set (setMessageSink).
 
 #include <chrono>
 #include <functional>
@@ -22,6 +23,7 @@
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
+#include "call_queue.hpp"
 #include "snapshot.hpp"
 
 class QTimer;
@@ -38,6 +40,11 @@ class SimWorker : public QObject {
 
   /// Thread-safe: queue a command; it runs in the worker thread before the next control period.
   void post(std::function<void(SimWorker&)> command);
+  /// Thread-safe: queue a command and wait until the worker thread has run it.
+  void postAndWait(std::function<void(SimWorker&)> command);
+  /// Where the worker's messages (edit errors, recording, end of run) go,
+  /// called in the worker thread. Set before the worker's thread starts.
+  void setMessageSink(std::function<void(QString)> sink) { message_sink_ = std::move(sink); }
   /// Thread-safe: the latest published snapshot (never null).
   SnapshotPtr latest() const;
 
@@ -75,13 +82,8 @@ class SimWorker : public QObject {
   /// Stops the timer (call in the worker thread before it quits).
   void shutdown();
 
- signals:
-  /// A new snapshot is available (latest()).
-  void published();
-  /// A message for the status area (errors of edits, recording).
-  void message(QString text);
-
  private:
+  void say(const QString& text);
   void tick();
   void applyCommands();
   void stepOne();
@@ -120,8 +122,8 @@ class SimWorker : public QObject {
   bool dirty_ = true;
   std::uint64_t serial_ = 0;
 
-  mutable std::mutex commands_mutex_;
-  std::vector<std::function<void(SimWorker&)>> commands_;
+  CallQueue* commands_ = nullptr;  ///< a child: it lives in the worker's thread with it
+  std::function<void(QString)> message_sink_;
   mutable std::mutex snapshot_mutex_;
   SnapshotPtr snapshot_;
 };

@@ -392,14 +392,14 @@ class AttachTest : public QObject {
     QApplication::processEvents();
     const QPoint flag = (map->toScreen(wp.wp2.x_m, wp.wp2.y_m) + QPointF(4, -14)).toPoint();
     QCOMPARE(map->grab().toImage().pixelColor(flag), QColor(200, 30, 160));
-    // the vessel heads for it: asvsim-nav drives (its controller_claimed is in the event list)
-    const auto listed = [this](const QString& text) {
-      w_->refresh();
-      for (int i = 0; i < w_->eventList()->count(); ++i)
-        if (w_->eventList()->item(i)->text().contains(text)) return true;
+    // asvsim-nav drives: the server lists it among its clients (its
+    // controller_claimed may come before the window subscribed to events)
+    const auto peerListed = [this](const QString& text) {
+      for (const QString& p : w_->source().connection().peers)
+        if (p.contains(text)) return true;
       return false;
     };
-    QTRY_VERIFY_WITH_TIMEOUT(listed("asvsim-nav"), 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(peerListed("asvsim-nav"), 10000);
   }
 
   void aServerFasterThanRealTimeIsShownAtTheDisplayRate() {
