@@ -5,13 +5,13 @@
 #   asan: the whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer;
 #   tsan: the service, batch and GUI threading tests under ThreadSanitizer;
 #   asan-service: the service and reliability tests under ASan + UBSan.
-# Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz asan").
+# Usage: tools/ci-extra.sh [stage...]   (default: $ASVSIM_CI_EXTRA, else "fuzz asan tsan").
 # Each stage prints its wall time; the first failing stage fails the script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 stages=("$@")
-if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz asan}"; fi
+if [ ${#stages[@]} -eq 0 ]; then read -r -a stages <<< "${ASVSIM_CI_EXTRA:-fuzz asan tsan}"; fi
 fuzz_seconds="${ASVSIM_CI_FUZZ_SECONDS:-30}"
 # a fixed libFuzzer seed: CI's fuzz inputs are the same on every run and can be
 # replayed; exploring with new seeds is the long runs' job (docs/reliability.md)

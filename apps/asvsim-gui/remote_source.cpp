@@ -13,6 +13,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocalSocket>
+#include <QNetworkProxy>
 #include <QTcpSocket>
 #include <QTimer>
 
@@ -131,6 +132,7 @@ class RemoteClient : public QObject {
       connect(local_, &QLocalSocket::errorOccurred, this, [this](QLocalSocket::LocalSocketError) { onError(local_->errorString()); });
     } else {
       tcp_ = new QTcpSocket(this);
+      tcp_->setProxy(QNetworkProxy::NoProxy);  // the server the user named, not a desktop proxy
       dev_ = tcp_;
       connect(tcp_, &QTcpSocket::connected, this, &RemoteClient::onConnected);
       connect(tcp_, &QTcpSocket::disconnected, this, &RemoteClient::onLost);

@@ -426,7 +426,10 @@ class AttachTest : public QObject {
     // and the server counted the ones a newer state replaced
     QVERIFY2(periods > 1000.0 && sent < 0.1 * periods,
              qPrintable(QString("%1 states sent over %2 periods").arg(sent).arg(periods)));
-    QVERIFY(clients.value("rate_limited").toDouble() > 0.5 * periods);
+    // (the states before the window subscribed are neither: how many depends on how fast it attached)
+    const double replaced = clients.value("rate_limited").toDouble();
+    QVERIFY2(replaced > sent && sent + replaced <= periods + 1.0,
+             qPrintable(QString("%1 sent, %2 replaced, %3 periods").arg(sent).arg(replaced).arg(periods)));
   }
 
   void killingTheServerShowsLostThenReconnects() {

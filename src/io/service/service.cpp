@@ -41,6 +41,7 @@
 #include <QHostAddress>
 #include <QLocalServer>
 #include <QLocalSocket>
+#include <QNetworkProxy>
 #include <QSocketNotifier>
 #include <QTcpServer>
 #include <QTcpSocket>
@@ -1865,6 +1866,10 @@ void Server::writeSummary() {
 
 ServiceReport Server::run() {
   if (!QCoreApplication::instance()) throw ServiceError("runService needs a QCoreApplication");
+  // the service's sockets talk to peers the user named (NMEA, ArduPilot,
+  // clients): never through a desktop proxy (Qt would ask libproxy, in a
+  // thread of its own, before each UDP datagram and TCP connect)
+  QNetworkProxy::setApplicationProxy(QNetworkProxy::NoProxy);
   if (!(opt_.speed > 0.0) || !std::isfinite(opt_.speed))
     throw ServiceError("--speed: expected a positive number, found " + std::to_string(opt_.speed));
   report_.run_dir = prepareRunDir(opt_.run_dir);
