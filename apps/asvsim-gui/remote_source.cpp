@@ -519,14 +519,7 @@ class RemoteClient : public QObject {
       waypoints_.push_back(wv);
       // a waypoint reached is listed with the events, as in-process
       if (wv.reached && reached_listed_.insert(l.index).second) {
-        SimEvent e;
-        e.t_s = l.t_reached_s;
-        e.kind = "waypoint";
-        e.vessel = 0;
-        e.x_m = l.wp2.x_m;
-        e.y_m = l.wp2.y_m;
-        e.other = "waypoint " + std::to_string(l.index + 1) + " reached";
-        events_.push_back(e);
+        events_.push_back(waypointReachedEvent(l.index, l.t_reached_s, l.wp2));
       }
     }
     dirty_ = true;

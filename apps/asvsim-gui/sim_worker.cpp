@@ -388,14 +388,7 @@ void SimWorker::publish() {
         }
       if (leg.reached && leg.index < leg_reported_.size() && !leg_reported_[leg.index]) {
         leg_reported_[leg.index] = true;
-        SimEvent e;
-        e.t_s = leg.t_reached_s;
-        e.kind = "waypoint";
-        e.vessel = 0;
-        e.x_m = leg.wp2.x_m;
-        e.y_m = leg.wp2.y_m;
-        e.other = "waypoint " + std::to_string(leg.index + 1) + " reached";
-        gui_events_.push_back(e);
+        gui_events_.push_back(waypointReachedEvent(leg.index, leg.t_reached_s, leg.wp2));
       }
     }
   }

@@ -41,6 +41,18 @@ struct WaypointView {
   bool active = false;        ///< the leg now running
 };
 
+/// The event list's entry for vessel 0 reaching the waypoint of leg `index` (from 0).
+inline SimEvent waypointReachedEvent(std::size_t index, double t_s, const PointNed& wp2) {
+  SimEvent e;
+  e.t_s = t_s;
+  e.kind = "waypoint";
+  e.vessel = 0;
+  e.x_m = wp2.x_m;
+  e.y_m = wp2.y_m;
+  e.other = "waypoint " + std::to_string(index + 1) + " reached";
+  return e;
+}
+
 /// One point of the plotted history (vessel 0).
 struct HistoryPoint {
   double t_s = 0.0;
