@@ -557,6 +557,16 @@ class RemoteClient : public QObject {
   void queueMove(std::uint64_t wire_id, double x_m, double y_m) {
     moves_[wire_id] = {x_m, y_m};
     if (!move_timer_->isActive()) move_timer_->start(50);
+    // drawn where it was dropped at once (publish() sails it on from the last
+    // world update, so it is set back by that much); the server's next world
+    // update, after the move, puts the served position in its place
+    const double dt = std::clamp(t_s_ - world_t_s_, 0.0, 2.0);
+    for (BoatView& b : boats_) {
+      if (protocol::boatWireId(b.id) != wire_id) continue;
+      b.state.x_m = x_m - b.state.speed_mps * std::cos(b.state.heading_rad) * dt;
+      b.state.y_m = y_m - b.state.speed_mps * std::sin(b.state.heading_rad) * dt;
+      publish();
+    }
   }
 
   /// Without the `world` topic: remembered until the server's ack, then drawn.
