@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(asvsim VERSION 0.1.0 LANGUAGES CXX)
 
 # asvsim: a simulator for small autonomous surface vehicles.
-# Layers (DESIGN.md section 2): core (no Qt, no sockets) -> io -> apps.
+# Layers (docs/architecture.md): core (no Qt, no sockets) -> io -> apps.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

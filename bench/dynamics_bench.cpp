@@ -1,5 +1,5 @@
 // Physics throughput: single steps of each vessel model, and a whole 1-hour
-// run of the seed's case 4.2 (autopilot 1.5 m/s, heading 0, current 2 kn toward 90 deg).
+// run of the thesis's case 4.2 (autopilot 1.5 m/s, heading 0, current 2 kn toward 90 deg).
 //
 //   build/release/bench/dynamics_bench
 

@@ -1,6 +1,6 @@
 // One laser scan and one sonar sweep on the Livorno harbour mask (1 m pixels),
-// asvsim's indexed algorithms against a port of the seed's own algorithms
-// (seed 3.3.2.3 and 3.3.2.4) as the baseline, in the same binary so the
+// asvsim's indexed algorithms against a port of the thesis's own algorithms
+// (thesis 3.3.2.3 and 3.3.2.4) as the baseline, in the same binary so the
 // speed-up is a ratio from one run:
 //
 //   build/release/bench/laser_bench --benchmark_min_time=0.2
@@ -42,7 +42,7 @@ const std::shared_ptr<const LandMap>& harbourMap() {
 WaveState benchWaves(bool on) {
   WaveState w;
   if (!on) return w;
-  // 18 kn of wind (seed chapter 4.6): A = 0.92 m, T = 6.74 s, 67.64 m
+  // 18 kn of wind (thesis chapter 4.6): A = 0.92 m, T = 6.74 s, 67.64 m
   w.amplitude_m = 0.92;
   w.period_s = 6.74;
   w.length_m = 67.64;
@@ -99,18 +99,18 @@ World benchWorld(int n_boats, int n_shallows = 0) {
   return w;
 }
 
-// ---------------------------------------------------------------- the seed's algorithms
+// ---------------------------------------------------------------- the thesis's algorithms
 
 struct Pt {
   double x, y;
 };
 
 /// Dark pixels of the mask in the window of +-range around (x, y), as world
-/// points (pixel centres), like the seed's QPoint array.
+/// points (pixel centres), like the thesis's QPoint array.
 std::vector<Pt> darkPixels(const LandMap& m, double x, double y, double range_m, double& pixel_m) {
   const RasterMask& r = *m.raster;
   const LatLon c = m.georef.toLatLon({x, y});
-  // metres per degree at the vessel (the seed's constant R, per axis)
+  // metres per degree at the vessel (the thesis's constant R, per axis)
   const PointNed e = m.georef.toNed({c.lat_deg, c.lon_deg + 1e-3});
   const PointNed n = m.georef.toNed({c.lat_deg + 1e-3, c.lon_deg});
   const PointNed o = m.georef.toNed(c);

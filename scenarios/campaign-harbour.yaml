@@ -1,5 +1,5 @@
 # A Monte-Carlo campaign scenario (docs/batch.md): a 10-minute follow-line
-# mission off Livorno harbour among 20 moving boats, with the seed's laser
+# mission off Livorno harbour among 20 moving boats, with the thesis's laser
 # (15 m, 4 Hz) and the sonar. Every run draws its own current, wind, boat
 # headings and speeds, and start point from its seed.
 #   asvsim batch scenarios/campaign-harbour.yaml --seeds 1..1000 --jobs 2 --out out/campaign

@@ -117,7 +117,7 @@ void DragIcon::mouseMoveEvent(QMouseEvent* e) {
 
 CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("commandPanel");
-  // two columns, as the seed's panel had its wave frame on the right side
+  // two columns, as the thesis's panel had its wave frame on the right side
   auto* cols = new QHBoxLayout(this);
   cols->setContentsMargins(2, 2, 2, 2);
   auto* top = new QVBoxLayout;
@@ -136,7 +136,7 @@ CommandPanel::CommandPanel(QWidget* parent) : QWidget(parent) {
   inTwoColumns(sg, 0, {show_currents, show_winds, show_grid, show_track, show_laser, show_sonar});
   top->addWidget(show);
 
-  // the seed's manual frames: a "manual" checkbox above the values, two a row
+  // the thesis's manual frames: a "manual" checkbox above the values, two a row
   const auto manualFrame = [&](const char* title, const char* name, QCheckBox*& manual,
                                std::initializer_list<std::pair<QDoubleSpinBox**, SpinSpec>> values) {
     auto* box = new QGroupBox(title, this);

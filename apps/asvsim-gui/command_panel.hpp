@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The Command panel (seed 3.3.2.2, figure 3.8): show/hide checkboxes, the
+/// The Command panel (thesis 3.3.2.2, figure 3.8): show/hide checkboxes, the
 /// manual wind, current and wave frames, zoom buttons, the moveTo mode with
 /// its two pairs of radio buttons, follow/hand buttons, the map style
 /// buttons and the boat and shallow icons to drag onto the map.

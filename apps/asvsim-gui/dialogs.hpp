@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The popups of seed 3.3.2.2: boat creation, shallow creation, and the
+/// The popups of thesis 3.3.2.2: boat creation, shallow creation, and the
 /// moveTo message. Each is a two-column form of spin boxes with OK/Cancel.
 
 #include <QDialog>

@@ -1,4 +1,4 @@
-// asvsim-gui [SCENARIO.yaml]: the simulator's window (seed 3.3.2.2).
+// asvsim-gui [SCENARIO.yaml]: the simulator's window (thesis 3.3.2.2).
 // --attach unix:PATH|tcp:HOST:PORT shows a running `asvsim serve` instead of
 // running the scenario in-process (the scenario file gives the map).
 // --screenshot out.png --after 30 runs 30 simulated seconds as fast as

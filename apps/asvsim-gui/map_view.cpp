@@ -504,7 +504,7 @@ QString MapView::toolTipAt(QPointF pos) const {
     }
   }
   (void)s;
-  // arrows: the seed's Manhattan-length test against the arrow's size
+  // arrows: the thesis's Manhattan-length test against the arrow's size
   const auto near = [&](const Arrow& a, double ref) {
     const QPointF c = toScreen(a.x_m, a.y_m);
     return (c - pos).manhattanLength() < 0.5 * arrowLengthPx(a.speed_mps, ref);

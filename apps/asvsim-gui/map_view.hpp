@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The map view (seed 3.3.2.2): the coast (chart style, rendered once per
+/// The map view (thesis 3.3.2.2): the coast (chart style, rendered once per
 /// view change into a cached image, or a georeferenced imagery PNG), the
 /// metric grid, the vessel to scale with its track, current and wind arrows,
 /// boats, shallows, the mission, laser beams and the sonar sector. Zoom by
@@ -33,7 +33,7 @@ class MapView : public QWidget {
   enum class Tool { kNone, kHand, kMoveTo };
   enum class Style { kChart, kImagery };
   static constexpr double kZoomRatio = 1.25;
-  /// Pixels per metre at zoom level 0 (the seed's 1.14 m per pixel).
+  /// Pixels per metre at zoom level 0 (the thesis's 1.14 m per pixel).
   static constexpr double kBaseScale = 1.0 / 1.14;
 
   explicit MapView(QWidget* parent = nullptr);

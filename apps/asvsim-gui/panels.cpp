@@ -199,7 +199,7 @@ void WaveView::paintEvent(QPaintEvent*) {
   const double dx = std::cos(w.toward_rad), dy = std::sin(w.toward_rad);
   const auto eta = [&](double s) { return waves ? waveElevation(w, v.x_m + s * dx, v.y_m + s * dy) : 0.0; };
   const auto pt = [&](double s, double z) { return QPointF(0.5 * width() + s * px_per_m, mid_y - z * vscale); };
-  // the profile as Bezier pieces (the seed's cubicTo)
+  // the profile as Bezier pieces (the thesis's cubicTo)
   QPainterPath path;
   const int n = 48;
   const double ds = span_m / n;
@@ -217,7 +217,7 @@ void WaveView::paintEvent(QPaintEvent*) {
   p.fillPath(water, QColor(70, 140, 210));
   p.setPen(QPen(QColor(20, 70, 140), 2));
   p.drawPath(path);
-  // the vessel on the wave, tilted by the slope; the laser beam along its deck (the seed's red line)
+  // the vessel on the wave, tilted by the slope; the laser beam along its deck (the thesis's red line)
   const double z0 = eta(0.0);
   const double slope = (eta(0.05) - eta(-0.05)) / 0.1;
   const double ang = std::atan(slope * vscale / px_per_m);  // on screen

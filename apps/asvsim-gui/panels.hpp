@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The Properties panel and the bottom views of seed 3.3.2.2: laser graph,
+/// The Properties panel and the bottom views of thesis 3.3.2.2: laser graph,
 /// sonar graph, wave side view; plus the time-series plots. Each draws the
 /// latest Snapshot and nothing else.
 

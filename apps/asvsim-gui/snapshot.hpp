@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// What the simulation worker publishes for the GUI to draw: a plain copy of
-/// the parts of the run the panels show (STYLE.md section 8). The GUI thread
+/// the parts of the run the panels show (docs/gui.md). The GUI thread
 /// never touches the ScenarioRun; it reads the latest Snapshot.
 
 #include <array>

@@ -1,5 +1,5 @@
-// asvsim-nav: the reference navigation as its own process (the seed's
-// Manager/Navigation role, DESIGN.md section 2 "Process view"). A thin client
+// asvsim-nav: the reference navigation as its own process (the thesis's
+// Manager/Navigation role, docs/architecture.md "Process view"). A thin client
 // of the native protocol (docs/protocol.md): it connects to `asvsim serve`,
 // says hello as a controller, subscribes to `state` and `move_to`, runs the
 // core NavigationController on every state of its vessel and answers with

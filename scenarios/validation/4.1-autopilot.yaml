@@ -1,7 +1,7 @@
-# Seed chapter 4.1: robot navigation via autopilot commands without sea currents.
+# Thesis chapter 4.1: robot navigation via autopilot commands without sea currents.
 # Expected at steady state: u = 1.5 m/s, heading 0 deg, course 0 deg, a straight track north.
 name: "4.1-autopilot"
-description: "Autopilot 1.5 m/s, heading 0 deg, no current (seed chapter 4.1)"
+description: "Autopilot 1.5 m/s, heading 0 deg, no current (thesis chapter 4.1)"
 duration_s: 300
 seed: 1
 physics_step_s: 0.01

@@ -1,7 +1,7 @@
-# Seed chapter 4.2: as 4.1 with a current of 2 kn toward 90 deg (from west to east).
+# Thesis chapter 4.2: as 4.1 with a current of 2 kn toward 90 deg (from west to east).
 # Expected at steady state: heading 0 deg, course 34.45 deg, SOG 1.82 m/s.
 name: "4.2-autopilot-current"
-description: "Autopilot 1.5 m/s, heading 0 deg, current 2 kn toward 90 deg (seed chapter 4.2)"
+description: "Autopilot 1.5 m/s, heading 0 deg, current 2 kn toward 90 deg (thesis chapter 4.2)"
 duration_s: 300
 seed: 1
 physics_step_s: 0.01

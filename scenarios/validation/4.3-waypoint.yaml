@@ -1,10 +1,10 @@
-# Seed chapter 4.3: navigation to a waypoint without sea currents.
+# Thesis chapter 4.3: navigation to a waypoint without sea currents.
 # Cruise 1.5 m/s, minimum 1.0 m/s, "maximum heading speed 0 deg/s" (0 = the
 # autopilot's own limit). The waypoint lies 300 m away at a bearing of 25 deg.
 # Expected: a straight track (course 24-26 deg), speed >= 1.0 m/s until arrival,
 # steady rudder varying less than 1 deg, the motors stopped after arrival.
 name: "4.3-waypoint"
-description: "Waypoint 300 m at bearing 25 deg, cruise 1.5 m/s, min 1.0 m/s, no current (seed chapter 4.3)"
+description: "Waypoint 300 m at bearing 25 deg, cruise 1.5 m/s, min 1.0 m/s, no current (thesis chapter 4.3)"
 duration_s: 260
 seed: 1
 vessel:

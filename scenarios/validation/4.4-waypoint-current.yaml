@@ -1,9 +1,9 @@
-# Seed chapter 4.4: navigation to a waypoint with a current of 2 kn toward 90 deg.
+# Thesis chapter 4.4: navigation to a waypoint with a current of 2 kn toward 90 deg.
 # The waypoint lies 300 m away at a bearing of 236.09 deg. Expected: course over
 # ground 236.09 deg while the heading crabs into the current (the seed measured
 # 258.58 deg), arrival, then the motors stop and the current carries the vessel east.
 name: "4.4-waypoint-current"
-description: "Waypoint 300 m at bearing 236.09 deg, current 2 kn toward 90 deg (seed chapter 4.4)"
+description: "Waypoint 300 m at bearing 236.09 deg, current 2 kn toward 90 deg (thesis chapter 4.4)"
 duration_s: 700
 seed: 1
 vessel:

@@ -1,11 +1,11 @@
-# Seed chapter 4.5: the laser and sonar with the vessel still. The vessel lies
+# Thesis chapter 4.5: the laser and sonar with the vessel still. The vessel lies
 # 24 m west of the straight stretch of Livorno's coast south of the harbour,
 # heading north, with a boat broadside 15 m ahead, a second boat 20 m to the
 # north-west, a third sailing north-south 25 m to the west, and a shallow 10 m
 # to port. Laser: Hokuyo UTM-30LX (30 m, 40 Hz); sonar: 180 deg, 100 lines x
 # 100 bins, 25 m (a sweep takes 3.333 s).
 name: "4.5-sensors"
-description: "Laser and sonar, vessel still near the coast with boats and a shallow in view (seed chapter 4.5)"
+description: "Laser and sonar, vessel still near the coast with boats and a shallow in view (thesis chapter 4.5)"
 duration_s: 20
 seed: 1
 origin: {lat_deg: 43.5508, lon_deg: 10.3051}

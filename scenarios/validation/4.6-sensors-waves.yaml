@@ -1,9 +1,9 @@
-# Seed chapter 4.6: as 4.5 (scenarios/validation/4.5-sensors.yaml) with a manual
+# Thesis chapter 4.6: as 4.5 (scenarios/validation/4.5-sensors.yaml) with a manual
 # wind of 18 kn toward 0 deg: waves of 0.92 m, 6.74 s, 67.64 m pitch and roll the
 # vessel, so the laser's beam plane tilts: beams pointing down meet the sea
 # surface, beams pointing up may pass over the 1 m coast.
 name: "4.6-sensors-waves"
-description: "As 4.5 with a manual wind of 18 kn toward 0 deg: the laser sees the sea surface (seed chapter 4.6)"
+description: "As 4.5 with a manual wind of 18 kn toward 0 deg: the laser sees the sea surface (thesis chapter 4.6)"
 duration_s: 20
 seed: 1
 origin: {lat_deg: 43.5508, lon_deg: 10.3051}

@@ -1,8 +1,8 @@
-# Seed chapter 4.6: the vessel still, a manual wind of 18 kn blowing toward 0 deg
+# Thesis chapter 4.6: the vessel still, a manual wind of 18 kn blowing toward 0 deg
 # (from south to north). Expected waves: amplitude 0.92 m, period 6.74 s, length 67.64 m
 # (Pierson-Moskowitz amplitude and period, Hunt's wave length at 20 m depth).
 name: "4.6-wind-waves"
-description: "Vessel still, manual wind 18 kn toward 0 deg: the waves it raises (seed chapter 4.6)"
+description: "Vessel still, manual wind 18 kn toward 0 deg: the waves it raises (thesis chapter 4.6)"
 duration_s: 120
 seed: 1
 physics_step_s: 0.01

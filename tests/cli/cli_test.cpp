@@ -1,5 +1,5 @@
 // The `asvsim run` program as a user runs it: the validation scenarios shipped
-// in scenarios/validation/ give the seed's chapter 4 numbers in summary.json,
+// in scenarios/validation/ give the thesis chapter 4 numbers in summary.json,
 // and bad input gives one clear error line and exit code 2.
 
 #include <gtest/gtest.h>
@@ -173,7 +173,7 @@ TEST(BadInput, BadCommandLine) {
 
 namespace {
 
-// seed chapter 4.3/4.4 through the shipped scenario files and the CLI
+// thesis chapter 4.3/4.4 through the shipped scenario files and the CLI
 TEST(Validation, Seed43Waypoint) {
   const auto j = runValidation("validation/4.3-waypoint.yaml", "43");
   const auto& leg = j["navigation"]["legs"][0];
@@ -227,7 +227,7 @@ std::vector<nlohmann::json> readJsonLines(const fs::path& p) {
   return out;
 }
 
-// seed chapter 4.5/4.6: the range sensors near the Livorno coast, through the CLI and its recordings
+// thesis chapter 4.5/4.6: the range sensors near the Livorno coast, through the CLI and its recordings
 TEST(Sensors, Seed45LaserAndSonarSeeTheCoastTheBoatsAndTheShallow) {
   const fs::path out = freshDir("45");
   const CliResult r = runCli("run " + scenarioPath("validation/4.5-sensors.yaml") + " --quiet --out " + out.string(), out);

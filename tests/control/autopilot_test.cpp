@@ -1,4 +1,4 @@
-// The speed and heading autopilots against the seed's chapter 4.1 and 4.2
+// The speed and heading autopilots against the thesis chapter 4.1 and 4.2
 // results, built as scenario structs (the YAML files are tested in tests/cli).
 
 #include <gtest/gtest.h>

@@ -25,7 +25,7 @@ double exactWaveLength(double period_s, double depth_m) {
 }
 
 TEST(Waves, EighteenKnotWindGivesTheSeedsWave) {
-  // seed chapter 4.6: wind 18 kn -> A = 0.92 m, T = 6.74 s, lambda = 67.64 m (depth 20 m)
+  // thesis chapter 4.6: wind 18 kn -> A = 0.92 m, T = 6.74 s, lambda = 67.64 m (depth 20 m)
   const WaveState w = wavesFromWind(knotsToMps(18.0), 0.0, 20.0);
   EXPECT_NEAR(w.amplitude_m, 0.92, 0.005);
   EXPECT_NEAR(w.period_s, 6.74, 0.005);
@@ -129,7 +129,7 @@ TEST(Field, InverseDistanceWeights) {
   VelocityNed v = sampleField(grid2x2(), a, 0.0, 100.0);
   EXPECT_NEAR(v.vn_mps, 0.0, 1e-12);
   EXPECT_NEAR(v.ve_mps, 2.0, 1e-12);
-  // at (25, 0): distances 25, 103.08, 75, 125 -> seed eq. 3.19 weights 1/d
+  // at (25, 0): distances 25, 103.08, 75, 125 -> thesis eq. 3.19 weights 1/d
   v = sampleField(grid2x2(), a, 25.0, 0.0);
   const double d[4] = {25.0, std::hypot(25.0, 100.0), 75.0, std::hypot(75.0, 100.0)};
   const double vn[4] = {2.0, 0.0, -2.0, 0.0}, ve[4] = {0.0, 2.0, 0.0, -2.0};

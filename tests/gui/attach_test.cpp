@@ -370,7 +370,7 @@ class AttachTest : public QObject {
   }
 
   void theScenariosOwnMissionIsDrawnWhenAsvsimNavDrivesTheVessel() {
-    // the seed's virtual configuration: `asvsim serve 4.3 --nav`, the navigation in its own process
+    // the thesis's virtual configuration: `asvsim serve 4.3 --nav`, the navigation in its own process
     // (asvsim-nav, which reads the scenario's mission from the file and reports it to the server)
     w_.reset();
     server_.reset();

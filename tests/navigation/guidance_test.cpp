@@ -43,7 +43,7 @@ TEST(Guidance, CurrentEstimateIsGroundMinusWaterVelocity) {
 }
 
 TEST(Guidance, Seed44CrabAngle) {
-  // 1.5 m/s through the water, 2 kn toward 90 deg, track 236.09 deg: heading 258.58 deg (seed 4.4)
+  // 1.5 m/s through the water, 2 kn toward 90 deg, track 236.09 deg: heading 258.58 deg (thesis 4.4)
   const CurrentEstimate c{0.0, knotsToMps(2.0)};
   const CrabSolution s = crabForWaterSpeed(degToRad(236.09), 1.5, c);
   EXPECT_TRUE(s.feasible);

@@ -1,5 +1,5 @@
 // The reference navigation in whole headless runs, built as scenario structs:
-// the seed's chapter 4.3 and 4.4 waypoint runs, follow-line missions, ADD_WP
+// the thesis chapter 4.3 and 4.4 waypoint runs, follow-line missions, ADD_WP
 // and NEW_WP, with both vessel models.
 
 #include <gtest/gtest.h>

@@ -33,7 +33,7 @@ TEST(Sonar, TimingOfAPingAndASweep) {
   EXPECT_DOUBLE_EQ(sonarRange(p, 1.0), 25.0);
   EXPECT_DOUBLE_EQ(sonarRange(p, 1.2), 50.0);
   EXPECT_EQ(sonarPingNs(p, 25.0), 33'333'333);
-  // seed chapter 4.5: 100 lines of 25 m take 3333 ms
+  // thesis chapter 4.5: 100 lines of 25 m take 3333 ms
   World w(openSeaMap());
   SonarState s = makeSonarState(p);
   const SimTimeNs sweep = sweepSonar(p, w, {}, s);

@@ -168,7 +168,7 @@ TEST(MissionTopic, SentOnSubscribeAndOnEveryChangeOfTheInProcessMission) {
 }
 
 TEST(MissionTopic, ANavigationProgramReportsItsMissionAndTheServerPassesItOn) {
-  // the seed's virtual configuration: asvsim-nav drives the vessel in lockstep, with a mission of two
+  // the thesis's virtual configuration: asvsim-nav drives the vessel in lockstep, with a mission of two
   // waypoints from its own file; a display sees the mission it holds
   TempDir tmp("mission_nav");
   ServiceOptions o = options(ClockMode::kLockstep, 60.0);

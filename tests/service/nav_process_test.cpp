@@ -1,5 +1,5 @@
 // Integration with real processes and sockets: `asvsim serve` and the
-// navigation as its own program (asvsim-nav), as in the seed's virtual
+// navigation as its own program (asvsim-nav), as in the thesis's virtual
 // configuration. Every process a test starts ends by itself (durations,
 // --max-wall) and is killed on teardown.
 
@@ -82,7 +82,7 @@ TEST(NavProcess, ServeWithAsvsimNavReachesTheWaypointAsTheInProcessRun) {
   EXPECT_TRUE(serve.waitExit(10.0));
   EXPECT_EQ(serve.exitCode(), 0) << slurp(tmp.path / "serve.log");
   EXPECT_NEAR(track.final_t, 260.0, 1e-6);
-  // the seed's chapter 4.3 figures, as the in-process run gives them
+  // the thesis chapter 4.3 figures, as the in-process run gives them
   EXPECT_GT(track.course_samples, 1000);
   EXPECT_NEAR(track.courseDeg(), 25.0, 1.0);
   EXPECT_NEAR(track.courseDeg(), ref.track.courseDeg(), 0.5);

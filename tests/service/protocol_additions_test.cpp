@@ -268,7 +268,7 @@ TEST(LaserProtocol, LaserParamsIsTheSeedStructByteForByte) {
   const std::string b = lp::encodeParams(w);
   ASSERT_EQ(b.size(), 44u);
   EXPECT_EQ(b.substr(0, 4), std::string("PRM\0", 4));
-  // the C struct of seed 3.3.2.9 on a little-endian machine has the same 40 bytes
+  // the C struct of thesis 3.3.2.9 on a little-endian machine has the same 40 bytes
   struct {
     std::int32_t num_laser_data;
     float angle_res;

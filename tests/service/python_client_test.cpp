@@ -79,7 +79,7 @@ TEST(PythonClient, DrivesASquareThroughFourHeadings) {
   }
 }
 
-// The seed's chapter 4.5 scene: a boat broadside 15 m ahead (its side 13.75 m
+// The thesis chapter 4.5 scene: a boat broadside 15 m ahead (its side 13.75 m
 // from the laser). The client reads every laser scan, reports the nearest
 // return ahead and stops the propellers when it is closer than --stop-m.
 TEST(PythonClient, ReadsTheLaserAndStopsShortOfTheBoatAhead) {

@@ -42,7 +42,7 @@ TEST(ServeCli, FastRunOfAShippedScenarioEndsWithItsSummary) {
   const json sum = json::parse(slurp(run / "summary.json"));
   EXPECT_EQ(sum["reason"], "duration");
   EXPECT_EQ(sum["control_periods"], 600);
-  // nobody connected: the scenario's own autopilot drove (seed 4.1: 1.5 m/s north)
+  // nobody connected: the scenario's own autopilot drove (thesis 4.1: 1.5 m/s north)
   EXPECT_NEAR(sum["vessels"][0]["final"]["u_mps"].get<double>(), 1.5, 0.05);
   EXPECT_NE(slurp(err).find("stopped (duration)"), std::string::npos) << slurp(err);
   EXPECT_TRUE(fs::exists(run / "timeseries.csv"));

@@ -1,4 +1,4 @@
-// Numerical trouble at run time (STYLE.md 11): a NaN or an infinity in an
+// Numerical trouble at run time a NaN or an infinity in an
 // actuator command is rejected in the step and logged once per burst; a model
 // that blows up stops the run with a NumericalError naming vessel, time and
 // field. Nothing non-finite reaches the samples.

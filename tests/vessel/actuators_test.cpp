@@ -1,4 +1,4 @@
-// Actuator limits and dynamics (the seed's dynamic_motors switch).
+// Actuator limits and dynamics (the thesis's dynamic_motors switch).
 
 #include <gtest/gtest.h>
 

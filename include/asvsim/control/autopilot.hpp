@@ -33,7 +33,7 @@ class Controller {
 
 /// Where the heading autopilot's turning moment comes from.
 enum class SteeringMode {
-  kRudder,        ///< rudder only (the seed's HydroNet: two rudders on one motor)
+  kRudder,        ///< rudder only (the thesis's HydroNet: two rudders on one motor)
   kDifferential,  ///< differential propeller thrust only (Otter-style)
   kBoth,          ///< rudder and differential thrust together
 };

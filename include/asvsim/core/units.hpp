@@ -12,7 +12,7 @@ namespace asvsim {
 inline constexpr double kPi = std::numbers::pi;
 inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-/// Standard gravity [m/s^2] (the seed's chapter 4.6 uses 9.80665).
+/// Standard gravity [m/s^2] (the thesis chapter 4.6 uses 9.80665).
 inline constexpr double kGravity = 9.80665;
 
 /// One knot in metres per second (1852 m per hour).

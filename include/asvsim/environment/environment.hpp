@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The sea around the vessel (DESIGN.md section 5): current and wind fields,
+/// The sea around the vessel (docs/models.md): current and wind fields,
 /// waves. Parameters (EnvironmentParams) are fixed for a run unless a world edit
 /// changes them; EnvironmentState holds what evolves.
 ///
@@ -92,11 +92,11 @@ EnvironmentState makeEnvironmentState(const EnvironmentParams& p);
 void stepEnvironment(const EnvironmentParams& p, EnvironmentState& s, double t_s, double dt_s, double x_m, double y_m);
 
 /// Field value at a point: the manual value, or the inverse-distance weighting
-/// of the velocity vectors of the four surrounding arrows (seed eq. 3.19,
+/// of the velocity vectors of the four surrounding arrows (thesis eq. 3.19,
 /// interpolating vectors rather than angles so 359 deg and 1 deg average to 0 deg).
 VelocityNed sampleField(const VectorFieldParams& p, const std::vector<Arrow>& arrows, double x_m, double y_m);
 
-/// Fully developed sea from a wind speed (Pierson-Moskowitz; seed 3.3.2.6):
+/// Fully developed sea from a wind speed (Pierson-Moskowitz; thesis 3.3.2.6):
 /// A = 0.5 * 0.21 V^2 / g, omega0 = 0.88 g / V, T = 2 pi / omega0, length by Hunt.
 WaveState wavesFromWind(double wind_speed_mps, double wind_toward_rad, double depth_m);
 

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// Bounded first-order Gauss-Markov process (seed section 1.3.2, after Fossen):
+/// Bounded first-order Gauss-Markov process (thesis 1.3.2, after Fossen):
 ///
 ///   dV/dt + mu V = w(t),   w zero-mean Gaussian white noise,
 ///
-/// integrated with Euler steps of length h and the seed's limiter: a step that
+/// integrated with Euler steps of length h and the thesis's limiter: a step that
 /// would leave [min, max] is reflected (V(k+1) = V(k) - h dV/dt). mu = 0 is a
 /// random walk. A circular variable (a direction) wraps instead of reflecting.
 

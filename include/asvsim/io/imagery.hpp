@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Georeferenced imagery for the map view's imagery layer (the seed's
+/// Georeferenced imagery for the map view's imagery layer (the thesis's
 /// "satellite view"): any raster GDAL reads with a georeference — a GeoTIFF
 /// (in any coordinate reference system GDAL knows, e.g. UTM), a PNG or JPEG
 /// with a world file (.pgw/.wld/.jgw; no CRS given: WGS84 longitude/latitude

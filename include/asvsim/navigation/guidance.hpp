@@ -47,7 +47,7 @@ struct CurrentEstimate {
 CurrentEstimate estimateCurrent(double vn_mps, double ve_mps, double psi_rad, double u_mps, double v_mps);
 
 /// Heading and water speed that make the ground track point along `course_rad`
-/// in the current `c` (the crab angle of the seed's chapter 4.4).
+/// in the current `c` (the crab angle of the thesis chapter 4.4).
 struct CrabSolution {
   double heading_rad = 0.0;      ///< heading to steer [rad], in [0, 2pi)
   double water_speed_mps = 0.0;  ///< surge speed through the water it takes [m/s]

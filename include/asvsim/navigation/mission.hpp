@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// Missions of the reference navigation: the `moveTo` message of the seed's
-/// moveTo popup (seed section 3.3.2.2) and its validation. docs/navigation.md
+/// Missions of the reference navigation: the `moveTo` message of the thesis's
+/// moveTo popup (thesis 3.3.2.2) and its validation. docs/navigation.md
 /// lists every field with its unit.
 ///
 /// A moveTo commands either waypoint navigation (from the vessel's position
@@ -47,7 +47,7 @@ struct MoveToParams {
   double min_speed_mps = 1.0;     ///< the commanded speed never drops below this before arrival [m/s]
   SpeedReference speed_reference = SpeedReference::kWater;
   /// Maximum commanded yaw rate [rad/s]; 0 keeps the autopilot's own limit
-  /// (the seed's chapter 4.3/4.4 runs set "maximum heading speed 0 deg/s").
+  /// (the thesis chapter 4.3/4.4 runs set "maximum heading speed 0 deg/s").
   double max_yaw_rate_radps = 0.0;
   double tolerance_m = 3.0;  ///< the waypoint is reached inside this radius [m]
   /// Heading the vessel must have when it reaches WP2 [rad]; none: any heading.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The reference navigation (DESIGN.md section 8, seed section 2.1): three
+/// The reference navigation (docs/navigation.md, thesis 2.1): three
 /// layers in one Controller.
 ///
 /// - mission: a buffer of moveTo messages (mission.hpp), filled from the

@@ -1,8 +1,7 @@
 #pragma once
 /// \file
-/// A scenario: one YAML file that says everything about a run (DESIGN.md
-/// section 10). docs/scenarios.md documents every key. Loading validates the
-/// whole file: every error names file:line:column, the key path, what was
+/// A scenario: one YAML file that says everything about a run (docs/scenarios.md documents
+/// every key). Loading validates the whole file: every error names file:line:column, the key path, what was
 /// expected and what was found; unknown keys are errors.
 
 #include <cstdint>

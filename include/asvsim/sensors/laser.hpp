@@ -1,14 +1,14 @@
 #pragma once
 /// \file
-/// Laser scanner (DESIGN.md section 7): a Hokuyo UTM-30LX on a mast.
+/// Laser scanner (docs/sensors.md): a Hokuyo UTM-30LX on a mast.
 ///
 /// Beams. beam_count beams (1081) spread evenly over fov_rad (270 deg, 0.25
 /// deg steps). Beam i has the sensor angle a_i = -fov/2 + i * fov/(n-1),
 /// counter-clockwise positive seen from above, as the Hokuyo SCIP protocol
-/// and ROS sensor_msgs/LaserScan count them; the seed's Laser_Params
+/// and ROS sensor_msgs/LaserScan count them; the thesis's Laser_Params
 /// (laser_min_angle -135, count_zero 540) follow the same table. So index 540
 /// looks straight ahead, index 0 looks 135 deg to STARBOARD and index 1080 135
-/// deg to PORT. In the body frame of DESIGN.md (clockwise positive) the beam's
+/// deg to PORT. In the body frame (docs/architecture.md; clockwise positive) the beam's
 /// bearing from the bow is -a_i.
 ///
 /// Geometry. The sensor sits mount_height_m above the vessel's waterline at
@@ -54,7 +54,7 @@ struct LaserParams {
   double range_noise_std_m = 0.0;    ///< standard deviation of the range noise [m] (0: none)
 };
 
-/// The UTM-30LX as DESIGN.md specifies it: 30 m, 40 Hz.
+/// The UTM-30LX as the thesis fits it: 30 m, 40 Hz.
 LaserParams hokuyoUtm30lx();
 /// The seed simulator's laser: 15 m, 4 Hz (250 ms).
 LaserParams seedLaser();

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// GPS, compass and depth sounder (DESIGN.md section 7): plain functions over
+/// GPS, compass and depth sounder (docs/sensors.md): plain functions over
 /// the vessel's pose and velocity, each with an optional seeded Gaussian noise.
 /// Their rates are scheduled by asvsim::RateScheduler.
 

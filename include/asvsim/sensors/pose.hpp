@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// What the sensors need to know about the vessel: its pose and velocity in
-/// the world frame (NED, DESIGN.md section 3). The integration fills it from
+/// the world frame (NED, docs/architecture.md, "Frames and units"). The integration fills it from
 /// the vessel state and the wave at the vessel.
 
 namespace asvsim {

@@ -1,7 +1,6 @@
 #pragma once
 /// \file
-/// A small multi-rate scheduler in simulated integer nanoseconds (DESIGN.md
-/// section 2: everything runs at its own rate in simulated time, so results do
+/// A small multi-rate scheduler in simulated integer nanoseconds (docs/architecture.md: everything runs at its own rate in simulated time, so results do
 /// not depend on thread timing). Each task has a period and a next due time;
 /// runDue(now, f) calls f(task) for every task due at or before now, in the
 /// order the tasks were added, and moves it on by whole periods (a task that

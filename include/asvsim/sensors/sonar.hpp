@@ -1,12 +1,12 @@
 #pragma once
 /// \file
-/// Mechanically scanned sonar (DESIGN.md section 7; a Tritech Micron DST,
-/// seed 3.3.2.4). The head sweeps a sector ahead (default 180 deg) back and
+/// Mechanically scanned sonar (docs/sensors.md; a Tritech Micron DST,
+/// thesis 3.3.2.4). The head sweeps a sector ahead (default 180 deg) back and
 /// forth in `scanlines` steps; scanline i looks at the bearing
 /// -sector/2 + i * sector/(scanlines-1) from the bow (clockwise positive, so
 /// line 0 is to port). One ping per scanline takes the two-way travel time
 /// 2 * range / c (c = 1500 m/s): a 100-line sweep at 25 m takes 3.333 s
-/// (seed chapter 4.5). Range: 25 m below 1.2 m/s, 50 m above.
+/// (thesis chapter 4.5). Range: 25 m below 1.2 m/s, 50 m above.
 ///
 /// A scanline is a horizontal segment from the vessel; a bin (range/bins
 /// long) reads 100 when any of these overlaps it, else 0:
@@ -14,7 +14,7 @@
 ///    crossings and the land flag at the vessel),
 ///  - boat hulls (they all reach below the waterline; convex-polygon clip),
 ///  - shallows (exact line-ellipse intersection; a line that starts or ends
-///    inside an ellipse is clipped, seed 3.3.2.4).
+///    inside an ellipse is clipped, thesis 3.3.2.4).
 /// Like the seed, there is no acoustic shadow behind a target, and waves are
 /// ignored.
 

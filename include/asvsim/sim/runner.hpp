@@ -19,7 +19,7 @@
 
 namespace asvsim {
 
-/// One row of the time series: what the seed's Properties panel shows, plus
+/// One row of the time series: what the thesis's Properties panel shows, plus
 /// the environment at the vessel. Units at the edge: degrees, rpm.
 struct Sample {
   double t_s = 0.0;

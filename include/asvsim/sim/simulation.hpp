@@ -2,7 +2,7 @@
 /// \file
 /// The simulation: an immutable model (SimModel) and a plain, copyable state
 /// (SimState); `step(model, state)` advances one physics step (the MuJoCo
-/// mjModel/mjData split). Step order each tick (DESIGN.md section 2):
+/// mjModel/mjData split). Step order each tick (docs/architecture.md):
 /// environment -> actuators -> vessel dynamics (RK4) -> wave response ->
 /// flowmeter -> traffic -> contacts (grounding, collision) -> sensors. Everything is a deterministic function of (scenario, seed,
 /// commands).
@@ -66,8 +66,8 @@ class NumericalError : public std::runtime_error {
   double t_s_;
 };
 
-/// Limits past which a vessel's state counts as blown up (STYLE.md 11: detected,
-/// reported, never propagated): no small surface vehicle gets near them.
+/// Limits past which a vessel's state counts as blown up (detected,
+/// reported, never propagated: docs/reliability.md): no small surface vehicle gets near them.
 inline constexpr double kBlowUpPositionM = 1e9;
 inline constexpr double kBlowUpSpeedMps = 1e4;
 inline constexpr double kBlowUpYawRateRadps = 1e4;

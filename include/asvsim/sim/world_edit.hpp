@@ -19,7 +19,7 @@
 namespace asvsim {
 
 inline constexpr double kMaxCurrentSpeedKn = 4.0;   ///< current speed limit [kn]
-inline constexpr double kMaxWindSpeedKn = 30.0;     ///< wind speed limit [kn] (the seed's integrator limit, 3.2.2)
+inline constexpr double kMaxWindSpeedKn = 30.0;     ///< wind speed limit [kn] (the thesis's integrator limit, 3.2.2)
 inline constexpr double kMaxWaveAmplitudeM = 20.0;  ///< wave amplitude limit [m]
 inline constexpr double kMaxWavePeriodS = 60.0;     ///< wave period limit [s]
 inline constexpr double kMaxWaveLengthM = 5000.0;   ///< wave length limit [m]

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// The seed's surge/yaw model (seed thesis section 3.2.1, after Caccia et al.
-/// [14] there), with the differential-thrust yaw term the seed's text
-/// describes but its equation lacks (DESIGN.md section 4):
+/// The thesis's surge/yaw model (thesis 3.2.1, after Caccia et al.
+/// [14] there), with the differential-thrust yaw term the thesis's text
+/// describes but its equation lacks (docs/models.md):
 ///
 ///   (m + ma) du/dt = Xu u + Xuu u|u| + Xuuu u|u|^2 + Xuuuu u|u|^3
 ///                    + Knn (nL|nL| + nR|nR|) + Xu2d2 u^2 delta^2
@@ -15,7 +15,7 @@
 namespace asvsim {
 
 /// Coefficients of the surge/yaw model. The defaults are the `hydronet`
-/// parameter set (DESIGN.md section 4): HydroNet's own coefficients are
+/// parameter set (docs/models.md): HydroNet's own coefficients are
 /// unpublished, so this is an Otter-class 2 m catamaran, 85.5 kg with added mass,
 /// giving about 1.0 m/s at 500 rpm and 1.5 m/s at 707 rpm.
 struct SurgeYawParams {

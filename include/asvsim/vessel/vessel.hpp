@@ -1,10 +1,10 @@
 #pragma once
 /// \file
 /// Vessel parameters (immutable during a run) and vessel state (everything that
-/// moves). Two dynamics models share this interface: the seed's surge/yaw model
+/// moves). Two dynamics models share this interface: the thesis's surge/yaw model
 /// (surge_yaw.hpp) and Fossen's 3-DOF manoeuvring model (fossen3dof.hpp).
 ///
-/// Frames (DESIGN.md section 3): world NED, body x forward / y starboard /
+/// Frames (docs/architecture.md, "Frames and units"): world NED, body x forward / y starboard /
 /// z down; heading psi from north, clockwise; r > 0 turns to starboard.
 /// Body velocities in the state are relative to the water (nu_r = nu - nu_c);
 /// the current is added in the kinematics.
@@ -24,7 +24,7 @@ struct ActuatorCommand {
   double nR_rpm = 0.0;      ///< commanded right propeller speed [rpm]
 };
 
-/// Actuator limits and dynamics (the seed's `dynamic_motors` switch).
+/// Actuator limits and dynamics (the thesis's `dynamic_motors` switch).
 struct ActuatorParams {
   double rpm_max = 1000.0;                 ///< forward limit [rpm]
   double rpm_min = -1000.0;                ///< reverse limit [rpm]
@@ -36,7 +36,7 @@ struct ActuatorParams {
 
 /// Flowmeter (speed-through-water log): one reading per `distance_per_reading_m`
 /// travelled through the water, the interval bounded to [min_interval_s, max_interval_s]
-/// (seed section 3.2.1: "updates with a greater frequency as the robot moves faster").
+/// (thesis 3.2.1: "updates with a greater frequency as the robot moves faster").
 struct FlowmeterParams {
   double distance_per_reading_m = 0.5;
   double min_interval_s = 0.1;

@@ -3,7 +3,7 @@
 /// Static spatial index of the coast: every land edge (polygon rings, or the
 /// land/water boundary of a raster mask after vectorisation) is listed in the
 /// fine grid cells it crosses; cells are grouped into blocks and only blocks
-/// holding an edge are stored (DESIGN.md section 6). A ray walks the grid with
+/// holding an edge are stored (docs/world.md). A ray walks the grid with
 /// a DDA and tests only the edges of the cells it crosses, so it costs what it
 /// crosses, not what the map holds. Each cell also remembers whether its
 /// centre is on land, which makes the point-in-land test local too.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Collision and grounding (DESIGN.md section 6): the vessel's hull, a
+/// Collision and grounding (docs/world.md): the vessel's hull, a
 /// rectangle length x beam centred at its pose, against land, boat hulls and
 /// the shallows whose top lies shallower than the vessel's draft. Exact
 /// overlap tests: rectangle edges against coast edges through the coast index

@@ -177,7 +177,7 @@ inline bool lineEllipse(const EllipseView& v, Vec2 d, double& t0, double& t1) {
 /// Exact line-ellipse intersection: the interval [t0, t1] of o + t d inside
 /// the ellipse, or false. Works wherever o lies (inside or outside): the
 /// caller clips the interval to its beam, which handles beams that start or
-/// end inside the shape (seed 3.3.2.4).
+/// end inside the shape (thesis 3.3.2.4).
 inline bool lineEllipse(Vec2 o, Vec2 d, const Ellipse& e, double& t0, double& t1) {
   return lineEllipse(ellipseView(o, e), d, t0, t1);
 }

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The static map (DESIGN.md section 6): land as closed boundaries in the NED
+/// The static map (docs/world.md): land as closed boundaries in the NED
 /// world frame, the map's extent, the coast height and the bathymetry. Loaded
 /// once from a GeoJSON file (land polygons in lon/lat, RFC 7946) or a raster
 /// land/water mask (8-bit PNG with an ESRI world file, lon/lat pixels, no
@@ -43,7 +43,7 @@ struct DepthGrid {
   std::vector<double> depth_m;  ///< nx * ny depths below the surface [m], index ix * ny + iy
 };
 
-/// The land/water raster as loaded (kept for drawing and for the seed's
+/// The land/water raster as loaded (kept for drawing and for the thesis's
 /// pixel-scanning baseline in the benchmark).
 struct RasterMask {
   int width = 0;
@@ -63,7 +63,7 @@ struct MapOptions {
   double uniform_depth_m = 20.0;  ///< depth where no depth grid applies [m]
   double cell_m = 10.0;           ///< fine cell of the coast index [m]
   int block_cells = 8;            ///< cells per block side of the coast index
-  int land_below = 0xCF;          ///< raster: a pixel darker than this grey value is land (the seed's 0xFFCFCFCF)
+  int land_below = 0xCF;          ///< raster: a pixel darker than this grey value is land (the thesis's 0xFFCFCFCF)
 };
 
 /// The static map. Immutable once built; share it as std::shared_ptr<const LandMap>.

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
-/// The world the vessel sails in (DESIGN.md section 6): the static map, the
+/// The world the vessel sails in (docs/world.md): the static map, the
 /// traffic boats and the shallows. Boats and shallows are made from definition
 /// structs and named by value ids that carry a generation, so an id kept
-/// after its object was removed is caught (STYLE.md section 6):
+/// after its object was removed is caught:
 ///
 ///     BoatDef def;  def.length_m = 12;  def.x_m = 100;
 ///     BoatId id = world.addBoat(def);
@@ -76,7 +76,7 @@ struct Boat {
   double topElevation() const { return state.heave_m + def.height_m; }
 };
 
-/// The heptagon hull (seed 3.3.2.3: "boats have seven vertices") in the body
+/// The heptagon hull (thesis 3.3.2.3: "boats have seven vertices") in the body
 /// frame (x forward, y starboard): bow point (L/2, 0), shoulders (L/6, +-W/2),
 /// quarters (-L/3, +-W/2), transom corners (-L/2, +-0.4 W). Convex.
 std::array<Vec2, 7> heptagonHull(double length_m, double width_m);
@@ -160,8 +160,8 @@ class World {
 
   /// Moves every boat straight on for dt_s; a boat whose bow or shoulders
   /// would reach land or leave the map turns by 180 deg instead and keeps its
-  /// speed (seed 3.3.2.2). Then each boat's heave follows the wave elevation
-  /// at its position. The traffic stage of the tick (DESIGN.md section 2).
+  /// speed (thesis 3.3.2.2). Then each boat's heave follows the wave elevation
+  /// at its position. The traffic stage of the tick (docs/architecture.md).
   void stepTraffic(const WaveState& waves, double dt_s);
 
  private:

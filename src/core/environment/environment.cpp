@@ -68,7 +68,7 @@ VelocityNed sampleField(const VectorFieldParams& p, const std::vector<Arrow>& ar
   const int c1 = std::min(c0 + 1, p.cols - 1);
   const int corners[4] = {r0 * p.cols + c0, r0 * p.cols + c1, r1 * p.cols + c0, r1 * p.cols + c1};
 
-  // inverse-distance weighting of the velocity vectors (seed eq. 3.19 on vectors)
+  // inverse-distance weighting of the velocity vectors (thesis eq. 3.19 on vectors)
   double sum_w = 0.0, vn = 0.0, ve = 0.0;
   for (int k = 0; k < 4; ++k) {
     if (k > 0 && corners[k] == corners[k - 1]) continue;  // degenerate grid with one row/column

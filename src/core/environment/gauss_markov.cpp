@@ -14,7 +14,7 @@ double stepGaussMarkov(const GaussMarkovParams& p, double v, double h_s, Rng& rn
     return w >= p.max ? 0.0 : w;
   }
   double next = v + increment;
-  // the seed's limiter: a step that leaves the band is taken backwards
+  // the thesis's limiter: a step that leaves the band is taken backwards
   if (next > p.max || next < p.min) next = v - increment;
   // a step larger than the band itself could still leave it: clamp as a last resort
   if (next > p.max) next = p.max;

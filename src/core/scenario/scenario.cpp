@@ -23,7 +23,7 @@
 #include "scenario/yaml_reader.hpp"
 
 // The scenario schema (docs/scenarios.md documents every key). Units are in
-// the key names and converted to SI here, once (STYLE.md 9).
+// the key names and converted to SI here, once (docs/architecture.md, "Frames and units").
 
 namespace asvsim {
 
@@ -364,7 +364,7 @@ HullParams presetHull(Model model) {
     // = 80 / 1026 / (2 * 0.4 * 0.25 * 2.0) = 0.195 m with the 25 kg payload
     return {2.0, 1.08, 0.195};
   }
-  // hydronet: the seed's 1.991 m x 1.164 m catamaran (seed 2.1)
+  // hydronet: the thesis's 1.991 m x 1.164 m catamaran (thesis 2.1)
   return {1.991, 1.164, 0.3};
 }
 

@@ -43,7 +43,7 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     if (record) s.laser_pending.push_back(s.laser);
   }
   if (p.sonar && now_ns >= s.sonar_next_ns && !faults.sonar.dropout) {
-    // a ping listens for its two-way travel time; the next one starts after it (seed chapter 4.5);
+    // a ping listens for its two-way travel time; the next one starts after it (thesis chapter 4.5);
     // a frozen head repeats its last ping and leaves the matrix as it was
     if (!faults.sonar.frozen || s.sonar_pings == 0) s.sonar_ping = pingSonar(*p.sonar, world, pose, s.sonar);
     ++s.sonar_pings;

@@ -121,7 +121,7 @@ namespace {
 void waveResponse(const WaveState& waves, VesselState& s) {
   double gx = 0.0, gy = 0.0;
   waveSlope(waves, s.x_m, s.y_m, gx, gy);
-  // slope along the body axes; the hull lies on the surface (seed 3.3.2.2)
+  // slope along the body axes; the hull lies on the surface (thesis 3.3.2.2)
   const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
   const double slope_fwd = c * gx + sn * gy;
   const double slope_stbd = -sn * gx + c * gy;

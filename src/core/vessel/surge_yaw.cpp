@@ -14,7 +14,7 @@ BodyVelocity surgeYawAccelerations(const SurgeYawParams& p, const BodyVelocity& 
 
   const double surge_force = p.Xu * u + p.Xuu * u * au + p.Xuuu * u * au * au + p.Xuuuu * u * au * au * au +
                              p.Knn * (tL + tR) + p.Xu2d2 * u * u * d * d;
-  // the seed's yaw equation plus the differential-thrust term (DESIGN.md section 4):
+  // the thesis's yaw equation plus the differential-thrust term (docs/models.md):
   // a stronger left propeller pushes the bow to starboard (r > 0)
   const double yaw_moment = p.Krr * r + p.Kr * std::abs(r) * r + p.Kud * u * d + p.Kdiff * (tL - tR);
   return {surge_force / p.mass_kg, 0.0, yaw_moment / p.Iz};

@@ -3,7 +3,7 @@
 /// CAN frame layout of the hybrid configuration (pure codec, no Qt): the
 /// motor command frame the vessel's navigation puts on the bus (rudder angle,
 /// left and right propeller rpm) and the state frames the vessel's Manager
-/// reads back (seed 3.3.1). Signals are byte aligned integers with a scale and
+/// reads back (thesis 3.3.1). Signals are byte aligned integers with a scale and
 /// an offset, little (Intel) or big (Motorola) endian; the default layout is
 /// docs/can.md and docs/asvsim.dbc, and a YAML file (--can-config) overrides it.
 
@@ -54,7 +54,7 @@ struct CanLayout {
   double command_timeout_s = 0.5;  ///< commands older than this (simulated time) stop the motors
   std::size_t vessel = 0;          ///< the vessel on the bus
   /// State frames per second of simulated time (0: after every control
-  /// period). 20 Hz, the seed's control rate, also when ArduPilot's lock-step
+  /// period). 20 Hz, the thesis's control rate, also when ArduPilot's lock-step
   /// makes the control period 1/1200 s.
   double state_hz = 20.0;
   std::vector<const FrameLayout*> outgoing() const { return {&position, &motion, &attitude}; }

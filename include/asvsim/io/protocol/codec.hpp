@@ -117,7 +117,7 @@ struct MoveToParamFields {
   }
 };
 
-/// `move_to`: the seed's moveTo (3.3.2.2, 3.3.2.8) for a vessel's navigation.
+/// `move_to`: the thesis's moveTo (3.3.2.2, 3.3.2.8) for a vessel's navigation.
 struct MoveToMsg {
   std::size_t vessel = 0;
   MoveToMode mode = MoveToMode::kWaypoint;

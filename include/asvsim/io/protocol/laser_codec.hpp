@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The seed's laser data protocol (seed 3.3.2.9, "Laser data communication
+/// The thesis's laser data protocol (thesis 3.3.2.9, "Laser data communication
 /// thread"): the handshake between the simulator and an obstacle-avoidance
 /// (OA) program, with a byte layout of our own where the seed gives none.
 /// docs/protocol.md section 10 documents every byte. Pure code, no Qt and no
@@ -45,7 +45,7 @@ enum class LaserError : std::uint32_t {
   kNoScanYet = 3,       ///< data asked before the first scan: the connection stays open
 };
 
-/// The seed's Laser_Params struct, field for field (C layout: 10 fields of
+/// The thesis's Laser_Params struct, field for field (C layout: 10 fields of
 /// 4 bytes, int32 or float32, no padding: 40 bytes).
 struct LaserParamsWire {
   std::int32_t num_laser_data = 1081;

@@ -8,7 +8,7 @@
 /// the CPU allows (fast), or when the controlling client asks (lockstep).
 ///
 /// Shape for what comes next: listeners are a list of endpoints, each with the
-/// protocol it speaks (only `native` so far; the seed's laser protocol gets its
+/// protocol it speaks (only `native` so far; the thesis's laser protocol gets its
 /// own kind); topics come from a registry (available / planned), so laser,
 /// sonar and gps subscriptions slot in when the sensors land.
 
@@ -36,7 +36,7 @@ class ServiceError : public std::runtime_error {
 /// "localhost" or "[::1]"; PORT 0 picks a free port).
 struct ListenAddress {
   enum class Kind { kUnix, kTcp };
-  enum class Protocol { kNative, kLaser };  ///< what the endpoint speaks: the native protocol or the seed's laser protocol
+  enum class Protocol { kNative, kLaser };  ///< what the endpoint speaks: the native protocol or the thesis's laser protocol
   Kind kind = Kind::kUnix;
   Protocol protocol = Protocol::kNative;
   std::string path;        ///< kUnix
@@ -99,7 +99,7 @@ struct ServiceOptions {
   /// NMEA, CAN, ArduPilot adapters (io/service/adapter.hpp), started after the
   /// listeners; one that owns the clock needs ClockMode::kLockstep.
   std::vector<std::shared_ptr<Adapter>> adapters;
-  /// Endpoints of the seed's laser protocol (docs/protocol.md section 10);
+  /// Endpoints of the thesis's laser protocol (docs/protocol.md section 10);
   /// empty: unix:RUN_DIR/laser.sock when a vessel carries a laser.
   std::vector<ListenAddress> laser_listen;
   NavMode nav = NavMode::kScenario;
@@ -125,7 +125,7 @@ class RunningStats {
   double mean_ = 0.0, m2_ = 0.0, min_ = 0.0, max_ = 0.0;
 };
 
-/// Control-period timing as the seed's chapter 4 reports it.
+/// Control-period timing as the thesis chapter 4 reports it.
 struct TimingReport {
   RunningStats period_ms;    ///< wall time between consecutive tick starts [ms]
   RunningStats lateness_ms;  ///< tick start minus its deadline [ms] (realtime)
