@@ -7,7 +7,9 @@ target_include_directories(asvsim_core PUBLIC "${PROJECT_SOURCE_DIR}/include"
 target_include_directories(asvsim_core SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(asvsim_core PUBLIC Eigen3::Eigen
                                   PRIVATE ${GeographicLib_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json PNG::PNG asvsim_warnings)
-target_compile_definitions(asvsim_core PRIVATE ASVSIM_SOURCE_DATA_DIR="${ASVSIM_SOURCE_DATA_DIR}")
+# only data_dir.cpp knows the source tree (so the other objects do not depend on where it is)
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/core/core/data_dir.cpp" PROPERTIES
+                            COMPILE_DEFINITIONS ASVSIM_SOURCE_DATA_DIR="${ASVSIM_SOURCE_DATA_DIR}")
 
 # io: recorders and Qt-free protocol codecs; every .cpp below src/io except the
 # Qt transports in src/io/service and the adapters' *_adapter.cpp (their own libraries below).
