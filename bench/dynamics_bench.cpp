@@ -70,9 +70,10 @@ void hourOf42WithCsv(benchmark::State& st) {
   const std::string path = (std::filesystem::temp_directory_path() / "asvsim_bench_timeseries.csv").string();
   for (auto _ : st) {
     CsvTimeseriesWriter writer(path);
-    RunCallbacks cb;
-    cb.on_sample = [&](std::size_t, const Sample& s) { writer.write(s); };
-    const RunSummary r = runScenario(sc, cb);
+    FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+      for (const Sample& s : out.samples) writer.write(s);
+    });
+    const RunSummary r = runScenario(sc, {&cb});
     writer.flush();
     benchmark::DoNotOptimize(r.state_hash);
   }

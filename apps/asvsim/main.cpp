@@ -18,8 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "asvsim/io/recorder.hpp"
-#include "asvsim/io/sensor_recorder.hpp"
-#include "asvsim/io/track_plot.hpp"
+#include "asvsim/io/run_recorder.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
@@ -44,11 +43,6 @@ struct RunArgs {
   std::vector<std::string> record;  ///< laser, sonar
   bool quiet = false;
 };
-
-std::string timeseriesName(std::size_t vessel, const std::string& name) {
-  if (vessel == 0) return "timeseries.csv";
-  return "timeseries_" + std::to_string(vessel) + "_" + name + ".csv";
-}
 
 int runCommand(const RunArgs& args) {
   asvsim::Scenario scenario;
@@ -78,50 +72,15 @@ int runCommand(const RunArgs& args) {
   }
 
   try {
-    std::vector<std::unique_ptr<asvsim::CsvTimeseriesWriter>> writers;
-    if (scenario.outputs.timeseries) {
-      for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
-        const std::string path = (fs::path(args.out) / timeseriesName(i, scenario.vessels[i].params.name)).string();
-        writers.push_back(std::make_unique<asvsim::CsvTimeseriesWriter>(path));
-      }
-    }
-
-    std::unique_ptr<asvsim::JsonLinesWriter> laser_out, sonar_out;
-    if (scenario.outputs.record_laser) laser_out = std::make_unique<asvsim::JsonLinesWriter>((fs::path(args.out) / "laser.jsonl").string());
-    if (scenario.outputs.record_sonar) sonar_out = std::make_unique<asvsim::JsonLinesWriter>((fs::path(args.out) / "sonar.jsonl").string());
-
-    // the track for the plot: one point a second
-    std::vector<std::vector<asvsim::Vec2>> tracks(scenario.vessels.size());
+    asvsim::RunRecorder recorder(scenario, args.out);
 
     // a progress line on stderr once the run has lasted a second, refreshed twice a second
-    double last_track_t = 0.0;
     const auto start = std::chrono::steady_clock::now();
     auto last_print = start;
     bool printed = false;
-    asvsim::RunCallbacks callbacks;
-    callbacks.on_sample = [&](std::size_t i, const asvsim::Sample& s) {
-      if (!writers.empty()) writers[i]->write(s);
-      if (tracks[i].empty() || s.t_s - last_track_t >= 1.0 - 1e-9 || i != 0) {
-        if (i == 0) last_track_t = s.t_s;
-        if (tracks[i].empty() || tracks[i].back().x != s.x_m || tracks[i].back().y != s.y_m) tracks[i].push_back({s.x_m, s.y_m});
-      }
-    };
-    auto vesselName = [&](std::size_t i) { return scenario.vessels[i].params.name; };
-    if (laser_out) {
-      callbacks.on_laser = [&](std::size_t i, const asvsim::LaserScan& scan) {
-        laser_out->writeLine(asvsim::laserScanJson(vesselName(i), scan));
-      };
-    }
-    if (sonar_out) {
-      callbacks.on_sonar_ping = [&](std::size_t i, double t_s, const asvsim::SonarPing& ping) {
-        sonar_out->writeLine(asvsim::sonarPingJson(vesselName(i), t_s, ping));
-      };
-      callbacks.on_sonar_sweep = [&](std::size_t i, double t_s, const std::vector<std::uint8_t>& m) {
-        if (scenario.vessels[i].sensors.sonar) sonar_out->writeLine(asvsim::sonarSweepJson(vesselName(i), t_s, *scenario.vessels[i].sensors.sonar, m));
-      };
-    }
+    asvsim::RunControl control;
     if (!args.quiet) {
-      callbacks.on_progress = [&](double t_s, double duration_s) {
+      control.on_progress = [&](double t_s, double duration_s) {
         const auto now = std::chrono::steady_clock::now();
         const double wall = std::chrono::duration<double>(now - start).count();
         if (wall < 1.0 || std::chrono::duration<double>(now - last_print).count() < 0.5) return;
@@ -134,32 +93,10 @@ int runCommand(const RunArgs& args) {
         std::fflush(stderr);
       };
     }
-
-    if (scenario.outputs.track_plot) {
-      callbacks.on_finish = [&](const asvsim::ScenarioRun& run) {
-        asvsim::TrackPlotInput plot;
-        plot.model = &run.model();
-        plot.state = &run.state();
-        plot.tracks = tracks;
-        for (const asvsim::VesselConfig& v : scenario.vessels) {
-          std::vector<asvsim::Vec2> goals;
-          for (const asvsim::MoveTo& m : v.control.mission) {
-            const asvsim::PointNed p = asvsim::resolveWaypoint(m.wp2, &run.model().georef);
-            goals.push_back({p.x_m, p.y_m});
-          }
-          plot.waypoints.push_back(std::move(goals));
-        }
-        asvsim::writeTrackPlot((fs::path(args.out) / "track.png").string(), plot);
-      };
-    }
-
-    callbacks.should_stop = [] { return g_run_stop.load(std::memory_order_relaxed); };
+    control.should_stop = [] { return g_run_stop.load(std::memory_order_relaxed); };
     std::signal(SIGINT, onRunSignal);
     std::signal(SIGTERM, onRunSignal);
-    const asvsim::RunSummary summary = asvsim::runScenario(scenario, callbacks);
-    for (auto& w : writers) w->flush();
-    if (laser_out) laser_out->flush();
-    if (sonar_out) sonar_out->flush();
+    const asvsim::RunSummary summary = asvsim::runScenario(scenario, {&recorder}, control);
     if (printed) std::fprintf(stderr, "\n");
     if (scenario.outputs.summary) {
       asvsim::writeFileAtomically((fs::path(args.out) / "summary.json").string(), asvsim::summaryToJson(summary));

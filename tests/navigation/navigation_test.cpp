@@ -311,9 +311,10 @@ TEST(Navigation, RespectsTheMissionsMaximumYawRate) {
   m.params->max_yaw_rate_radps = degToRad(4.0);
   sc.vessels[0].control.mission = {m};
   double max_rate = 0.0;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) { max_rate = std::max(max_rate, std::abs(s.r_dps)); };
-  runScenario(sc, cb);
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) max_rate = std::max(max_rate, std::abs(s.r_dps));
+  });
+  runScenario(sc, {&cb});
   EXPECT_LT(max_rate, 4.0 * 1.1);
   EXPECT_GT(max_rate, 4.0 * 0.8);
 }

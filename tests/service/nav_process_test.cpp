@@ -56,12 +56,13 @@ struct Reference {
 };
 Reference inProcess() {
   Reference r;
-  RunCallbacks cb;
-  cb.on_sample = [&r](std::size_t, const Sample& s) {
-    r.track.add({{"x_m", s.x_m}, {"y_m", s.y_m}, {"t_s", s.t_s}, {"sog_mps", s.sog_mps}, {"course_deg", s.course_deg},
-                 {"nl_rpm", s.nl_rpm}, {"nr_rpm", s.nr_rpm}});
-  };
-  r.summary = runScenario(loadScenario(kWaypointScenario), cb);
+  FunctionObserver cb([&r](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) {
+      r.track.add({{"x_m", s.x_m}, {"y_m", s.y_m}, {"t_s", s.t_s}, {"sog_mps", s.sog_mps}, {"course_deg", s.course_deg},
+                   {"nl_rpm", s.nl_rpm}, {"nr_rpm", s.nr_rpm}});
+    }
+  });
+  r.summary = runScenario(loadScenario(kWaypointScenario), {&cb});
   return r;
 }
 

@@ -50,16 +50,17 @@ TEST(Faults, RudderJammedAt10DegTurnsTheVesselWhileTheAutopilotCommandsStraight)
   f.angle_rad = degToRad(10.0);
   sc.faults.push_back(f);
   double max_err_during = 0.0, rudder_min = 90.0, rudder_max = -90.0, err_end = 0.0;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) {
-    if (s.t_s > 10.1 && s.t_s < 39.9) {
-      max_err_during = std::max(max_err_during, headingErrorDeg(s));
-      rudder_min = std::min(rudder_min, s.rudder_deg);
-      rudder_max = std::max(rudder_max, s.rudder_deg);
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) {
+      if (s.t_s > 10.1 && s.t_s < 39.9) {
+        max_err_during = std::max(max_err_during, headingErrorDeg(s));
+        rudder_min = std::min(rudder_min, s.rudder_deg);
+        rudder_max = std::max(rudder_max, s.rudder_deg);
+      }
+      err_end = headingErrorDeg(s);
     }
-    err_end = headingErrorDeg(s);
-  };
-  const RunSummary r = runScenario(sc, cb);
+  });
+  const RunSummary r = runScenario(sc, {&cb});
   // the rudder stayed at 10 deg: the vessel turned to starboard, far off the set heading
   EXPECT_NEAR(rudder_min, 10.0, 1e-9);
   EXPECT_NEAR(rudder_max, 10.0, 1e-9);
@@ -85,12 +86,13 @@ TEST(Faults, RudderJammedWithoutAnAngleStaysWhereItWas) {
   sc.vessels[0].control.direct = {{0.0, {degToRad(5.0), 500.0, 500.0}}, {8.0, {degToRad(-20.0), 500.0, 500.0}}};
   sc.faults.push_back(fault(FaultKind::kRudderJammed, 5.0, 10.0));
   double rudder_at_10 = 0.0, rudder_at_19 = 0.0;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) {
-    if (std::abs(s.t_s - 10.0) < 1e-6) rudder_at_10 = s.rudder_deg;
-    if (std::abs(s.t_s - 19.0) < 1e-6) rudder_at_19 = s.rudder_deg;
-  };
-  const RunSummary r = runScenario(sc, cb);
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) {
+      if (std::abs(s.t_s - 10.0) < 1e-6) rudder_at_10 = s.rudder_deg;
+      if (std::abs(s.t_s - 19.0) < 1e-6) rudder_at_19 = s.rudder_deg;
+    }
+  });
+  const RunSummary r = runScenario(sc, {&cb});
   EXPECT_NEAR(rudder_at_10, 5.0, 1e-9);   // jammed at 5 though -20 is commanded
   EXPECT_NEAR(rudder_at_19, -20.0, 1e-9);  // free at 15 s
   EXPECT_EQ(faultEvents(r.events).front().other, "rudder_jammed at 5 deg");
@@ -103,13 +105,14 @@ TEST(Faults, PropellerLostGivesNoThrustAndTheVesselTurnsTowardIt) {
   f.propeller = FaultPropeller::kLeft;
   sc.faults.push_back(f);
   Sample at9, at19, at29;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) {
-    if (std::abs(s.t_s - 9.0) < 1e-6) at9 = s;
-    if (std::abs(s.t_s - 19.0) < 1e-6) at19 = s;
-    if (std::abs(s.t_s - 29.0) < 1e-6) at29 = s;
-  };
-  const RunSummary r = runScenario(sc, cb);
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) {
+      if (std::abs(s.t_s - 9.0) < 1e-6) at9 = s;
+      if (std::abs(s.t_s - 19.0) < 1e-6) at19 = s;
+      if (std::abs(s.t_s - 29.0) < 1e-6) at29 = s;
+    }
+  });
+  const RunSummary r = runScenario(sc, {&cb});
   EXPECT_NEAR(at9.heading_deg, 0.0, 1e-9);
   EXPECT_EQ(at19.nl_rpm, 0.0);
   EXPECT_DOUBLE_EQ(at19.nr_rpm, 600.0);

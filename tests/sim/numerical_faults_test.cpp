@@ -43,16 +43,17 @@ TEST(BadCommand, NanFromTheControllerIsRejectedAndTheLastValidCommandHeld) {
                                   {6.0, {kInf, 500.0, 500.0}}};
   bool all_finite = true;
   double nl_min = 1e9, nl_max = -1e9, rudder_max = 0.0;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) {
-    all_finite = all_finite && finiteSample(s);
-    if (s.t_s > 0.5) {
-      nl_min = std::min(nl_min, s.nl_rpm);
-      nl_max = std::max(nl_max, s.nl_rpm);
-      rudder_max = std::max(rudder_max, std::abs(s.rudder_deg));
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) {
+      all_finite = all_finite && finiteSample(s);
+      if (s.t_s > 0.5) {
+        nl_min = std::min(nl_min, s.nl_rpm);
+        nl_max = std::max(nl_max, s.nl_rpm);
+        rudder_max = std::max(rudder_max, std::abs(s.rudder_deg));
+      }
     }
-  };
-  const RunSummary r = runScenario(sc, cb);
+  });
+  const RunSummary r = runScenario(sc, {&cb});
   EXPECT_TRUE(all_finite);
   // the propeller never left 500 rpm and the rudder never moved
   EXPECT_DOUBLE_EQ(nl_min, 500.0);
@@ -119,10 +120,11 @@ Scenario unstableScenario() {
 TEST(BlowUp, AnUnstableModelStopsTheRunNamingVesselTimeAndField) {
   const Scenario sc = unstableScenario();
   bool all_finite = true;
-  RunCallbacks cb;
-  cb.on_sample = [&](std::size_t, const Sample& s) { all_finite = all_finite && finiteSample(s); };
+  FunctionObserver cb([&](const ScenarioRun&, const StepOutputs& out) {
+    for (const Sample& s : out.samples) all_finite = all_finite && finiteSample(s);
+  });
   try {
-    runScenario(sc, cb);
+    runScenario(sc, {&cb});
     FAIL() << "expected a NumericalError";
   } catch (const NumericalError& e) {
     const std::string what = e.what();

@@ -47,19 +47,48 @@ struct SensorSuiteState {
   SimTimeNs depth_next_ns = 0;
   std::uint64_t depth_readings = 0;    ///< depths read
   Rng laser_rng, gps_rng, compass_rng, depth_rng;  ///< noise streams, one per sensor
-  /// Readings taken since the last drain, kept only when recording is on
-  /// (a laser at 40 Hz scans twice per 50 ms control period).
-  std::vector<LaserScan> laser_pending;
-  struct TimedPing {
-    SimTimeNs t_ns = 0;  ///< when the ping was sent
-    SonarPing ping;
-  };
-  std::vector<TimedPing> sonar_pending;
-  struct TimedSweep {
-    SimTimeNs t_ns = 0;  ///< when the sweep's last ping was sent
-    std::vector<std::uint8_t> matrix;  ///< scanlines x bins
-  };
-  std::vector<TimedSweep> sweeps_pending;  ///< sweeps completed
+};
+
+/// Readings kept for the period's outputs (sim/outputs.hpp `StepOutputs`):
+/// stepSensors appends to them when it is handed a SensorRecords; nothing
+/// in SimState holds them, so reading them never touches the simulation.
+struct LaserScanRecord {
+  std::size_t vessel = 0;
+  LaserScan scan;  ///< scan.stamp_ns is when it was taken
+};
+struct SonarPingRecord {
+  std::size_t vessel = 0;
+  SimTimeNs t_ns = 0;  ///< when the ping was sent
+  SonarPing ping;
+};
+struct SonarSweepRecord {
+  std::size_t vessel = 0;
+  SimTimeNs t_ns = 0;                ///< when the sweep's last ping was sent
+  std::vector<std::uint8_t> matrix;  ///< scanlines x bins
+};
+struct GpsFixRecord {
+  std::size_t vessel = 0;
+  SimTimeNs t_ns = 0;  ///< when the fix was taken
+  GpsFix fix;
+};
+
+/// The sensor part of a period's outputs. Laser scans and sonar pings are
+/// large: they are kept only when asked for (`laser`, `sonar`); every GPS fix
+/// is kept.
+struct SensorRecords {
+  bool laser = false;  ///< keep every laser scan
+  bool sonar = false;  ///< keep every sonar ping and completed sweep
+  std::vector<LaserScanRecord> laser_scans;  ///< in time order, all vessels
+  std::vector<SonarPingRecord> sonar_pings;
+  std::vector<SonarSweepRecord> sonar_sweeps;
+  std::vector<GpsFixRecord> gps_fixes;
+  /// Empties the lists (keeping their memory); the choices stay.
+  void clear() {
+    laser_scans.clear();
+    sonar_pings.clear();
+    sonar_sweeps.clear();
+    gps_fixes.clear();
+  }
 };
 
 /// Injected failures of one vessel's sensors at one step (sim/faults.hpp
@@ -79,10 +108,11 @@ struct SensorFaults {
 /// Fresh state: noise streams from the seed (one stream per vessel and sensor).
 SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t seed, std::size_t vessel_index);
 
-/// Takes every reading that is due at `now_ns`. With `record`, readings are
-/// also queued in the *_pending vectors for a recorder to drain. `faults`
-/// are the injected failures in force.
+/// Takes every reading of vessel `vessel` that is due at `now_ns`. With
+/// `records`, the readings taken are also appended there (as its choices
+/// say). `faults` are the injected failures in force.
 void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
-                 const VesselPose& pose, SimTimeNs now_ns, bool record, const SensorFaults& faults = {});
+                 const VesselPose& pose, SimTimeNs now_ns, const SensorFaults& faults = {},
+                 std::size_t vessel = 0, SensorRecords* records = nullptr);
 
 }  // namespace asvsim

@@ -14,6 +14,7 @@
 #include "asvsim/control/autopilot.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
+#include "asvsim/sim/outputs.hpp"
 #include "asvsim/sim/sample.hpp"
 #include "asvsim/sim/simulation.hpp"
 #include "asvsim/sim/world_edit.hpp"
@@ -61,11 +62,13 @@ class ScenarioRun {
 
   /// Puts this run back to `initial` (a copy of it taken at its start): the
   /// model (so run-time world and environment edits are undone), the state,
-  /// fresh clones of the controllers, the control-period count and the
-  /// command overrides.
+  /// fresh clones of the controllers, the control-period count, the command
+  /// overrides and the outputs (`initial`'s period-0 outputs). The output
+  /// options stay this run's.
   void resetTo(const ScenarioRun& initial);
 
   /// Runs the controllers, then the physics steps of one control period.
+  /// outputs() is cleared first and holds this period's outputs afterwards.
   void stepControlPeriod();
   bool done() const { return state_.t_ns >= end_ns_; }
 
@@ -85,14 +88,16 @@ class ScenarioRun {
     controllers_.at(vessel) = std::move(controller);
   }
 
-  /// Queue every laser scan / sonar ping and sweep in SimState::sensors for a
-  /// reader to drain (SimModel::record_laser / record_sonar).
-  void setRecording(bool laser, bool sonar) {
-    model_.record_laser = laser;
-    model_.record_sonar = sonar;
-  }
+  /// The outputs of the last control period (after construction or a
+  /// reset: period 0, the initial readings and samples).
+  const StepOutputs& outputs() const { return outputs_; }
+  /// Which outputs the periods keep from the next one on (the scenario's
+  /// `outputs.record_laser`/`record_sonar` at first, samples on).
+  void setOutputOptions(const OutputOptions& options);
+  const OutputOptions& outputOptions() const { return options_; }
 
-  /// The current sample of a vessel.
+  /// The sample of a vessel now, computed afresh (outputs().samples holds the
+  /// period's, computed once).
   Sample sample(std::size_t vessel) const;
 
   /// An external controller (a service client) takes a vessel over: from the
@@ -101,16 +106,20 @@ class ScenarioRun {
   void setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command);
   const std::optional<ActuatorCommand>& commandOverride(std::size_t vessel) const { return overrides_[vessel]; }
 
+  /// Model edits at run time. The model is fixed between edits; each edit
+  /// that changes it bumps modelRevision() (0 for the scenario's model), so
+  /// a reader that caches something derived from the model can tell.
+  ///
   /// A fault injected at run time (the service's `inject_fault`), appended to
   /// the model's faults: it starts at the first physics step at or after its
   /// t_s and is logged like the scenario's (fault_start, fault_end). Throws
   /// std::invalid_argument beyond kMaxFaults or for a vessel the run lacks.
   void addFault(const FaultDef& fault);
-
-  /// World edits at run time (sim/world_edit.hpp); on error nothing changes.
-  std::optional<WorldEditError> applyCurrentEdit(const FieldEdit& e) { return asvsim::applyCurrentEdit(model_, state_, e); }
-  std::optional<WorldEditError> applyWindEdit(const FieldEdit& e) { return asvsim::applyWindEdit(model_, state_, e); }
-  std::optional<WorldEditError> applyWaveEdit(const WaveEdit& e) { return asvsim::applyWaveEdit(model_, state_, e); }
+  /// Current, wind and wave edits (sim/world_edit.hpp); on error nothing changes.
+  std::optional<WorldEditError> applyCurrentEdit(const FieldEdit& e) { return edited(asvsim::applyCurrentEdit(model_, state_, e)); }
+  std::optional<WorldEditError> applyWindEdit(const FieldEdit& e) { return edited(asvsim::applyWindEdit(model_, state_, e)); }
+  std::optional<WorldEditError> applyWaveEdit(const WaveEdit& e) { return edited(asvsim::applyWaveEdit(model_, state_, e)); }
+  std::uint64_t modelRevision() const { return model_revision_; }
 
  private:
   SimModel model_;
@@ -119,27 +128,39 @@ class ScenarioRun {
   SimTimeNs end_ns_ = 0;
   std::uint64_t control_periods_ = 0;
   std::vector<std::optional<ActuatorCommand>> overrides_;  ///< per vessel, written by setCommandOverride
+  OutputOptions options_;       ///< written by setOutputOptions
+  StepOutputs outputs_;         ///< the last period's, written by stepControlPeriod
+  std::uint64_t model_revision_ = 0;  ///< model edits so far
+
+  void fillOutputs(std::size_t first_event);
+  std::optional<WorldEditError> edited(std::optional<WorldEditError> err) {
+    if (!err) ++model_revision_;
+    return err;
+  }
 };
 
-struct RunCallbacks {
-  /// Called for every vessel at t = 0 and after every control period.
-  std::function<void(std::size_t vessel, const Sample&)> on_sample;
-  /// Called for every laser scan, sonar ping and completed sonar sweep (the
-  /// matrix, scanlines x bins) when the scenario records them.
-  std::function<void(std::size_t vessel, const LaserScan&)> on_laser;
-  std::function<void(std::size_t vessel, double t_s, const SonarPing&)> on_sonar_ping;
-  std::function<void(std::size_t vessel, double t_s, const std::vector<std::uint8_t>&)> on_sonar_sweep;
-  /// Called after every control period with the run (metrics that need the world).
-  std::function<void(const ScenarioRun&)> on_period;
+/// An observer made of a function, for small readers (tests, tools).
+class FunctionObserver : public OutputObserver {
+ public:
+  using Fn = std::function<void(const ScenarioRun&, const StepOutputs&)>;
+  explicit FunctionObserver(Fn fn) : fn_(std::move(fn)) {}
+  void onOutputs(const ScenarioRun& run, const StepOutputs& outputs) override { fn_(run, outputs); }
+
+ private:
+  Fn fn_;
+};
+
+/// What a headless run is told besides its observers.
+struct RunControl {
   /// Returning true stops the run early (the summary then covers the time run so far).
   std::function<bool()> should_stop;
-  /// Called once at the end with the finished run (final world, events).
-  std::function<void(const ScenarioRun&)> on_finish;
   /// Called now and then with the simulated time (for progress displays).
   std::function<void(double t_s, double duration_s)> on_progress;
 };
 
-/// Runs a scenario to its end as fast as the CPU allows.
-RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks = {});
+/// Runs a scenario to its end as fast as the CPU allows. Each observer gets
+/// the initial outputs, every period's outputs and the finished run.
+RunSummary runScenario(const Scenario& scenario, const std::vector<OutputObserver*>& observers = {},
+                       const RunControl& control = {});
 
 }  // namespace asvsim

@@ -33,8 +33,6 @@ struct SimModel {
   std::shared_ptr<const LandMap> map;       ///< land, depth and georeference of the world (never null)
   std::vector<VesselParams> vessels;
   std::vector<SensorSuiteParams> sensors;   ///< one per vessel
-  bool record_laser = false;                ///< queue every laser scan for a recorder
-  bool record_sonar = false;                ///< queue every sonar ping and sweep for a recorder
   std::vector<FaultDef> faults;             ///< injected hardware failures, in scenario order
 };
 
@@ -97,13 +95,17 @@ std::shared_ptr<const LandMap> openSeaMap(const Georef& georef, double half_size
 VesselPose vesselPose(const VesselState& s);
 
 SimModel makeModel(const Scenario& scenario);
-SimState makeInitialState(const SimModel& model, const Scenario& scenario);
+/// The state at t = 0, with the sensors' first readings taken (appended to
+/// `records` when given).
+SimState makeInitialState(const SimModel& model, const Scenario& scenario, SensorRecords* records = nullptr);
 
 /// Advances the state by one physics step. A held command with a NaN or an
 /// infinity is not applied: the last finite one is (motors 0 if none), and a
 /// "bad_command" event is logged once per burst. Throws NumericalError when a
 /// vessel's state is non-finite or past the kBlowUp* bounds after the step.
-void step(const SimModel& model, SimState& state);
+/// The sensor readings taken are appended to `records` when given (the
+/// period's outputs, sim/outputs.hpp).
+void step(const SimModel& model, SimState& state, SensorRecords* records = nullptr);
 
 /// Environment seen by a vessel at its position: current and wind velocities.
 VelocityNed currentAt(const SimModel& model, const SimState& state, double x_m, double y_m);

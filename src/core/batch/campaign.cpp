@@ -205,6 +205,8 @@ std::optional<std::vector<std::string>> runCampaignRun(const CampaignSpec& spec,
     return failed(e.what());
   }
   ScenarioRun& r = *run_opt;
+  // the metrics need the first vessel's laser scans and sonar pings (from t = 0 on), not the samples
+  r.setOutputOptions({.samples = false, .laser = has_laser, .sonar = has_sonar});
   const World& world = r.state().world;
 
   // which boat or shallow a return came from: the one whose outline holds its end point
@@ -248,42 +250,41 @@ std::optional<std::vector<std::string>> runCampaignRun(const CampaignSpec& spec,
     }
   };
 
+  // the metrics read each period's outputs (the first vessel's readings) and the run after it
+  Vec2 prev{r.state().vessels.front().x_m, r.state().vessels.front().y_m};
+  if (track != nullptr) track->push_back(prev);
+  FunctionObserver metrics([&](const ScenarioRun& sim, const StepOutputs& out) {
+    const VesselState& v = sim.state().vessels.front();
+    for (const LaserScanRecord& scan : out.sensors.laser_scans)
+      if (scan.vessel == 0) laserReturns(v, scan.scan);
+    for (const SonarPingRecord& ping : out.sensors.sonar_pings)
+      if (ping.vessel == 0) sonarReturns(v, ping.ping);
+    if (out.period == 0) return;  // the initial readings; the track starts here
+    const Vec2 p{v.x_m, v.y_m};
+    path_m += norm(p - prev);
+    prev = p;
+    energy += (std::pow(std::abs(v.actuators.nL_rpm), 3) + std::pow(std::abs(v.actuators.nR_rpm), 3)) * dt;
+    const double t = sim.timeSeconds();
+    if (t >= next_land_check) {
+      min_land = std::min(min_land, landDistance(*sim.model().map, p, kLandSearchM, scratch));
+      next_land_check = t + 1.0;
+    }
+    if (track != nullptr && t >= next_track) {
+      track->push_back(p);
+      next_track = t + track_interval_s;
+    }
+    std::size_t j = 0;
+    world.forEachBoat([&](const Boat& b, BoatId) {
+      if (j < cpa.size()) cpa[j] = std::min(cpa[j], std::hypot(b.state.x_m - v.x_m, b.state.y_m - v.y_m));
+      ++j;
+    });
+  });
   try {
-    Vec2 prev{r.state().vessels.front().x_m, r.state().vessels.front().y_m};
-    if (track != nullptr) track->push_back(prev);
+    metrics.onOutputs(r, r.outputs());
     while (!r.done()) {
       if (stop != nullptr && stop->load(std::memory_order_relaxed)) return std::nullopt;
       r.stepControlPeriod();
-      const VesselState& v = r.state().vessels.front();
-      const Vec2 p{v.x_m, v.y_m};
-      path_m += norm(p - prev);
-      prev = p;
-      energy += (std::pow(std::abs(v.actuators.nL_rpm), 3) + std::pow(std::abs(v.actuators.nR_rpm), 3)) * dt;
-      const double t = r.timeSeconds();
-      if (t >= next_land_check) {
-        min_land = std::min(min_land, landDistance(*r.model().map, p, kLandSearchM, scratch));
-        next_land_check = t + 1.0;
-      }
-      if (track != nullptr && t >= next_track) {
-        track->push_back(p);
-        next_track = t + track_interval_s;
-      }
-      std::size_t j = 0;
-      world.forEachBoat([&](const Boat& b, BoatId) {
-        if (j < cpa.size()) cpa[j] = std::min(cpa[j], std::hypot(b.state.x_m - v.x_m, b.state.y_m - v.y_m));
-        ++j;
-      });
-      // sensor readings of all vessels are queued while recording; only the first vessel's count here
-      for (std::size_t i = 0; i < r.state().sensors.size(); ++i) {
-        SensorSuiteState& ss = r.mutableState().sensors[i];
-        if (i == 0) {
-          for (const LaserScan& scan : ss.laser_pending) laserReturns(v, scan);
-          for (const auto& ping : ss.sonar_pending) sonarReturns(v, ping.ping);
-        }
-        ss.laser_pending.clear();
-        ss.sonar_pending.clear();
-        ss.sweeps_pending.clear();
-      }
+      metrics.onOutputs(r, r.outputs());
     }
   } catch (const std::exception& e) {
     return failed(e.what());

@@ -27,7 +27,8 @@ SensorSuiteState makeSensorSuiteState(const SensorSuiteParams& p, std::uint64_t 
 }
 
 void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& world, const WaveState& waves,
-                 const VesselPose& pose, SimTimeNs now_ns, bool record, const SensorFaults& faults) {
+                 const VesselPose& pose, SimTimeNs now_ns, const SensorFaults& faults, std::size_t vessel,
+                 SensorRecords* records) {
   if (p.laser && now_ns >= s.laser_next_ns && !faults.laser.dropout) {
     if (faults.laser_no_data) {
       // no return on any beam
@@ -40,7 +41,7 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     s.laser.stamp_ns = now_ns;
     ++s.laser_scans;
     s.laser_next_ns += laserPeriodNs(*p.laser) * ((now_ns - s.laser_next_ns) / laserPeriodNs(*p.laser) + 1);
-    if (record) s.laser_pending.push_back(s.laser);
+    if (records != nullptr && records->laser) records->laser_scans.push_back({vessel, s.laser});
   }
   if (p.sonar && now_ns >= s.sonar_next_ns && !faults.sonar.dropout) {
     // a ping listens for its two-way travel time; the next one starts after it (thesis chapter 4.5);
@@ -48,11 +49,11 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     if (!faults.sonar.frozen || s.sonar_pings == 0) s.sonar_ping = pingSonar(*p.sonar, world, pose, s.sonar);
     ++s.sonar_pings;
     s.sonar_next_ns = now_ns + s.sonar_ping.duration_ns;
-    if (record) {
-      s.sonar_pending.push_back({now_ns, s.sonar_ping});
+    if (records != nullptr && records->sonar) {
+      records->sonar_pings.push_back({vessel, now_ns, s.sonar_ping});
       // the head reverses at either end of the sector: the matrix is then a complete sweep
       const bool sweep_done = s.sonar_ping.line == 0 || s.sonar_ping.line == p.sonar->scanlines - 1;
-      if (sweep_done && s.sonar_pings > 1 && !faults.sonar.frozen) s.sweeps_pending.push_back({now_ns, s.sonar.matrix});
+      if (sweep_done && s.sonar_pings > 1 && !faults.sonar.frozen) records->sonar_sweeps.push_back({vessel, now_ns, s.sonar.matrix});
     }
   }
   if (p.gps && now_ns >= s.gps_next_ns && !faults.gps.dropout) {
@@ -64,6 +65,7 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     s.gps_next_ns = now_ns + periodNs(p.gps->rate_hz);
     s.gps_stamp_ns = now_ns;
     ++s.gps_fixes;
+    if (records != nullptr) records->gps_fixes.push_back({vessel, now_ns, s.gps});
   }
   if (p.compass && now_ns >= s.compass_next_ns && !faults.compass.dropout) {
     if (!faults.compass.frozen || s.compass_readings == 0) {

@@ -25,16 +25,21 @@ std::unique_ptr<Controller> makeController(const ControlConfig& c, const Georef&
 }  // namespace
 
 ScenarioRun::ScenarioRun(const Scenario& scenario)
-    : model_(makeModel(scenario)),
-      state_(makeInitialState(model_, scenario)),
-      end_ns_(secondsToNs(scenario.duration_s)) {
+    : model_(makeModel(scenario)), end_ns_(secondsToNs(scenario.duration_s)) {
+  options_.laser = scenario.outputs.record_laser;
+  options_.sonar = scenario.outputs.record_sonar;
+  outputs_.sensors.laser = options_.laser;
+  outputs_.sensors.sonar = options_.sonar;
+  state_ = makeInitialState(model_, scenario, &outputs_.sensors);
   for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control, model_.georef));
   overrides_.resize(controllers_.size());
+  fillOutputs(0);
 }
 
 ScenarioRun::ScenarioRun(const ScenarioRun& other)
     : model_(other.model_), state_(other.state_), end_ns_(other.end_ns_), control_periods_(other.control_periods_),
-      overrides_(other.overrides_) {
+      overrides_(other.overrides_), options_(other.options_), outputs_(other.outputs_),
+      model_revision_(other.model_revision_) {
   for (const auto& c : other.controllers_) controllers_.push_back(c->clone());
 }
 
@@ -46,9 +51,21 @@ void ScenarioRun::resetTo(const ScenarioRun& initial) {
   end_ns_ = initial.end_ns_;
   control_periods_ = initial.control_periods_;
   overrides_ = initial.overrides_;
+  outputs_ = initial.outputs_;
+  outputs_.sensors.laser = options_.laser;
+  outputs_.sensors.sonar = options_.sonar;
+  ++model_revision_;
+}
+
+void ScenarioRun::setOutputOptions(const OutputOptions& options) {
+  options_ = options;
+  outputs_.sensors.laser = options.laser;
+  outputs_.sensors.sonar = options.sonar;
 }
 
 void ScenarioRun::stepControlPeriod() {
+  outputs_.clear();
+  const std::size_t first_event = state_.events.size();
   const double dt = nsToSeconds(model_.control_period_ns);
   for (std::size_t i = 0; i < controllers_.size(); ++i) {
     if (overrides_[i]) {
@@ -61,8 +78,18 @@ void ScenarioRun::stepControlPeriod() {
     state_.command_sources[i] = "controller";
   }
   const SimTimeNs period_end = state_.t_ns + model_.control_period_ns;
-  while (state_.t_ns < period_end) step(model_, state_);
+  while (state_.t_ns < period_end) step(model_, state_, &outputs_.sensors);
   ++control_periods_;
+  fillOutputs(first_event);
+}
+
+void ScenarioRun::fillOutputs(std::size_t first_event) {
+  outputs_.period = control_periods_;
+  outputs_.t_ns = state_.t_ns;
+  outputs_.events.assign(state_.events.begin() + static_cast<std::ptrdiff_t>(first_event), state_.events.end());
+  if (options_.samples) {
+    for (std::size_t i = 0; i < state_.vessels.size(); ++i) outputs_.samples.push_back(makeSample(model_, state_, i));
+  }
 }
 
 void ScenarioRun::addFault(const FaultDef& fault) {
@@ -71,6 +98,7 @@ void ScenarioRun::addFault(const FaultDef& fault) {
     throw std::invalid_argument("the run holds " + std::to_string(kMaxFaults) + " faults, the most allowed");
   model_.faults.push_back(fault);
   state_.faults.resize(model_.faults.size());
+  ++model_revision_;
 }
 
 void ScenarioRun::setCommandOverride(std::size_t vessel, std::optional<ActuatorCommand> command) {
@@ -79,48 +107,30 @@ void ScenarioRun::setCommandOverride(std::size_t vessel, std::optional<ActuatorC
 
 Sample ScenarioRun::sample(std::size_t vessel) const { return makeSample(model_, state_, vessel); }
 
-RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
+RunSummary runScenario(const Scenario& scenario, const std::vector<OutputObserver*>& observers, const RunControl& control) {
   const auto wall_start = std::chrono::steady_clock::now();
   ScenarioRun run(scenario);
   const double steady_from_s = scenario.duration_s * (1.0 - scenario.outputs.steady_fraction);
   std::vector<SteadyAccumulator> steady(run.state().vessels.size());
 
-  auto emit = [&] {
-    for (std::size_t i = 0; i < run.state().vessels.size(); ++i) {
-      const Sample s = run.sample(i);
-      if (callbacks.on_sample) callbacks.on_sample(i, s);
-      if (s.t_s >= steady_from_s - 1e-9) steady[i].add(s);
+  // the run's own reader (steady-state means), then the caller's, on every period's outputs
+  auto publish = [&] {
+    const StepOutputs& out = run.outputs();
+    for (std::size_t i = 0; i < out.samples.size(); ++i) {
+      if (out.samples[i].t_s >= steady_from_s - 1e-9) steady[i].add(out.samples[i]);
     }
+    for (OutputObserver* o : observers) o->onOutputs(run, out);
   };
-  // recorded sensor readings are queued in the state during the steps; hand them on and clear
-  auto drain = [&] {
-    for (std::size_t i = 0; i < run.state().sensors.size(); ++i) {
-      SensorSuiteState& ss = run.mutableState().sensors[i];
-      if (callbacks.on_laser) for (const LaserScan& scan : ss.laser_pending) callbacks.on_laser(i, scan);
-      if (callbacks.on_sonar_ping) {
-        for (const auto& p : ss.sonar_pending) callbacks.on_sonar_ping(i, nsToSeconds(p.t_ns), p.ping);
-      }
-      if (callbacks.on_sonar_sweep) {
-        for (const auto& w : ss.sweeps_pending) callbacks.on_sonar_sweep(i, nsToSeconds(w.t_ns), w.matrix);
-      }
-      ss.laser_pending.clear();
-      ss.sonar_pending.clear();
-      ss.sweeps_pending.clear();
-    }
-  };
-  emit();
-  drain();
+  publish();
   bool interrupted = false;
   while (!run.done()) {
-    if (callbacks.should_stop && callbacks.should_stop()) {
+    if (control.should_stop && control.should_stop()) {
       interrupted = true;
       break;
     }
     run.stepControlPeriod();
-    emit();
-    drain();
-    if (callbacks.on_period) callbacks.on_period(run);
-    if (callbacks.on_progress && run.controlPeriods() % 2000 == 0) callbacks.on_progress(run.timeSeconds(), scenario.duration_s);
+    publish();
+    if (control.on_progress && run.controlPeriods() % 2000 == 0) control.on_progress(run.timeSeconds(), scenario.duration_s);
   }
 
   RunSummary summary;
@@ -138,14 +148,14 @@ RunSummary runScenario(const Scenario& scenario, const RunCallbacks& callbacks) 
     VesselSummary v;
     v.name = run.model().vessels[i].name;
     v.model = modelName(run.model().vessels[i].dynamics);
-    v.final = run.sample(i);
+    v.final = run.outputs().samples.at(i);
     v.steady = steady[i].result();
     v.laser_scans = run.state().sensors[i].laser_scans;
     v.sonar_pings = run.state().sensors[i].sonar_pings;
     if (const auto* nav = dynamic_cast<const NavigationController*>(run.controller(i))) v.navigation = NavigationSummary{nav->legResults()};
     summary.vessels.push_back(std::move(v));
   }
-  if (callbacks.on_finish) callbacks.on_finish(run);
+  for (OutputObserver* o : observers) o->onFinish(run);
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   summary.realtime_factor = summary.wall_s > 0.0 ? summary.duration_s / summary.wall_s : 0.0;
   return summary;

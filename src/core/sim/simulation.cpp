@@ -45,8 +45,6 @@ SimModel makeModel(const Scenario& scenario) {
     m.vessels.push_back(v.params);
     m.sensors.push_back(v.sensors);
   }
-  m.record_laser = scenario.outputs.record_laser;
-  m.record_sonar = scenario.outputs.record_sonar;
   m.faults = scenario.faults;
   for (const FaultDef& f : m.faults) {
     if (f.vessel >= m.vessels.size()) throw std::invalid_argument("a fault names a vessel the scenario does not have");
@@ -58,7 +56,7 @@ namespace {
 void waveResponse(const WaveState& waves, VesselState& s);
 }  // namespace
 
-SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
+SimState makeInitialState(const SimModel& model, const Scenario& scenario, SensorRecords* records) {
   SimState s;
   s.environment = makeEnvironmentState(model.environment);
   s.world = World(model.map);
@@ -90,8 +88,7 @@ SimState makeInitialState(const SimModel& model, const Scenario& scenario) {
     vs.ve_mps = d.dy;
     waveResponse(s.environment.waves, vs);
     s.sensors.push_back(makeSensorSuiteState(model.sensors[i], model.environment.seed, i));
-    stepSensors(model.sensors[i], s.sensors.back(), s.world, s.environment.waves, vesselPose(vs), 0,
-                model.record_laser || model.record_sonar);
+    stepSensors(model.sensors[i], s.sensors.back(), s.world, s.environment.waves, vesselPose(vs), 0, {}, i, records);
   }
   s.world.stepTraffic(s.environment.waves, 0.0);
   return s;
@@ -328,7 +325,7 @@ SensorFaults sensorFaults(const SimModel& model, const SimState& state, std::siz
 
 }  // namespace
 
-void step(const SimModel& model, SimState& state) {
+void step(const SimModel& model, SimState& state, SensorRecords* records) {
   const double dt = nsToSeconds(model.physics_step_ns);
   const SimTimeNs t_next = state.t_ns + model.physics_step_ns;
   const double t_next_s = nsToSeconds(t_next);
@@ -374,8 +371,8 @@ void step(const SimModel& model, SimState& state) {
     VesselState& s = state.vessels[i];
     if (!s.stopped) checkContacts(model.vessels[i], i, t_next_s, state.world, s, state.events);
     const SensorFaults faults = model.faults.empty() ? SensorFaults{} : sensorFaults(model, state, i);
-    stepSensors(model.sensors[i], state.sensors[i], state.world, state.environment.waves, vesselPose(s), t_next,
-                model.record_laser || model.record_sonar, faults);
+    stepSensors(model.sensors[i], state.sensors[i], state.world, state.environment.waves, vesselPose(s), t_next, faults,
+                i, records);
   }
   state.t_ns = t_next;
   ++state.steps;

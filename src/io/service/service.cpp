@@ -233,17 +233,17 @@ class Server : private AdapterHost {
   Server(const Scenario& scenario, const ServiceOptions& options)
       : scenario_(scenario), opt_(options), run_(withDuration(scenario, options)) {
     drivers_.resize(run_.state().vessels.size());
-    gps_fixes_seen_.resize(run_.state().vessels.size());
     bool any_laser = false, any_sonar = false;
     for (std::size_t v = 0; v < run_.model().sensors.size(); ++v) {
       const SensorSuiteParams& sp = run_.model().sensors[v];
       if (sp.laser && !laser_vessel_) laser_vessel_ = v;
       any_laser = any_laser || sp.laser.has_value();
       any_sonar = any_sonar || sp.sonar.has_value();
-      gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
     }
-    // every reading is queued for the sensor topics and drained each tick, as runScenario's recorder does
-    run_.setRecording(any_laser, any_sonar);
+    // the sensor topics publish every reading of each period's outputs; the initial state's
+    // readings (kept when the scenario records them) go out with the first period's
+    carried_ = run_.outputs().sensors;
+    run_.setOutputOptions({.samples = true, .laser = any_laser, .sonar = any_sonar});
     if (const std::string e = vesselIndexError(options.nav_vessel, run_.state().vessels.size()); !e.empty())
       throw ServiceError("--nav-vessel: " + e);
     if (options.nav == NavMode::kExternal) {
@@ -394,7 +394,8 @@ class Server : private AdapterHost {
   double held_due_s_ = 0.0;                ///< when held_timer_ fires [wall s]
   bool world_pending_ = false;       ///< an edit's world update is queued
   std::optional<std::size_t> laser_vessel_;  ///< the vessel the laser protocol serves (the first with a laser)
-  std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
+  /// laser and sonar readings of the initial state (at start, after a reset), published with the next period's
+  SensorRecords carried_;
   struct LaserClient {
     QIODevice* dev = nullptr;
     std::function<void()> disconnect;
@@ -1186,37 +1187,48 @@ void Server::handle(Client& c, const proto::InjectFault& m) {
   publishEvent(e);
 }
 
-// ---- sensor topics: every reading queued during the tick, then the queues are cleared ----
+// ---- sensor topics: every reading of the period's outputs --------------------------------
 
 void Server::publishSensors() {
-  for (std::size_t v = 0; v < run_.state().sensors.size(); ++v) {
-    SensorSuiteState& ss = run_.mutableState().sensors[v];
+  const SensorRecords& now = run_.outputs().sensors;
+  for (std::size_t v = 0; v < run_.model().sensors.size(); ++v) {
     const SensorSuiteParams& sp = run_.model().sensors[v];
-    const bool new_fix = ss.gps_fixes != gps_fixes_seen_[v];
-    gps_fixes_seen_[v] = ss.gps_fixes;
-    if (ss.laser_pending.empty() && ss.sonar_pending.empty() && ss.sweeps_pending.empty() && !new_fix) continue;
+    // this vessel's readings: the carried initial ones first, then the period's; of the fixes only the latest
+    std::vector<const LaserScan*> scans;
+    std::vector<const SonarPingRecord*> pings;
+    std::vector<const SonarSweepRecord*> sweeps;
+    for (const SensorRecords* r : {static_cast<const SensorRecords*>(&carried_), &now}) {
+      for (const LaserScanRecord& l : r->laser_scans)
+        if (l.vessel == v) scans.push_back(&l.scan);
+      for (const SonarPingRecord& p : r->sonar_pings)
+        if (p.vessel == v) pings.push_back(&p);
+      for (const SonarSweepRecord& w : r->sonar_sweeps)
+        if (w.vessel == v) sweeps.push_back(&w);
+    }
+    const GpsFixRecord* fix = nullptr;
+    for (const GpsFixRecord& f : now.gps_fixes)
+      if (f.vessel == v) fix = &f;
+    if (scans.empty() && pings.empty() && sweeps.empty() && fix == nullptr) continue;
     std::vector<std::string> laser_lines;  // encoded once, for the first subscriber that needs them
     for (auto& [id, c] : clients_) {
       if (c->gone) continue;
       if (c->topics.count("laser") && sp.laser) {
         if (laser_lines.empty())
-          for (const LaserScan& scan : ss.laser_pending) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, scan));
+          for (const LaserScan* scan : scans) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, *scan));
         for (std::size_t i = 0; i < laser_lines.size(); ++i)
-          sendLimited(*c, kRateLaser, v, nsToSeconds(ss.laser_pending[i].stamp_ns), laser_lines[i]);
+          sendLimited(*c, kRateLaser, v, nsToSeconds(scans[i]->stamp_ns), laser_lines[i]);
       }
       if (c->topics.count("sonar_ping"))
-        for (const auto& p : ss.sonar_pending)
-          sendLimited(*c, kRateSonarPing, v, nsToSeconds(p.t_ns), proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping));
+        for (const SonarPingRecord* p : pings)
+          sendLimited(*c, kRateSonarPing, v, nsToSeconds(p->t_ns), proto::encodeSonarPing(v, nsToSeconds(p->t_ns), p->ping));
       if (c->topics.count("sonar_sweep") && sp.sonar)
-        for (const auto& w : ss.sweeps_pending)
-          send(*c, proto::encodeSonarSweep(v, nsToSeconds(w.t_ns), sp.sonar->scanlines, sp.sonar->bins, w.matrix), true);
-      if (new_fix && c->topics.count("gps"))
-        sendLimited(*c, kRateGps, v, nsToSeconds(ss.gps_stamp_ns), proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps));
+        for (const SonarSweepRecord* w : sweeps)
+          send(*c, proto::encodeSonarSweep(v, nsToSeconds(w->t_ns), sp.sonar->scanlines, sp.sonar->bins, w->matrix), true);
+      if (fix != nullptr && c->topics.count("gps"))
+        sendLimited(*c, kRateGps, v, nsToSeconds(fix->t_ns), proto::encodeGps(v, nsToSeconds(fix->t_ns), fix->fix));
     }
-    ss.laser_pending.clear();
-    ss.sonar_pending.clear();
-    ss.sweeps_pending.clear();
   }
+  carried_.clear();
 }
 
 // ---- the helper program (asvsim-nav) ---------------------------------------------------
@@ -1453,7 +1465,7 @@ void Server::publishStates() {
     if (c->gone || !c->topics.count("state")) continue;
     if (lines.empty())
       for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
-        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.sample(v), run_.state().vessels[v]));
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, run_.outputs().samples[v], run_.state().vessels[v]));
     for (std::size_t v = 0; v < lines.size(); ++v)
       if (sendLimited(*c, kRateState, v, run_.timeSeconds(), lines[v])) ++report_.states_sent;
   }
@@ -1549,7 +1561,7 @@ void Server::stepOnce() {
   run_.stepControlPeriod();
   publishSimEvents();
   checkMissions();
-  for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.sample(v));
+  for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(run_.outputs().samples[v]);
   publishSensors();
   publishStates();
   for (auto& a : opt_.adapters) a->afterStep();
@@ -1728,7 +1740,9 @@ void Server::reset() {
   worldChanged();  // world subscribers get the world as it is at the start again
   for (std::size_t v = 0; v < drivers_.size(); ++v)
     if (drivers_[v]) run_.setCommandOverride(v, held[v]);
-  for (std::size_t v = 0; v < gps_fixes_seen_.size(); ++v) gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
+  // the initial readings go out with the next period's, as at the start
+  carried_ = run_.outputs().sensors;
+  carried_.gps_fixes.clear();
   ++resets_;
   // the time series so far is kept beside the new one: timeseries.csv -> timeseries.reset-1.csv
   for (std::size_t v = 0; v < csv_.size(); ++v) {
