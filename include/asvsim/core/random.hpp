@@ -52,6 +52,11 @@ class Rng {
 
   bool operator==(const Rng&) const = default;
 
+  /// The stream's whole state, for stateHash: the engine and the Box-Muller spare.
+  const std::mt19937_64& engine() const { return engine_; }
+  double spare() const { return spare_; }
+  bool hasSpare() const { return has_spare_; }
+
  private:
   std::mt19937_64 engine_;
   double spare_ = 0.0;

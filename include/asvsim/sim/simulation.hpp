@@ -122,8 +122,15 @@ VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, c
 template <class CurrentFn>
 void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, CurrentFn&& current_at);
 
-/// FNV-1a hash over the bytes of every number in the state: equal states
-/// (bit for bit) hash equal. For determinism tests.
+/// FNV-1a hash over the bytes of every number of the state: time and steps,
+/// the environment with its random streams (each engine's whole state), every
+/// vessel field, the held and last valid commands with their sources, the
+/// bad-command burst, the faults, the world (boats, shallows, their ids and
+/// slot generations), every sensor reading, schedule, count and noise stream,
+/// and the event log. Equal states (bit for bit) hash equal. Not hashed: the
+/// sensors' pending queues (the period's outputs on their way to a
+/// consumer). For determinism tests and the golden hashes
+/// (tests/sim/golden_hash_test.cpp); defined in state_hash.cpp.
 std::uint64_t stateHash(const SimState& state);
 
 }  // namespace asvsim

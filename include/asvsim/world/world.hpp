@@ -158,6 +158,29 @@ class World {
       if (boats_[i].live) f(boats_[i].boat, BoatId{i, boats_[i].generation});
   }
 
+  /// Calls f(std::uint64_t) with each number of the slot bookkeeping that the
+  /// live boats and shallows do not show: the slot counts, each slot's
+  /// generation and liveness (a removed slot's generation makes the next id),
+  /// the free lists in order. For stateHash; the boat grid is derived from the
+  /// boats and left out.
+  template <class F>
+  void forEachSlotNumber(F&& f) const {
+    f(boats_.size());
+    for (const BoatSlot& s : boats_) {
+      f(s.generation);
+      f(s.live ? 1u : 0u);
+    }
+    f(free_boats_.size());
+    for (const std::uint32_t i : free_boats_) f(i);
+    f(shallows_.size());
+    for (const ShallowSlot& s : shallows_) {
+      f(s.generation);
+      f(s.live ? 1u : 0u);
+    }
+    f(free_shallows_.size());
+    for (const std::uint32_t i : free_shallows_) f(i);
+  }
+
   /// Moves every boat straight on for dt_s; a boat whose bow or shoulders
   /// would reach land or leave the map turns by 180 deg instead and keeps its
   /// speed (thesis 3.3.2.2). Then each boat's heave follows the wave elevation

@@ -1,7 +1,6 @@
 #include "asvsim/sim/simulation.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -379,61 +378,6 @@ void step(const SimModel& model, SimState& state) {
   }
   state.t_ns = t_next;
   ++state.steps;
-}
-
-namespace {
-
-struct Fnv {
-  std::uint64_t h = 1469598103934665603ull;
-  void bytes(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) {
-      h ^= (v >> (8 * i)) & 0xffu;
-      h *= 1099511628211ull;
-    }
-  }
-  void num(double d) { bytes(std::bit_cast<std::uint64_t>(d)); }
-  void num(std::int64_t i) { bytes(static_cast<std::uint64_t>(i)); }
-};
-
-}  // namespace
-
-std::uint64_t stateHash(const SimState& state) {
-  Fnv f;
-  f.num(state.t_ns);
-  for (const Arrow& a : state.environment.current_arrows) {
-    f.num(a.speed_mps);
-    f.num(a.toward_rad);
-  }
-  for (const Arrow& a : state.environment.wind_arrows) {
-    f.num(a.speed_mps);
-    f.num(a.toward_rad);
-  }
-  const WaveState& w = state.environment.waves;
-  for (double d : {w.amplitude_m, w.period_s, w.length_m, w.toward_rad, w.phase_rad}) f.num(d);
-  for (const VesselState& s : state.vessels) {
-    for (double d : {s.x_m, s.y_m, s.psi_rad, s.nu_r.u, s.nu_r.v, s.nu_r.r, s.nu_r_dot.u, s.nu_r_dot.v, s.nu_r_dot.r,
-                     s.vn_mps, s.ve_mps, s.actuators.rudder_rad, s.actuators.nL_rpm, s.actuators.nR_rpm, s.uflow_mps,
-                     s.flow_next_s, s.pitch_rad, s.roll_rad, s.heave_m}) {
-      f.num(d);
-    }
-    f.num(static_cast<std::int64_t>(s.stopped));
-  }
-  state.world.forEachBoat([&](const Boat& b, BoatId) {
-    for (double d : {b.state.x_m, b.state.y_m, b.state.heading_rad, b.state.heave_m}) f.num(d);
-  });
-  for (const SensorSuiteState& ss : state.sensors) {
-    f.num(static_cast<std::int64_t>(ss.laser_scans));
-    for (std::uint32_t r : ss.laser.ranges_mm) f.num(static_cast<std::int64_t>(r));
-    f.num(static_cast<std::int64_t>(ss.sonar_pings));
-    for (std::uint8_t b : ss.sonar.matrix) f.num(static_cast<std::int64_t>(b));
-    for (double d : {ss.gps.position.lat_deg, ss.gps.position.lon_deg, ss.compass_rad, ss.depth_m}) f.num(d);
-  }
-  for (const SimEvent& e : state.events) {
-    f.num(e.t_s);
-    f.num(e.x_m);
-    f.num(e.y_m);
-  }
-  return f.h;
 }
 
 }  // namespace asvsim

@@ -1,0 +1,211 @@
+#include <bit>
+#include <cstdint>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "asvsim/sim/simulation.hpp"
+
+namespace asvsim {
+
+// Every field of these structs is hashed below. A field added to one of them
+// changes its size and stops the build here: hash the new field in stateHash
+// (and show it in tests/sim/state_hash_test.cpp), then update the size. Sizes
+// of x86-64 with libstdc++, the platform the project is built and tested on.
+#if defined(__x86_64__) && defined(__GLIBCXX__)
+#define ASVSIM_HASHED_SIZE(T, bytes) \
+  static_assert(sizeof(T) == (bytes), #T " changed: hash its new field in stateHash (state_hash.cpp), then update this size")
+ASVSIM_HASHED_SIZE(SimState, 5640);
+ASVSIM_HASHED_SIZE(EnvironmentState, 5144);
+ASVSIM_HASHED_SIZE(Arrow, 32);
+ASVSIM_HASHED_SIZE(WaveState, 40);
+ASVSIM_HASHED_SIZE(Rng, 2520);
+ASVSIM_HASHED_SIZE(VesselState, 160);
+ASVSIM_HASHED_SIZE(ActuatorCommand, 24);
+ASVSIM_HASHED_SIZE(FaultState, 16);
+ASVSIM_HASHED_SIZE(SimEvent, 96);
+ASVSIM_HASHED_SIZE(World, 280);
+ASVSIM_HASHED_SIZE(Boat, 248);
+ASVSIM_HASHED_SIZE(BoatDef, 64);
+ASVSIM_HASHED_SIZE(BoatState, 40);
+ASVSIM_HASHED_SIZE(ShallowDef, 48);
+ASVSIM_HASHED_SIZE(LaserScan, 56);
+ASVSIM_HASHED_SIZE(SonarState, 32);
+ASVSIM_HASHED_SIZE(SonarPing, 56);
+ASVSIM_HASHED_SIZE(GpsFix, 32);
+// the three pending queues (3 vectors, 72 bytes) are outputs, not hashed, and
+// on their way out of the state: counted only while they are there
+constexpr bool kSuiteHasPendingQueues = requires(SensorSuiteState s) { s.laser_pending; };
+ASVSIM_HASHED_SIZE(SensorSuiteState, 10360 + (kSuiteHasPendingQueues ? 72 : 0));
+#undef ASVSIM_HASHED_SIZE
+#endif
+
+namespace {
+
+/// FNV-1a over the bytes of 64-bit words, low byte first (the same on every platform).
+struct Fnv {
+  std::uint64_t h = 1469598103934665603ull;
+  void byte(unsigned char c) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  void word(std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) byte(static_cast<unsigned char>((v >> (8 * i)) & 0xffu));
+  }
+  void num(double d) { word(std::bit_cast<std::uint64_t>(d)); }
+  void num(std::int64_t i) { word(static_cast<std::uint64_t>(i)); }
+  void num(std::uint64_t u) { word(u); }
+  void num(std::uint32_t u) { word(u); }
+  void num(int i) { word(static_cast<std::uint64_t>(static_cast<std::int64_t>(i))); }
+  void num(bool b) { word(b ? 1u : 0u); }
+  // lengths go first, so that ("ab", "c") and ("a", "bc") differ
+  void text(const std::string& s) {
+    word(s.size());
+    for (const char c : s) byte(static_cast<unsigned char>(c));
+  }
+  void bytes(const std::vector<std::uint8_t>& v) {
+    word(v.size());
+    for (const std::uint8_t b : v) byte(b);
+  }
+  void nums(const std::vector<std::uint32_t>& v) {
+    word(v.size());
+    for (const std::uint32_t x : v) num(x);
+  }
+  /// A random stream: the engine's whole state (its standard text form, the
+  /// one way std::mt19937_64 shows it) and the Box-Muller spare.
+  void rng(const Rng& r) {
+    std::ostringstream os;
+    os << r.engine();
+    text(os.str());
+    num(r.spare());
+    num(r.hasSpare());
+  }
+  void vec(const BodyVelocity& v) {
+    for (const double d : {v.u, v.v, v.r}) num(d);
+  }
+  void command(const ActuatorCommand& c) {
+    for (const double d : {c.rudder_rad, c.nL_rpm, c.nR_rpm}) num(d);
+  }
+};
+
+void hashEnvironment(Fnv& f, const EnvironmentState& e) {
+  for (const std::vector<Arrow>* arrows : {&e.current_arrows, &e.wind_arrows}) {
+    f.num(static_cast<std::uint64_t>(arrows->size()));
+    for (const Arrow& a : *arrows)
+      for (const double d : {a.x_m, a.y_m, a.speed_mps, a.toward_rad}) f.num(d);
+  }
+  f.rng(e.current_rng);
+  f.rng(e.wind_rng);
+  f.num(e.next_current_update_s);
+  f.num(e.next_wind_update_s);
+  const WaveState& w = e.waves;
+  for (const double d : {w.amplitude_m, w.period_s, w.length_m, w.toward_rad, w.phase_rad}) f.num(d);
+}
+
+void hashVessel(Fnv& f, const VesselState& s) {
+  for (const double d : {s.x_m, s.y_m, s.psi_rad}) f.num(d);
+  f.vec(s.nu_r);
+  f.vec(s.nu_r_dot);
+  for (const double d : {s.vn_mps, s.ve_mps, s.actuators.rudder_rad, s.actuators.nL_rpm, s.actuators.nR_rpm,
+                         s.uflow_mps, s.flow_next_s, s.pitch_rad, s.roll_rad, s.heave_m})
+    f.num(d);
+  f.num(s.stopped);
+}
+
+void hashWorld(Fnv& f, const World& w) {
+  f.num(static_cast<std::uint64_t>(w.boatCount()));
+  w.forEachBoat([&](const Boat& b, BoatId id) {
+    f.num(id.index);
+    f.num(id.generation);
+    const BoatDef& d = b.def;
+    for (const double v : {d.length_m, d.width_m, d.height_m, d.draft_m, d.x_m, d.y_m, d.heading_rad, d.speed_mps}) f.num(v);
+    const BoatState& s = b.state;
+    for (const double v : {s.x_m, s.y_m, s.heading_rad, s.speed_mps, s.heave_m}) f.num(v);
+    // hull and box follow from def and state, but a stale one is a bug worth a different hash
+    for (const Vec2& p : b.hull) {
+      f.num(p.x);
+      f.num(p.y);
+    }
+    for (const double v : {b.box.min_x, b.box.min_y, b.box.max_x, b.box.max_y}) f.num(v);
+  });
+  w.forEachShallow([&](const ShallowDef& d, ShallowId id) {
+    f.num(id.index);
+    f.num(id.generation);
+    for (const double v : {d.x_m, d.y_m, d.axis_rad, d.length_m, d.width_m, d.depth_m}) f.num(v);
+  });
+  // the generations of removed slots and the free lists decide the next ids
+  w.forEachSlotNumber([&](std::uint64_t v) { f.num(v); });
+}
+
+void hashSensors(Fnv& f, const SensorSuiteState& ss) {
+  f.num(ss.laser.stamp_ns);
+  f.nums(ss.laser.ranges_mm);
+  f.num(static_cast<std::uint64_t>(ss.laser.hits.size()));
+  for (const LaserHit h : ss.laser.hits) f.byte(static_cast<unsigned char>(h));
+  f.num(ss.laser_next_ns);
+  f.num(ss.laser_scans);
+  f.num(ss.sonar.line);
+  f.num(ss.sonar.direction);
+  f.bytes(ss.sonar.matrix);
+  const SonarPing& p = ss.sonar_ping;
+  f.num(p.line);
+  f.num(p.bearing_rad);
+  f.num(p.range_m);
+  f.num(p.duration_ns);
+  f.bytes(p.bins);
+  f.num(ss.sonar_next_ns);
+  f.num(ss.sonar_pings);
+  for (const double d : {ss.gps.position.lat_deg, ss.gps.position.lon_deg, ss.gps.sog_mps, ss.gps.cog_rad}) f.num(d);
+  f.num(ss.gps_next_ns);
+  f.num(ss.gps_stamp_ns);
+  f.num(ss.gps_fixes);
+  f.num(ss.compass_rad);
+  f.num(ss.compass_next_ns);
+  f.num(ss.compass_readings);
+  f.num(ss.depth_m);
+  f.num(ss.depth_next_ns);
+  f.num(ss.depth_readings);
+  for (const Rng* r : {&ss.laser_rng, &ss.gps_rng, &ss.compass_rng, &ss.depth_rng}) f.rng(*r);
+  // laser_pending, sonar_pending and sweeps_pending are the period's outputs
+  // on their way to the consumers, not state the next step reads: not hashed
+}
+
+}  // namespace
+
+std::uint64_t stateHash(const SimState& state) {
+  Fnv f;
+  f.num(state.t_ns);
+  f.num(state.steps);
+  hashEnvironment(f, state.environment);
+  f.num(static_cast<std::uint64_t>(state.vessels.size()));
+  for (const VesselState& s : state.vessels) hashVessel(f, s);
+  f.num(static_cast<std::uint64_t>(state.commands.size()));
+  for (const ActuatorCommand& c : state.commands) f.command(c);
+  f.num(static_cast<std::uint64_t>(state.command_sources.size()));
+  for (const std::string& s : state.command_sources) f.text(s);
+  f.num(static_cast<std::uint64_t>(state.valid_commands.size()));
+  for (const ActuatorCommand& c : state.valid_commands) f.command(c);
+  f.bytes(state.bad_command_burst);
+  f.num(state.bad_command_steps);
+  f.num(static_cast<std::uint64_t>(state.faults.size()));
+  for (const FaultState& s : state.faults) {
+    f.num(s.active);
+    f.num(s.ended);
+    f.num(s.held);
+  }
+  hashWorld(f, state.world);
+  f.num(static_cast<std::uint64_t>(state.sensors.size()));
+  for (const SensorSuiteState& ss : state.sensors) hashSensors(f, ss);
+  f.num(static_cast<std::uint64_t>(state.events.size()));
+  for (const SimEvent& e : state.events) {
+    f.num(e.t_s);
+    f.text(e.kind);
+    f.num(static_cast<std::uint64_t>(e.vessel));
+    f.num(e.x_m);
+    f.num(e.y_m);
+    f.text(e.other);
+  }
+  return f.h;
+}
+
+}  // namespace asvsim
