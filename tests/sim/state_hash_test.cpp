@@ -274,15 +274,6 @@ TEST(StateHash, CoversTheEventLog) {
   });
 }
 
-TEST(StateHash, LeavesOutThePeriodsOutputsOnTheirWayToTheConsumers) {
-  const SimState base = runState();
-  SimState s = base;
-  s.sensors[0].laser_pending.push_back(s.sensors[0].laser);
-  s.sensors[0].sonar_pending.push_back({s.t_ns, s.sensors[0].sonar_ping});
-  s.sensors[0].sweeps_pending.push_back({s.t_ns, s.sensors[0].sonar.matrix});
-  EXPECT_EQ(stateHash(s), stateHash(base));
-}
-
 TEST(StateHash, IsCheapEnoughToCallEveryControlPeriod) {
   const SimState s = runState();
   // one hash: a few hundred microseconds at most on the CI machine; bound

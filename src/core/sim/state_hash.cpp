@@ -166,8 +166,8 @@ void hashSensors(Fnv& f, const SensorSuiteState& ss) {
   f.num(ss.depth_next_ns);
   f.num(ss.depth_readings);
   for (const Rng* r : {&ss.laser_rng, &ss.gps_rng, &ss.compass_rng, &ss.depth_rng}) f.rng(*r);
-  // laser_pending, sonar_pending and sweeps_pending are the period's outputs
-  // on their way to the consumers, not state the next step reads: not hashed
+  // the period's outputs on their way to the consumers (the pending queues,
+  // while the suite holds them) are not state the next step reads: not hashed
 }
 
 }  // namespace
