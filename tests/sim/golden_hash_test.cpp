@@ -109,9 +109,9 @@ faults:
 )";
 
 // the pinned hashes (see the top of the file before changing one)
-constexpr std::uint64_t kSensorsAndTrafficHash = 0x9312e2edd9af30a9ull;
-constexpr std::uint64_t kMultiVesselHash = 0x087d388340de44b1ull;
-constexpr std::uint64_t kFaultsHash = 0x0d94f0dfe7c3aa29ull;
+constexpr std::uint64_t kSensorsAndTrafficHash = 0x16dd4e64f340a884ull;
+constexpr std::uint64_t kMultiVesselHash = 0x964ad6cd70d4b7eeull;
+constexpr std::uint64_t kFaultsHash = 0x17bd02e984847a40ull;
 
 ScenarioRun runToEnd(const char* yaml, const char* name) {
   ScenarioRun run(parseScenario(yaml, name));

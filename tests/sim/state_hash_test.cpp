@@ -173,7 +173,6 @@ TEST(StateHash, CoversTheCommandsTheirSourcesAndTheFaults) {
       {"held rudder", [](SimState& s) { bump(s.commands[1].rudder_rad); }},
       {"held nL", [](SimState& s) { bump(s.commands[0].nL_rpm); }},
       {"held nR", [](SimState& s) { bump(s.commands[0].nR_rpm); }},
-      {"command source", [](SimState& s) { s.command_sources[0] = "override"; }},
       {"valid rudder", [](SimState& s) { bump(s.valid_commands[0].rudder_rad); }},
       {"valid nL", [](SimState& s) { bump(s.valid_commands[1].nL_rpm); }},
       {"valid nR", [](SimState& s) { bump(s.valid_commands[1].nR_rpm); }},
@@ -183,6 +182,15 @@ TEST(StateHash, CoversTheCommandsTheirSourcesAndTheFaults) {
       {"fault ended", [](SimState& s) { bump(s.faults[0].ended); }},
       {"fault held value", [](SimState& s) { bump(s.faults[0].held); }},
   });
+}
+
+TEST(StateHash, LeavesOutWhoWroteTheCommands) {
+  // the same controller in process ("controller") and over the protocol
+  // ("override") gives the same numbers: the two runs hash equal
+  const SimState base = runState();
+  SimState s = base;
+  s.command_sources[0] = "override";
+  EXPECT_EQ(stateHash(s), stateHash(base));
 }
 
 TEST(StateHash, CoversTheWorldWithItsIds) {

@@ -124,12 +124,13 @@ void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, Curr
 
 /// FNV-1a hash over the bytes of every number of the state: time and steps,
 /// the environment with its random streams (each engine's whole state), every
-/// vessel field, the held and last valid commands with their sources, the
-/// bad-command burst, the faults, the world (boats, shallows, their ids and
-/// slot generations), every sensor reading, schedule, count and noise stream,
-/// and the event log. Equal states (bit for bit) hash equal. Not hashed: the
-/// sensors' pending queues (the period's outputs on their way to a
-/// consumer). For determinism tests and the golden hashes
+/// vessel field, the held and last valid commands, the bad-command burst,
+/// the faults, the world (boats, shallows, their ids and slot generations),
+/// every sensor reading, schedule, count and noise stream, and the event log.
+/// Equal states (bit for bit) hash equal. Not hashed: the names of who wrote
+/// the held commands (command_sources: the same controller in process and
+/// over the protocol must hash equal) and the period's outputs on their way
+/// to a consumer. For determinism tests and the golden hashes
 /// (tests/sim/golden_hash_test.cpp); defined in state_hash.cpp.
 std::uint64_t stateHash(const SimState& state);
 

@@ -181,8 +181,9 @@ std::uint64_t stateHash(const SimState& state) {
   for (const VesselState& s : state.vessels) hashVessel(f, s);
   f.num(static_cast<std::uint64_t>(state.commands.size()));
   for (const ActuatorCommand& c : state.commands) f.command(c);
-  f.num(static_cast<std::uint64_t>(state.command_sources.size()));
-  for (const std::string& s : state.command_sources) f.text(s);
+  // command_sources is left out: it names who wrote a command ("controller"
+  // in process, "override" for the same controller over the protocol), and a
+  // lockstep served run must hash as its in-process twin (docs/protocol.md 9)
   f.num(static_cast<std::uint64_t>(state.valid_commands.size()));
   for (const ActuatorCommand& c : state.valid_commands) f.command(c);
   f.bytes(state.bad_command_burst);
