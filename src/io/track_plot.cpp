@@ -10,6 +10,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "asvsim/core/format.hpp"
+
 namespace asvsim {
 namespace {
 
@@ -228,9 +230,7 @@ void writeTrackPlot(const std::string& path, const TrackPlotInput& in) {
   c.line(15, y_bar, 15 + bar_px, y_bar, kInk, 1);
   c.line(15, y_bar - 5, 15, y_bar + 5, kInk);
   c.line(15 + bar_px, y_bar - 5, 15 + bar_px, y_bar + 5, kInk);
-  char label[32];
-  std::snprintf(label, sizeof label, "%.0fm", step);
-  c.text(20, y_bar - 18, label, 2, kInk);
+  c.text(20, y_bar - 18, formatFixed(step, 0) + "m", 2, kInk);
   c.save(path);
 }
 

@@ -48,7 +48,8 @@ TEST(SimJson, ReplyFraming) {
   EXPECT_EQ(j.back(), '\n');
   EXPECT_EQ(j.find(' '), std::string::npos);
   EXPECT_EQ(j.substr(0, 50), "\n{\"timestamp\":2.5,\"imu\":{\"gyro\":[0,0,0],\"accel_bod");
-  EXPECT_NE(j.find("\"accel_body\":[0,0,-9.8066499999999994]"), std::string::npos) << j;
+  // the shortest text that reads back exactly (formatNumber), not 17 digits
+  EXPECT_NE(j.find("\"accel_body\":[0,0,-9.80665]"), std::string::npos) << j;
   EXPECT_NE(j.find("\"quaternion\":[1,0,0,0]"), std::string::npos) << j;
 }
 

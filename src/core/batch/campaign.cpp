@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
@@ -24,12 +25,8 @@ std::uint64_t parseUint(const std::string& t, const std::string& what) {
   return v;
 }
 
-std::string num(double v) {
-  if (!std::isfinite(v)) return "";
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
+// a metric that does not exist (no arrival, no contact) is an empty field
+std::string num(double v) { return std::isfinite(v) ? formatNumber(v) : std::string(); }
 
 std::string num(std::uint64_t v) { return std::to_string(v); }
 

@@ -1,19 +1,15 @@
 #include "asvsim/navigation/mission.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 
 namespace asvsim {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
+std::string num(double v) { return formatSignificant(v); }
 
 std::string field(const std::string& name, const std::string& expected, double found) {
   return "moveTo." + name + ": expected " + expected + ", found " + num(found);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <system_error>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
 namespace asvsim::scenario_detail {
@@ -66,26 +67,7 @@ std::string Range::text() const {
   return "a finite number";
 }
 
-std::string formatNumber(double v) {
-  char buf[64];
-  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  assert(ec == std::errc());
-  std::string s(buf, end);
-  // "1e+07" -> "1e7", "1e-05" -> "1e-5"
-  const auto e = s.find('e');
-  if (e != std::string::npos) {
-    std::string mant = s.substr(0, e);
-    std::string exp = s.substr(e + 1);
-    bool neg = false;
-    if (!exp.empty() && (exp[0] == '+' || exp[0] == '-')) {
-      neg = exp[0] == '-';
-      exp.erase(0, 1);
-    }
-    while (exp.size() > 1 && exp[0] == '0') exp.erase(0, 1);
-    s = mant + "e" + (neg ? "-" : "") + exp;
-  }
-  return s;
-}
+std::string formatNumber(double v) { return asvsim::formatNumberCompact(v); }
 
 std::string describe(const YAML::Node& node) {
   if (!node.IsDefined()) return "nothing";

@@ -1,5 +1,6 @@
 #include "asvsim/sim/faults.hpp"
 
+#include "asvsim/core/format.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -42,9 +43,7 @@ std::string describeFault(const FaultDef& f) {
       s += std::string(" ") + faultSensorName(f.sensor);
       break;
     case FaultKind::kGpsNoiseBurst: {
-      char buf[48];
-      std::snprintf(buf, sizeof buf, " %g m", f.extra_std_m);
-      s += buf;
+      s += " " + formatSignificant(f.extra_std_m) + " m";
       break;
     }
     case FaultKind::kCanNodeSilent:

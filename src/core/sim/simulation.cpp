@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/world/collision.hpp"
@@ -171,11 +172,7 @@ void checkContacts(const VesselParams& p, std::size_t vessel, double t_s, const 
   s.vn_mps = s.ve_mps = 0.0;
 }
 
-std::string formatValue(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
+std::string formatValue(double v) { return formatSignificant(v); }
 
 // a held command with a NaN or an infinity in it is rejected: the last finite
 // one is applied instead, and the first step of each bad burst is logged

@@ -3,16 +3,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 
 namespace asvsim {
 namespace {
 
-std::string fmt(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+std::string fmt(double v) { return formatNumber(v); }
 
 std::optional<WorldEditError> checkRange(const char* field, const std::optional<double>& v, double lo, double hi,
                                          bool lo_open = false) {

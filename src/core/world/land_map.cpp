@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "asvsim/core/format.hpp"
+
 namespace asvsim {
 
 namespace {
@@ -63,7 +65,7 @@ void finish(LandMap& m, std::vector<Segment> edges, const MapOptions& opt) {
 }
 
 void checkOptions(const std::filesystem::path& f, const MapOptions& opt) {
-  if (!(opt.cell_m > 0.0)) throw MapLoadError(where(f) + "cell_m must be > 0, got " + std::to_string(opt.cell_m));
+  if (!(opt.cell_m > 0.0)) throw MapLoadError(where(f) + "cell_m must be > 0, got " + formatNumber(opt.cell_m));
   if (opt.block_cells < 1) throw MapLoadError(where(f) + "block_cells must be >= 1");
   if (!(opt.uniform_depth_m > 0.0)) throw MapLoadError(where(f) + "uniform_depth_m must be > 0");
 }
@@ -113,7 +115,7 @@ LatLon readPosition(const std::filesystem::path& f, const json& pos, const std::
     throw MapLoadError(where(f) + path + ": expected a position [lon, lat] of numbers, found " + pos.dump().substr(0, 60));
   const double lon = pos[0].get<double>(), lat = pos[1].get<double>();
   if (!(lon >= -180.0 && lon <= 180.0 && lat >= -90.0 && lat <= 90.0))
-    throw MapLoadError(where(f) + path + ": position [" + std::to_string(lon) + ", " + std::to_string(lat) +
+    throw MapLoadError(where(f) + path + ": position [" + formatNumber(lon) + ", " + formatNumber(lat) +
                        "] is not a longitude/latitude in degrees");
   return {lat, lon};
 }

@@ -9,6 +9,7 @@
 #include <QNetworkDatagram>
 #include <QUdpSocket>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
@@ -114,7 +115,7 @@ class ArduPilotAdapter final : public service::Adapter {
       ++restarts_;
       host_->event("ardupilot_restart", opt_.vessel,
                    "frame count went back from " + std::to_string(last_frame_) + " to " + std::to_string(p.frame_count) +
-                       " at t = " + std::to_string(t_before) + " s: the run was reset to t = 0");
+                       " at t = " + formatNumber(t_before) + " s: the run was reset to t = 0");
     }
     if (!have_frame_) target_ns_ = host_->run().state().t_ns;
     have_frame_ = true;
@@ -126,7 +127,7 @@ class ArduPilotAdapter final : public service::Adapter {
     if (p.frame_rate > 0 && std::llabs(std::llround(1e9 / rate) - period_ns_) > 1000 && !rate_warned_) {
       rate_warned_ = true;
       last_error_ = "SITL frame_rate " + std::to_string(p.frame_rate) + " Hz differs from the physics rate " +
-                    std::to_string(1e9 / static_cast<double>(period_ns_)) + " Hz (--ardupilot-rate); stepping whole periods";
+                    formatNumber(1e9 / static_cast<double>(period_ns_)) + " Hz (--ardupilot-rate); stepping whole periods";
       host_->log("ardupilot: " + last_error_);
     }
     while (!stopped() && host_->run().state().t_ns + period_ns_ / 2 <= target_ns_) host_->step();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 
 namespace asvsim::ardupilot {
@@ -21,11 +22,8 @@ void put16(std::vector<std::uint8_t>& b, std::uint16_t v) {
   b.push_back(static_cast<std::uint8_t>(v >> 8));
 }
 
-void append(std::string& out, double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", std::isfinite(v) ? v : 0.0);
-  out += buf;
-}
+// the shortest text that reads back exactly; JSON has no NaN: 0
+void append(std::string& out, double v) { appendNumber(out, std::isfinite(v) ? v : 0.0); }
 
 template <std::size_t N>
 void appendVector(std::string& out, const std::array<double, N>& v) {

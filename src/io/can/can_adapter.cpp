@@ -9,6 +9,7 @@
 #include <QCanBusDevice>
 #include <QCanBusFrame>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
@@ -81,8 +82,8 @@ class CanAdapter final : public service::Adapter {
       timed_out_ = true;
       host_->drive(layout_.vessel, "can", ActuatorCommand{});
       host_->event("command_timeout", layout_.vessel,
-                   "no CAN command for " + std::to_string(t - last_command_t_) + " s (limit " +
-                       std::to_string(layout_.command_timeout_s) + " s): motors and rudder set to 0");
+                   "no CAN command for " + formatNumber(t - last_command_t_) + " s (limit " +
+                       formatNumber(layout_.command_timeout_s) + " s): motors and rudder set to 0");
     }
     if (!device_ || device_->state() != QCanBusDevice::ConnectedState) return;
     // state frames at state_hz of simulated time (0: every control period)

@@ -12,6 +12,8 @@
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
 
+#include "asvsim/core/format.hpp"
+
 namespace asvsim {
 namespace {
 
@@ -137,8 +139,8 @@ GeoImage loadGeoImage(const std::filesystem::path& file, const ImageryOptions& o
   }
   for (int i = 0; i < 4; ++i) {
     if (!std::isfinite(cx[i]) || !std::isfinite(cy[i]) || std::abs(cy[i]) > 90.0 || std::abs(cx[i]) > 360.0)
-      fail(file, "its corners are not on the Earth (latitude " + std::to_string(cy[i]) + ", longitude " +
-                     std::to_string(cx[i]) + "): a projected image without its CRS?");
+      fail(file, "its corners are not on the Earth (latitude " + formatNumber(cy[i]) + ", longitude " +
+                     formatNumber(cx[i]) + "): a projected image without its CRS?");
     img.corners[static_cast<std::size_t>(i)] = LatLon{cy[i], cx[i]};
   }
   return img;

@@ -8,6 +8,8 @@
 #include <ctime>
 #include <string_view>
 
+#include "asvsim/core/format.hpp"
+
 namespace asvsim::nmea {
 namespace {
 
@@ -61,17 +63,13 @@ std::string angleText(double deg, int decimals) {
   const double k = std::pow(10.0, decimals);
   double r = std::round(wrap360(deg) * k) / k;
   if (r >= 360.0) r -= 360.0;
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, r);
-  return buf;
+  return formatFixed(r, decimals);
 }
 
 // a number held in [lo, hi] (so the sentence stays within 82 characters); NaN: an empty field
 std::string num(double v, int decimals, double lo, double hi) {
   if (std::isnan(v)) return "";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, std::clamp(v, lo, hi));
-  return buf;
+  return formatFixed(std::clamp(v, lo, hi), decimals);
 }
 
 // the field ranges: speeds [kn], heights and depths [m]

@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 
 #include <nlohmann/json.hpp>
@@ -39,14 +40,7 @@ struct Bad {
 };
 
 // field readers: throw Bad naming the field
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  // shortest form for round numbers
-  char shortbuf[32];
-  std::snprintf(shortbuf, sizeof shortbuf, "%g", v);
-  return std::strtod(shortbuf, nullptr) == v ? shortbuf : buf;
-}
+std::string num(double v) { return formatNumber(v); }
 
 class Fields {
  public:
@@ -924,9 +918,7 @@ void putNumber(std::string& out, const char* key, double v) {
     out += "null";
     return;
   }
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, r.ptr);
+  appendNumber(out, v);
 }
 
 // {"id":ID,"key":value,...}: `fields` are the keys with their leading comma and quotes, in order

@@ -48,6 +48,7 @@
 #include <QTimer>
 #include <nlohmann/json.hpp>
 
+#include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/protocol/laser_codec.hpp"
@@ -169,14 +170,6 @@ std::string prepareRunDir(const std::string& requested) {
 }
 
 // ---- clients --------------------------------------------------------------------
-
-// the shortest of %g and %.17g that reads back as the same double
-std::string shortNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  if (std::strtod(buf, nullptr) != v) std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
 
 /// Bytes of laser requests handled at a time (64 requests, at most ~280 kB of replies).
 constexpr qint64 kLaserReadPiece = 256;
@@ -1149,9 +1142,7 @@ void Server::handle(Client& c, const proto::InjectFault& m) {
   }
   const double now_s = run_.timeSeconds();
   if (!has_start) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", now_s);
-    fields.emplace_back("t_s", buf);
+    fields.emplace_back("t_s", formatNumber(now_s));
   }
   FaultDef def;
   try {
@@ -1162,8 +1153,8 @@ void Server::handle(Client& c, const proto::InjectFault& m) {
   }
   if (def.t_s < now_s) {
     sendError(c, "fault.t_s",
-              "expected a start time at or after the simulated time now (" + shortNumber(now_s) +
-                  " s), found " + shortNumber(def.t_s) + " s; leave t_s out to start at once",
+              "expected a start time at or after the simulated time now (" + formatNumber(now_s) +
+                  " s), found " + formatNumber(def.t_s) + " s; leave t_s out to start at once",
               "inject_fault");
     return;
   }
@@ -1174,8 +1165,8 @@ void Server::handle(Client& c, const proto::InjectFault& m) {
     return;
   }
   std::string detail = describeFault(def) + " on vessel " + std::to_string(def.vessel) + " from t = " +
-                       shortNumber(def.t_s) + " s";
-  detail += std::isfinite(def.duration_s) ? " for " + shortNumber(def.duration_s) + " s" : " to the end";
+                       formatNumber(def.t_s) + " s";
+  detail += std::isfinite(def.duration_s) ? " for " + formatNumber(def.duration_s) + " s" : " to the end";
   send(c, proto::encodeAck("inject_fault", now_s, std::nullopt, detail));
   proto::Event e;
   e.kind = "fault_injected";
@@ -1520,9 +1511,7 @@ void Server::publishSimEvents() {
     e.x_m = se.x_m;
     e.y_m = se.y_m;
     e.other = se.other;
-    char where[96];
-    std::snprintf(where, sizeof where, " at x = %.2f m, y = %.2f m", se.x_m, se.y_m);
-    e.detail = se.other + where;
+    e.detail = se.other + " at x = " + formatFixed(se.x_m, 2) + " m, y = " + formatFixed(se.y_m, 2) + " m";
     publishEvent(e);
   }
 }
