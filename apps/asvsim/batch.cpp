@@ -16,9 +16,11 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <string_view>
 #include <thread>
 
 #include "asvsim/batch/campaign.hpp"
+#include "asvsim/io/mapped_file.hpp"
 #include "asvsim/io/recorder.hpp"
 #include "asvsim/io/track_plot.hpp"
 #include "asvsim/scenario/scenario.hpp"
@@ -55,18 +57,21 @@ std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop.store(true); }
 
 /// Rows of a results file (results.csv or results.partial.csv); a last line
-/// cut short by a crash (no newline, or the wrong number of fields) is dropped.
+/// cut short by a crash (no newline, or the wrong number of fields) is dropped,
+/// and so is zero padding after the last line (completeLines: what a crash of
+/// the machine can leave, and the padding of a killed MappedAppendFile).
 bool readResults(const fs::path& file, std::vector<std::string>& header, std::vector<std::vector<std::string>>& rows,
                  std::string& error) {
   std::ifstream in(file, std::ios::binary);
   if (!in) return false;
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string_view text = completeLines(raw);
   std::size_t pos = 0;
   bool first = true;
   while (pos < text.size()) {
     const std::size_t nl = text.find('\n', pos);
     if (nl == std::string::npos) break;  // an incomplete last record
-    const std::string line = text.substr(pos, nl - pos);
+    const std::string line(text.substr(pos, nl - pos));
     pos = nl + 1;
     std::vector<std::string> fields = parseCsvLine(line);
     if (first) {

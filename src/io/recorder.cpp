@@ -1,20 +1,17 @@
 #include "asvsim/io/recorder.hpp"
 
+#include <bit>
 #include <cerrno>
-#include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "asvsim/core/format.hpp"
+
 namespace asvsim {
 namespace {
-
-void appendNumber(std::string& out, double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, res.ptr);
-}
 
 std::runtime_error ioError(const std::string& what, const std::string& path) {
   return std::runtime_error(path + ": " + what + ": " + std::strerror(errno));
@@ -78,42 +75,47 @@ nlohmann::json navigationJson(const NavigationSummary& n) {
 
 }  // namespace
 
-CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path) : path_(path) {
-  file_ = std::fopen(path.c_str(), "wb");
-  if (!file_) throw ioError("cannot create time series", path);
+CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path, std::size_t chunk_bytes) : file_(path, chunk_bytes) {
   const auto& names = sampleColumns();
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i) buffer_ += ',';
-    buffer_ += names[i];
+    if (i) row_ += ',';
+    row_ += names[i];
   }
-  buffer_ += '\n';
-}
-
-CsvTimeseriesWriter::~CsvTimeseriesWriter() {
-  if (!file_) return;
-  if (!buffer_.empty()) std::fwrite(buffer_.data(), 1, buffer_.size(), file_);
-  std::fclose(file_);
+  row_ += '\n';
+  file_.append(row_);
 }
 
 void CsvTimeseriesWriter::write(const Sample& s) {
   const std::vector<double> values = sampleValues(s);
+  // the row is made in row_ (sized once for the longest row) and copied into the file whole
+  const std::size_t longest = values.size() * (kMaxNumberChars + 1) + 1;
+  if (row_.size() < longest) row_.resize(longest);
+  if (last_.size() != values.size()) last_.assign(values.size(), Cell{});
+  char* const first = row_.data();
+  char* p = first;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i) buffer_ += ',';
-    appendNumber(buffer_, values[i]);
+    if (i) *p++ = ',';
+    // the same bits as in the last row: the same text
+    const auto bits = std::bit_cast<std::uint64_t>(values[i]);
+    Cell& c = last_[i];
+    if (c.length != 0 && c.bits == bits) {
+      std::memcpy(p, c.text, c.length);
+      p += c.length;
+      continue;
+    }
+    char* const end = writeNumber(p, values[i]);
+    c.bits = bits;
+    c.length = static_cast<std::uint8_t>(end - p);
+    std::memcpy(c.text, p, c.length);
+    p = end;
   }
-  buffer_ += '\n';
-  // each whole row goes to the OS at once (a write, not an fsync): a kill or a
-  // crash of asvsim loses at most the row being written
-  flush();
+  *p++ = '\n';
+  file_.append(std::string_view(first, static_cast<std::size_t>(p - first)));
 }
 
-void CsvTimeseriesWriter::flush() {
-  if (buffer_.empty()) return;
-  if (std::fwrite(buffer_.data(), 1, buffer_.size(), file_) != buffer_.size() || std::fflush(file_) != 0) {
-    throw ioError("cannot write time series", path_);
-  }
-  buffer_.clear();
-}
+void CsvTimeseriesWriter::flush() { file_.flush(); }
+
+void CsvTimeseriesWriter::close() { file_.close(); }
 
 std::string summaryToJson(const RunSummary& s) {
   nlohmann::json j;

@@ -63,11 +63,12 @@ int waitExit(pid_t pid, int* signal_out = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// waits until the file has at least `bytes` bytes (or 30 s pass)
+// waits until the file has at least `bytes` bytes of complete lines (or 30 s
+// pass); a time series being written is longer than that, its padding is zeros
 void waitForBytes(const fs::path& p, std::uintmax_t bytes) {
   for (int i = 0; i < 3000; ++i) {
     std::error_code ec;
-    if (fs::exists(p, ec) && fs::file_size(p, ec) >= bytes) return;
+    if (fs::exists(p, ec) && asvsim::testing::completeRows(slurp(p)).size() >= bytes) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
 }
@@ -103,10 +104,11 @@ std::vector<std::string> splitLines(const std::string& text, bool* last_complete
   return lines;
 }
 
-// every complete row of a time series has the header's number of numbers
+// every complete row of a time series has the header's number of numbers;
+// a file left by a kill is read as every reader reads it (its completeRows)
 void expectCompleteCsvRowsParse(const std::string& text, std::size_t* rows_out = nullptr, double* last_t = nullptr) {
   bool last_complete = true;
-  const std::vector<std::string> lines = splitLines(text, &last_complete);
+  const std::vector<std::string> lines = splitLines(asvsim::testing::completeRows(text), &last_complete);
   ASSERT_FALSE(lines.empty());
   const std::size_t columns = static_cast<std::size_t>(std::count(lines[0].begin(), lines[0].end(), ',')) + 1;
   ASSERT_EQ(columns, 25u);

@@ -50,10 +50,22 @@ inline std::uint16_t freeLoopbackPort(int socket_type) {
   return ntohs(a.sin_port);
 }
 
-/// The rows of a timeseries.csv keyed by their time in whole milliseconds.
+/// The complete rows of a time series that may still be written, or was left
+/// by a killed run (docs/reliability.md): the text up to its last newline
+/// before the first zero byte of the file's padding.
+inline std::string completeRows(std::string text) {
+  const std::size_t zero = text.find('\0');
+  if (zero != std::string::npos) text.resize(zero);
+  const std::size_t nl = text.rfind('\n');
+  text.resize(nl == std::string::npos ? 0 : nl + 1);
+  return text;
+}
+
+/// The rows of a timeseries.csv keyed by their time in whole milliseconds
+/// (its complete rows: the file may be open in a running service).
 inline std::map<long long, std::map<std::string, double>> readTimeseriesByMs(const fs::path& p) {
   std::map<long long, std::map<std::string, double>> rows;
-  std::istringstream in(slurp(p));
+  std::istringstream in(completeRows(slurp(p)));
   std::string line;
   std::getline(in, line);
   std::vector<std::string> cols;
