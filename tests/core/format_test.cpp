@@ -91,7 +91,9 @@ TEST(FormatNumber, IsTheShortestTextThatReadsBackExactly) {
     EXPECT_LE(s.size(), asvsim::kMaxNumberChars);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(readBack(s)), std::bit_cast<std::uint64_t>(v)) << s;
     // shortest: as many significant digits as the fewest that read back
-    if (v != 0.0) EXPECT_EQ(significantDigits(s), fewestDigitsThatReadBack(v)) << s;
+    if (v != 0.0) {
+      EXPECT_EQ(significantDigits(s), fewestDigitsThatReadBack(v)) << s;
+    }
   }
 }
 

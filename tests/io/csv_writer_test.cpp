@@ -16,7 +16,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
+#include <new>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -163,7 +165,7 @@ TEST(MappedAppendFile, ARecordLongerThanAChunkIsWrittenWhole) {
     longer += '\n';
     std::string longest(10 * page, 'x');
     longest.back() = '\n';
-    for (const std::string* r : {&first, &longer, &first, &longest, &first}) {
+    for (const std::string* r : std::initializer_list<const std::string*>{&first, &longer, &first, &longest, &first}) {
       f.append(*r);
       expected += *r;
       EXPECT_EQ(f.size(), expected.size());
@@ -262,7 +264,9 @@ TEST(CsvTimeseriesWriter, SigkillMidRunLosesNoCompleteRow) {
       const std::string cut = tail.substr(0, zeros == std::string::npos ? tail.size() : zeros);
       const std::uint64_t next = counted + (extra.empty() ? 0 : 1);
       EXPECT_EQ(rowAt(next).substr(0, cut.size()), cut);
-      if (zeros != std::string::npos) EXPECT_EQ(tail.find_first_not_of('\0', zeros), std::string::npos);
+      if (zeros != std::string::npos) {
+        EXPECT_EQ(tail.find_first_not_of('\0', zeros), std::string::npos);
+      }
 
       // the repair cuts the file to the complete rows
       EXPECT_EQ(asvsim::repairLinesFile(p.string()), kept.size());
