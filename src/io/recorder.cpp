@@ -98,15 +98,17 @@ void CsvTimeseriesWriter::write(const Sample& s) {
     // the same bits as in the last row: the same text
     const auto bits = std::bit_cast<std::uint64_t>(values[i]);
     Cell& c = last_[i];
+    // whole cells are copied (a fixed size is a few moves): row_ has room for
+    // kMaxNumberChars after every column, the bytes past the text are overwritten next
     if (c.length != 0 && c.bits == bits) {
-      std::memcpy(p, c.text, c.length);
+      std::memcpy(p, c.text, sizeof c.text);
       p += c.length;
       continue;
     }
     char* const end = writeNumber(p, values[i]);
     c.bits = bits;
     c.length = static_cast<std::uint8_t>(end - p);
-    std::memcpy(c.text, p, c.length);
+    std::memcpy(c.text, p, sizeof c.text);
     p = end;
   }
   *p++ = '\n';
