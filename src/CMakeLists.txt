@@ -39,9 +39,11 @@ target_link_libraries(asvsim_service PUBLIC asvsim_io Qt6::Core Qt6::Network
                                      PRIVATE nlohmann_json::nlohmann_json Threads::Threads asvsim_warnings)
 
 # adapters (issue 7): the Qt transports of src/io/nmea, src/io/can, src/io/ardupilot
-# over their Qt-free codecs in asvsim_io; each attaches to the service.
+# over their Qt-free codecs in asvsim_io; each registers itself with the service's
+# adapter registry (a static object), so the library is an OBJECT library: every
+# program that links it gets every adapter, none is dropped by the linker.
 file(GLOB_RECURSE ASVSIM_ADAPTER_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/io/*_adapter.cpp")
-add_library(asvsim_adapters STATIC ${ASVSIM_ADAPTER_SOURCES})
+add_library(asvsim_adapters OBJECT ${ASVSIM_ADAPTER_SOURCES})
 add_library(asvsim::adapters ALIAS asvsim_adapters)
 target_include_directories(asvsim_adapters PUBLIC "${PROJECT_SOURCE_DIR}/include")
 target_link_libraries(asvsim_adapters PUBLIC asvsim_service Qt6::Core Qt6::Network Qt6::SerialBus

@@ -12,13 +12,12 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <QCoreApplication>
 
-#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
-#include "asvsim/io/can/can_adapter.hpp"
-#include "asvsim/io/nmea/nmea_adapter.hpp"
+#include "asvsim/io/service/adapter.hpp"
 #include "asvsim/io/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
@@ -216,60 +215,58 @@ int runServeCommand(int argc, char** argv) {
       }
       opt.listen.push_back(addr);
     }
-    nmea::NmeaOptions nopt;
-    nopt.vessel = a.nmea_vessel;
-    nopt.gps_hz = a.nmea_gps_hz;
-    nopt.heading_hz = a.nmea_heading_hz;
-    nopt.wind_hz = a.nmea_wind_hz;
-    nopt.depth_hz = a.nmea_depth_hz;
-    nopt.ais_hz = a.nmea_ais_hz;
-    nopt.ais_static_s = a.nmea_ais_static_s;
-    if (a.nmea_epoch >= 0.0) nopt.epoch_unix_s = a.nmea_epoch;
-    nopt.bind_any = a.bind_any;
-    for (const std::string& n : a.nmea) opt.adapters.push_back(nmea::makeNmeaAdapter(nmea::parseNmeaEndpoint(n), nopt));
-    if (!a.can.empty()) {
-      can::CanLayout layout = a.can_config.empty() ? can::defaultCanLayout() : can::loadCanLayout(a.can_config);
-      if (a.can_timeout_s > 0.0) layout.command_timeout_s = a.can_timeout_s;
-      if (a.can_state_hz >= 0.0) layout.state_hz = a.can_state_hz;
-      if (a.can_vessel.size() > a.can.size())
-        throw service::ServiceError("--can-vessel: " + std::to_string(a.can_vessel.size()) + " given for " +
-                                    std::to_string(a.can.size()) + " --can bus(es)");
-      for (std::size_t i = 0; i < a.can.size(); ++i) {
-        can::CanLayout l = layout;
-        if (i < a.can_vessel.size()) l.vessel = a.can_vessel[i];
-        opt.adapters.push_back(can::makeCanAdapter(can::parseCanEndpoint(a.can[i]), l));
+    // the adapters, built through the registry (each registered itself; docs/adapters.md)
+    const service::AdapterRegistry& registry = service::AdapterRegistry::instance();
+    const auto spec = [&a](const char* kind, const std::string& endpoint) {
+      service::AdapterSpec s;
+      s.kind = kind;
+      s.endpoint = endpoint;
+      s.bind_any = a.bind_any;
+      return s;
+    };
+    const auto join = [](const auto& values) {
+      std::string out;
+      for (const auto& v : values) {
+        if (!out.empty()) out += ",";
+        if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::string>) out += v;
+        else out += service::specNumber(static_cast<double>(v));
       }
+      return out;
+    };
+    for (const std::string& n : a.nmea) {
+      service::AdapterSpec s = spec("nmea", n);
+      s.options = {{"vessel", std::to_string(a.nmea_vessel)},
+                   {"gps-hz", service::specNumber(a.nmea_gps_hz)},
+                   {"heading-hz", service::specNumber(a.nmea_heading_hz)},
+                   {"wind-hz", service::specNumber(a.nmea_wind_hz)},
+                   {"depth-hz", service::specNumber(a.nmea_depth_hz)},
+                   {"ais-hz", service::specNumber(a.nmea_ais_hz)},
+                   {"ais-static-s", service::specNumber(a.nmea_ais_static_s)}};
+      if (a.nmea_epoch >= 0.0) s.options["epoch"] = service::specNumber(a.nmea_epoch);
+      opt.adapters.push_back(registry.create(s));
+    }
+    if (!a.can.empty() && a.can_vessel.size() > a.can.size())
+      throw service::ServiceError("--can-vessel: " + std::to_string(a.can_vessel.size()) + " given for " +
+                                  std::to_string(a.can.size()) + " --can bus(es)");
+    for (std::size_t i = 0; i < a.can.size(); ++i) {
+      service::AdapterSpec s = spec("can", a.can[i]);
+      if (!a.can_config.empty()) s.options["config"] = a.can_config;
+      if (a.can_timeout_s > 0.0) s.options["timeout"] = service::specNumber(a.can_timeout_s);
+      if (a.can_state_hz >= 0.0) s.options["state-hz"] = service::specNumber(a.can_state_hz);
+      if (i < a.can_vessel.size()) s.options["vessel"] = std::to_string(a.can_vessel[i]);
+      opt.adapters.push_back(registry.create(s));
     }
     if (!a.ardupilot.empty()) {
-      ardupilot::ArduPilotOptions ao;
-      ardupilot::parseArduPilotEndpoint(a.ardupilot, ao);
-      ao.bind_any = a.bind_any;
-      ao.vessel = a.ardupilot_vessel;
-      ardupilot::PwmMapping& m = ao.mapping;
-      m.mode = a.ardupilot_mode == "skid" ? ardupilot::PwmMapping::Mode::kSkidSteer
-                                          : ardupilot::PwmMapping::Mode::kThrottleSteering;
-      if (a.ardupilot_channels.size() == 2) {
-        for (int c : a.ardupilot_channels)
-          if (c < 1 || c > 32) throw service::ServiceError("--ardupilot-channels: expected channels in [1, 32]");
-        m.left_channel = m.steering_channel = a.ardupilot_channels[0] - 1;
-        m.right_channel = m.throttle_channel = a.ardupilot_channels[1] - 1;
-      }
-      if (a.ardupilot_pwm.size() == 3) {
-        m.pwm_min = a.ardupilot_pwm[0];
-        m.pwm_trim = a.ardupilot_pwm[1];
-        m.pwm_max = a.ardupilot_pwm[2];
-        if (!(m.pwm_min < m.pwm_trim && m.pwm_trim < m.pwm_max))
-          throw service::ServiceError("--ardupilot-pwm: expected MIN < TRIM < MAX");
-      }
-      for (const std::string& r : a.ardupilot_reverse) {
-        if (r == "left") m.reverse_left = true;
-        if (r == "right") m.reverse_right = true;
-        if (r == "throttle") m.reverse_throttle = true;
-        if (r == "steering") m.reverse_steering = true;
-      }
-      m.max_rpm = a.ardupilot_max_rpm;
-      m.max_rudder_deg = a.ardupilot_max_rudder;
-      opt.adapters.push_back(ardupilot::makeArduPilotAdapter(ao));
+      service::AdapterSpec s = spec("ardupilot", a.ardupilot);
+      s.options = {{"vessel", std::to_string(a.ardupilot_vessel)},
+                   {"rate", service::specNumber(a.ardupilot_rate)},
+                   {"mode", a.ardupilot_mode},
+                   {"max-rpm", service::specNumber(a.ardupilot_max_rpm)},
+                   {"max-rudder", service::specNumber(a.ardupilot_max_rudder)}};
+      if (!a.ardupilot_channels.empty()) s.options["channels"] = join(a.ardupilot_channels);
+      if (!a.ardupilot_pwm.empty()) s.options["pwm"] = join(a.ardupilot_pwm);
+      if (!a.ardupilot_reverse.empty()) s.options["reverse"] = join(a.ardupilot_reverse);
+      opt.adapters.push_back(registry.create(s));
     }
     for (const std::string& l : a.laser_listen) {
       service::ListenAddress addr = service::parseListenAddress(l);
@@ -278,9 +275,6 @@ int runServeCommand(int argc, char** argv) {
     }
   } catch (const service::ServiceError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
-    return kExitBadInput;
-  } catch (const can::CanConfigError& e) {
-    std::fprintf(stderr, "asvsim: error: --can-config %s\n", e.what());
     return kExitBadInput;
   }
   opt.nav_vessel = a.nav_vessel;
@@ -304,8 +298,9 @@ int runServeCommand(int argc, char** argv) {
   opt.clock = a.clock == "fast"       ? service::ClockMode::kFast
               : a.clock == "lockstep" ? service::ClockMode::kLockstep
                                       : service::ClockMode::kRealtime;
-  // ArduPilot's frames are the clock
-  if (!a.ardupilot.empty()) opt.clock = service::ClockMode::kLockstep;
+  // an adapter that steps the run (ArduPilot's frames) is the clock
+  for (const auto& adapter : opt.adapters)
+    if (adapter->ownsClock()) opt.clock = service::ClockMode::kLockstep;
   opt.pacer = a.pacer == "qtimer" ? service::Pacer::kQtTimer : service::Pacer::kThread;
   opt.rt_priority = a.rt_priority;
   opt.spin_ns = static_cast<std::int64_t>(std::llround(a.spin_us * 1e3));
@@ -320,7 +315,7 @@ int runServeCommand(int argc, char** argv) {
   Scenario scenario;
   try {
     scenario = loadScenario(a.scenario, a.overrides);
-    if (!a.ardupilot.empty()) ardupilot::prepareScenarioForArduPilot(scenario, a.ardupilot_rate);
+    for (const auto& adapter : opt.adapters) adapter->prepareScenario(scenario);
   } catch (const ScenarioError& e) {
     std::fprintf(stderr, "asvsim: error: %s\n", e.what());
     return kExitBadInput;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <utility>
+#include <vector>
 
 #include <QHostAddress>
 #include <QNetworkDatagram>
@@ -24,6 +26,8 @@ class ArduPilotAdapter final : public service::Adapter {
   explicit ArduPilotAdapter(ArduPilotOptions o) : opt_(std::move(o)) {}
 
   bool ownsClock() const override { return true; }
+  void prepareScenario(Scenario& scenario) const override { prepareScenarioForArduPilot(scenario, opt_.rate_hz); }
+  std::vector<service::AdapterCommand> pollCommands() override { return std::exchange(commands_, {}); }
   std::optional<std::size_t> commandedVessel() const override { return opt_.vessel; }
 
   void afterReset() override {
@@ -119,7 +123,8 @@ class ArduPilotAdapter final : public service::Adapter {
     if (!have_frame_) target_ns_ = host_->run().state().t_ns;
     have_frame_ = true;
     last_frame_ = p.frame_count;
-    host_->drive(opt_.vessel, "ardupilot", mapServos(opt_.mapping, p));
+    // held from the next period, through the service's arbitration (host_->step() collects it first)
+    commands_.push_back({opt_.vessel, "ardupilot", mapServos(opt_.mapping, p)});
     // 1/frame_rate of simulated time per frame; with frame_rate = 1/control period, exactly one period
     const double rate = p.frame_rate > 0 ? p.frame_rate : 1e9 / static_cast<double>(period_ns_);
     target_ns_ += static_cast<SimTimeNs>(std::llround(1e9 / rate));
@@ -186,6 +191,7 @@ class ArduPilotAdapter final : public service::Adapter {
   bool prev_valid_ = false;
   double prev_t_ = 0.0, prev_vn_ = 0.0, prev_ve_ = 0.0, prev_roll_ = 0.0, prev_pitch_ = 0.0;
   double prev_an_ = 0.0, prev_ae_ = 0.0, prev_p_ = 0.0, prev_q_ = 0.0;
+  std::vector<service::AdapterCommand> commands_;  ///< received since the last pollCommands()
 };
 
 }  // namespace
@@ -215,5 +221,62 @@ void prepareScenarioForArduPilot(Scenario& scenario, double rate_hz) {
 std::shared_ptr<service::Adapter> makeArduPilotAdapter(const ArduPilotOptions& options) {
   return std::make_shared<ArduPilotAdapter>(options);
 }
+
+namespace {
+
+// `asvsim serve --ardupilot URL [--ardupilot-rate HZ --ardupilot-mode M --ardupilot-channels A,B ...]`
+std::shared_ptr<service::Adapter> makeArduPilotFromSpec(const service::AdapterSpec& spec) {
+  ArduPilotOptions ao;
+  parseArduPilotEndpoint(spec.endpoint, ao);
+  ao.bind_any = spec.bind_any;
+  ao.vessel = spec.index("vessel", ao.vessel);
+  ao.rate_hz = spec.number("rate", ao.rate_hz);
+  PwmMapping& m = ao.mapping;
+  m.mode = spec.text("mode", "skid") == "skid" ? PwmMapping::Mode::kSkidSteer : PwmMapping::Mode::kThrottleSteering;
+  if (const std::vector<std::string> ch = spec.list("channels"); ch.size() == 2) {
+    int c[2] = {0, 0};
+    for (int i = 0; i < 2; ++i) {
+      char* end = nullptr;
+      const long v = std::strtol(ch[static_cast<std::size_t>(i)].c_str(), &end, 10);
+      if (ch[static_cast<std::size_t>(i)].empty() || *end != '\0' || v < 1 || v > 32)
+        throw ServiceError("--ardupilot-channels: expected channels in [1, 32]");
+      c[i] = static_cast<int>(v);
+    }
+    m.left_channel = m.steering_channel = c[0] - 1;
+    m.right_channel = m.throttle_channel = c[1] - 1;
+  } else if (!ch.empty()) {
+    throw ServiceError("--ardupilot-channels: expected LEFT,RIGHT or STEERING,THROTTLE");
+  }
+  if (const std::vector<std::string> pwm = spec.list("pwm"); pwm.size() == 3) {
+    const auto value = [](const std::string& t) {
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0') throw ServiceError("--ardupilot-pwm: expected numbers, found \"" + t + "\"");
+      return v;
+    };
+    m.pwm_min = value(pwm[0]);
+    m.pwm_trim = value(pwm[1]);
+    m.pwm_max = value(pwm[2]);
+    if (!(m.pwm_min < m.pwm_trim && m.pwm_trim < m.pwm_max))
+      throw ServiceError("--ardupilot-pwm: expected MIN < TRIM < MAX");
+  } else if (!pwm.empty()) {
+    throw ServiceError("--ardupilot-pwm: expected MIN,TRIM,MAX");
+  }
+  for (const std::string& r : spec.list("reverse")) {
+    if (r == "left") m.reverse_left = true;
+    else if (r == "right") m.reverse_right = true;
+    else if (r == "throttle") m.reverse_throttle = true;
+    else if (r == "steering") m.reverse_steering = true;
+    else throw ServiceError("--ardupilot-reverse: expected left, right, throttle or steering, found \"" + r + "\"");
+  }
+  m.max_rpm = spec.number("max-rpm", m.max_rpm);
+  m.max_rudder_deg = spec.number("max-rudder", m.max_rudder_deg);
+  return makeArduPilotAdapter(ao);
+}
+
+const service::AdapterRegistration kRegistration{"ardupilot", "ArduPilot SITL JSON backend, lock-step (docs/ardupilot.md)",
+                                                 makeArduPilotFromSpec};
+
+}  // namespace
 
 }  // namespace asvsim::ardupilot

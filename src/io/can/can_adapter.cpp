@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 #include <QCanBus>
 #include <QCanBusDevice>
@@ -61,8 +63,10 @@ class CanAdapter final : public service::Adapter {
     next_state_t_ = 0.0;
   }
 
-  void afterStep() override {
-    const ScenarioRun& run = host_->run();
+  std::vector<service::AdapterCommand> pollCommands() override { return std::exchange(commands_, {}); }
+
+  void onOutputs(const service::PeriodOutputs& out) override {
+    const ScenarioRun& run = out.run;
     const double t = run.timeSeconds();
     // a can_node_silent fault (scenario faults:, logged as fault_start/fault_end by the core)
     const CanNodeFaults nf = activeCanNodeFaults(run.model().faults, run.state().faults, layout_.vessel);
@@ -79,7 +83,7 @@ class CanAdapter final : public service::Adapter {
     // the command timeout runs in simulated time, so it means the same at any --speed
     if (have_command_ && !timed_out_ && t - last_command_t_ > layout_.command_timeout_s + 1e-9) {
       timed_out_ = true;
-      host_->drive(layout_.vessel, "can", ActuatorCommand{});
+      command(ActuatorCommand{});
       host_->event("command_timeout", layout_.vessel,
                    "no CAN command for " + std::to_string(t - last_command_t_) + " s (limit " +
                        std::to_string(layout_.command_timeout_s) + " s): motors and rudder set to 0");
@@ -97,7 +101,7 @@ class CanAdapter final : public service::Adapter {
       silenced_ += 3;
       return;
     }
-    const Sample s = run.sample(layout_.vessel);
+    const Sample& s = out.samples[layout_.vessel];
     VesselCanState st;
     st.lat_deg = s.lat_deg;
     st.lon_deg = s.lon_deg;
@@ -165,9 +169,12 @@ class CanAdapter final : public service::Adapter {
       timed_out_ = false;
       have_command_ = true;
       last_command_t_ = host_->run().timeSeconds();
-      host_->drive(layout_.vessel, "can", ActuatorCommand{degToRad(cmd->rudder_deg), cmd->nl_rpm, cmd->nr_rpm});
+      command(ActuatorCommand{degToRad(cmd->rudder_deg), cmd->nl_rpm, cmd->nr_rpm});
     }
   }
+
+  // held from the next control period, through the service's arbitration
+  void command(const ActuatorCommand& c) { commands_.push_back({layout_.vessel, "can", c}); }
 
   struct DeviceDeleter {
     void operator()(QCanBusDevice* d) const { delete d; }
@@ -183,6 +190,7 @@ class CanAdapter final : public service::Adapter {
   std::uint64_t silenced_ = 0, ignored_ = 0;  ///< frames not sent / commands not taken because of the fault
   std::uint64_t rx_ = 0, tx_ = 0, drops_ = 0;
   std::string last_error_;
+  std::vector<service::AdapterCommand> commands_;  ///< received since the last pollCommands()
 };
 
 }  // namespace
@@ -202,5 +210,25 @@ std::shared_ptr<service::Adapter> makeCanAdapter(const CanEndpoint& endpoint, co
   validate(layout);
   return std::make_shared<CanAdapter>(endpoint, layout);
 }
+
+namespace {
+
+// `asvsim serve --can BUS [--can-config FILE --can-timeout S --can-vessel V --can-state-hz HZ]`
+std::shared_ptr<service::Adapter> makeCanFromSpec(const service::AdapterSpec& spec) {
+  try {
+    CanLayout layout = spec.has("config") ? loadCanLayout(spec.text("config")) : defaultCanLayout();
+    layout.command_timeout_s = spec.number("timeout", layout.command_timeout_s);
+    layout.state_hz = spec.number("state-hz", layout.state_hz);
+    layout.vessel = spec.index("vessel", layout.vessel);
+    return makeCanAdapter(parseCanEndpoint(spec.endpoint), layout);
+  } catch (const CanConfigError& e) {
+    throw ServiceError(std::string("--can-config ") + e.what());
+  }
+}
+
+const service::AdapterRegistration kRegistration{"can", "the hybrid configuration's CAN bus (docs/can.md)",
+                                                 makeCanFromSpec};
+
+}  // namespace
 
 }  // namespace asvsim::can

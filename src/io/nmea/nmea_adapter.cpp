@@ -77,8 +77,8 @@ class NmeaAdapter final : public service::Adapter {
     }
   }
 
-  void afterStep() override {
-    const ScenarioRun& run = host_->run();
+  void onOutputs(const service::PeriodOutputs& out) override {
+    const ScenarioRun& run = out.run;
     const double t = run.timeSeconds();
     if (t + 1e-9 < last_t_s_) {  // the run was reset
       gps_.next_s = heading_.next_s = wind_.next_s = depth_.next_s = ais_.next_s = ais_static_.next_s = t;
@@ -87,7 +87,7 @@ class NmeaAdapter final : public service::Adapter {
     const std::size_t v = opt_.vessel;
     const SimModel& model = run.model();
     const SimState& state = run.state();
-    const Sample s = run.sample(v);
+    const Sample& s = out.samples[v];
     if (gps_.due(t)) {
       Fix f;
       f.time.unix_s = epoch_s_ + t;
@@ -286,5 +286,27 @@ NmeaEndpoint parseNmeaEndpoint(std::string_view text) {
 std::shared_ptr<service::Adapter> makeNmeaAdapter(const NmeaEndpoint& endpoint, const NmeaOptions& options) {
   return std::make_shared<NmeaAdapter>(endpoint, options);
 }
+
+namespace {
+
+// `asvsim serve --nmea URL [--nmea-gps-hz HZ ...]`
+std::shared_ptr<service::Adapter> makeNmeaFromSpec(const service::AdapterSpec& spec) {
+  NmeaOptions o;
+  o.vessel = spec.index("vessel", o.vessel);
+  o.gps_hz = spec.number("gps-hz", o.gps_hz);
+  o.heading_hz = spec.number("heading-hz", o.heading_hz);
+  o.wind_hz = spec.number("wind-hz", o.wind_hz);
+  o.depth_hz = spec.number("depth-hz", o.depth_hz);
+  o.ais_hz = spec.number("ais-hz", o.ais_hz);
+  o.ais_static_s = spec.number("ais-static-s", o.ais_static_s);
+  if (spec.has("epoch")) o.epoch_unix_s = spec.number("epoch", 0.0);
+  o.bind_any = spec.bind_any;
+  return makeNmeaAdapter(parseNmeaEndpoint(spec.endpoint), o);
+}
+
+const service::AdapterRegistration kRegistration{"nmea", "NMEA 0183 sentences and AIS out (docs/nmea.md)",
+                                                 makeNmeaFromSpec};
+
+}  // namespace
 
 }  // namespace asvsim::nmea

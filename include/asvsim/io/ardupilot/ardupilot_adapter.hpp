@@ -25,6 +25,7 @@ struct ArduPilotOptions {
   PwmMapping mapping;
   std::size_t vessel = 0;
   bool bind_any = false;
+  double rate_hz = 1200.0;        ///< physics rate = SITL's SIM_RATE_HZ (Adapter::prepareScenario applies it)
 };
 
 /// "udp://HOST:PORT"; throws service::ServiceError.

@@ -1,0 +1,230 @@
+// The publisher: one encode per message, fanned out to the subscribed sessions.
+
+#include "publisher.hpp"
+
+#include <cstdio>
+
+#include "asvsim/core/units.hpp"
+
+namespace asvsim::service {
+namespace proto = asvsim::protocol;
+using nlohmann::json;
+
+Publisher::Publisher(Sessions& sessions, ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
+                     ServiceReport& report, std::size_t skip_state_bytes, bool quiet, QObject* context,
+                     std::function<bool()> stopping)
+    : sessions_(sessions), run_(run), adapters_(adapters), report_(report), skip_state_bytes_(skip_state_bytes),
+      quiet_(quiet), context_(context), stopping_(std::move(stopping)) {
+  skipGpsFixes();
+  refreshSamples();
+}
+
+void Publisher::refreshSamples() {
+  samples_.clear();
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) samples_.push_back(run_.sample(v));
+}
+
+void Publisher::publishEvent(const proto::Event& e) {
+  const std::string line = proto::encodeEvent(e);
+  for (auto& [id, c] : sessions_.clients())
+    if (c->subscribed("events")) sessions_.send(*c, line);
+  // the event log (summary.json "events"), bounded: a flood of events must not grow the service without limit
+  if (event_log_.size() < kMaxLoggedEvents) event_log_.push_back(json::parse(line));
+  else ++events_not_logged_;
+  if (!quiet_)
+    std::fprintf(stderr, "asvsim: serve: t=%.2f s: %s%s%s%s%s\n", e.t_s, e.kind.c_str(), e.client.empty() ? "" : " by ",
+                 e.client.c_str(), e.vessel ? (" (vessel " + std::to_string(*e.vessel) + ")").c_str() : "",
+                 e.detail.empty() ? "" : (": " + e.detail).c_str());
+}
+
+void Publisher::publishEvent(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail) {
+  proto::Event e;
+  e.kind = kind;
+  e.t_s = run_.timeSeconds();
+  e.vessel = vessel;
+  e.detail = detail;
+  publishEvent(e);
+}
+
+void Publisher::publishSimEvents() {
+  // groundings, collisions, bad commands and faults the step logged (SimEvent) go out as `events` too
+  const std::vector<SimEvent>& all = run_.state().events;
+  for (; sim_events_seen_ < all.size(); ++sim_events_seen_) {
+    const SimEvent& se = all[sim_events_seen_];
+    proto::Event e;
+    e.kind = se.kind;
+    e.t_s = se.t_s;
+    e.vessel = se.vessel;
+    e.x_m = se.x_m;
+    e.y_m = se.y_m;
+    e.other = se.other;
+    char where[96];
+    std::snprintf(where, sizeof where, " at x = %.2f m, y = %.2f m", se.x_m, se.y_m);
+    e.detail = se.other + where;
+    publishEvent(e);
+  }
+}
+
+void Publisher::publishStates() {
+  std::vector<std::string> lines;
+  for (auto& [id, c] : sessions_.clients()) {
+    if (!c->subscribed("state")) continue;
+    if (lines.empty())
+      for (std::size_t v = 0; v < samples_.size(); ++v)
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, samples_[v], run_.state().vessels[v]));
+    for (std::size_t v = 0; v < lines.size(); ++v)
+      if (sessions_.sendLimited(*c, kRateState, v, run_.timeSeconds(), lines[v])) ++report_.states_sent;
+  }
+}
+
+void Publisher::sendState(Client& c) {
+  for (std::size_t v = 0; v < samples_.size(); ++v) {
+    if (sessions_.sendLimited(c, kRateState, v, run_.timeSeconds(),
+                              proto::encodeState(v, run_.model().vessels[v].name, samples_[v], run_.state().vessels[v]),
+                              true))
+      ++report_.states_sent;
+  }
+}
+
+proto::EnvironmentReport Publisher::environmentReport(std::size_t vessel) const {
+  const Sample& s = samples_[vessel];
+  const EnvironmentParams& p = run_.model().environment;
+  proto::EnvironmentReport e;
+  e.vessel = vessel;
+  e.t_s = s.t_s;
+  e.current_manual = p.current.manual;
+  e.wind_manual = p.wind.manual;
+  e.waves_mode = p.waves.mode == WaveParams::Mode::kOff ? "off" : p.waves.mode == WaveParams::Mode::kManual ? "manual"
+                                                                                                           : "from_wind";
+  e.current_speed_kn = mpsToKnots(s.current_speed_mps);
+  e.current_toward_deg = s.current_toward_deg;
+  e.wind_speed_kn = mpsToKnots(s.wind_speed_mps);
+  e.wind_from_deg = s.wind_from_deg;
+  e.wave_amplitude_m = s.wave_amplitude_m;
+  e.wave_period_s = s.wave_period_s;
+  e.wave_length_m = s.wave_length_m;
+  e.wave_toward_deg = wrap360(radToDeg(run_.state().environment.waves.toward_rad));
+  return e;
+}
+
+void Publisher::sendEnvironment(Client& c) {
+  for (std::size_t v = 0; v < samples_.size(); ++v)
+    sessions_.send(c, proto::encodeEnvironment(environmentReport(v)), true);
+}
+
+void Publisher::publishEnvironment() {
+  std::vector<std::string> lines;
+  for (auto& [id, c] : sessions_.clients()) {
+    if (!c->subscribed("environment")) continue;
+    if (lines.empty())
+      for (std::size_t v = 0; v < samples_.size(); ++v) lines.push_back(proto::encodeEnvironment(environmentReport(v)));
+    for (const std::string& l : lines) sessions_.send(*c, l, true);
+  }
+}
+
+void Publisher::publishWorld(Client* only) {
+  std::vector<std::string> lines;
+  const auto sendTo = [&](Client& c) {
+    if (c.gone) return;
+    if (lines.empty())
+      lines = proto::encodeWorld(proto::worldReport(run_.state().world, run_.timeSeconds(), ++world_seq_));
+    // a slow client skips whole updates (the next one has everything), never a part of one
+    if (static_cast<std::size_t>(c.dev->bytesToWrite()) > skip_state_bytes_) {
+      ++report_.states_skipped;
+      return;
+    }
+    for (const std::string& l : lines)
+      if (!sessions_.send(c, l)) return;
+  };
+  if (only) {
+    sendTo(*only);
+    return;
+  }
+  for (auto& [id, c] : sessions_.clients())
+    if (c->topics.count("world")) sendTo(*c);
+}
+
+void Publisher::worldChanged() {
+  if (world_pending_) return;
+  world_pending_ = true;
+  // edits that arrive together (a GUI drag) make one update, sent as soon as they are handled
+  QMetaObject::invokeMethod(context_, [this] {
+    world_pending_ = false;
+    if (!stopping_()) {
+      publishWorld();
+      sessions_.flushAll();
+    }
+  }, Qt::QueuedConnection);
+}
+
+void Publisher::skipGpsFixes() {
+  gps_fixes_seen_.resize(run_.state().sensors.size());
+  for (std::size_t v = 0; v < gps_fixes_seen_.size(); ++v) gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
+}
+
+void Publisher::publishSensors() {
+  for (std::size_t v = 0; v < run_.state().sensors.size(); ++v) {
+    SensorSuiteState& ss = run_.mutableState().sensors[v];
+    const SensorSuiteParams& sp = run_.model().sensors[v];
+    const bool new_fix = ss.gps_fixes != gps_fixes_seen_[v];
+    gps_fixes_seen_[v] = ss.gps_fixes;
+    if (ss.laser_pending.empty() && ss.sonar_pending.empty() && ss.sweeps_pending.empty() && !new_fix) continue;
+    // each message encoded once, for the first subscriber that needs it
+    std::vector<std::string> laser_lines, ping_lines, sweep_lines;
+    std::string gps_line;
+    for (auto& [id, c] : sessions_.clients()) {
+      if (c->gone) continue;
+      if (c->topics.count("laser") && sp.laser) {
+        if (laser_lines.empty())
+          for (const LaserScan& scan : ss.laser_pending) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, scan));
+        for (std::size_t i = 0; i < laser_lines.size(); ++i)
+          sessions_.sendLimited(*c, kRateLaser, v, nsToSeconds(ss.laser_pending[i].stamp_ns), laser_lines[i]);
+      }
+      if (c->topics.count("sonar_ping")) {
+        if (ping_lines.empty())
+          for (const auto& p : ss.sonar_pending)
+            ping_lines.push_back(proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping));
+        for (std::size_t i = 0; i < ping_lines.size(); ++i)
+          sessions_.sendLimited(*c, kRateSonarPing, v, nsToSeconds(ss.sonar_pending[i].t_ns), ping_lines[i]);
+      }
+      if (c->topics.count("sonar_sweep") && sp.sonar) {
+        if (sweep_lines.empty())
+          for (const auto& w : ss.sweeps_pending)
+            sweep_lines.push_back(
+                proto::encodeSonarSweep(v, nsToSeconds(w.t_ns), sp.sonar->scanlines, sp.sonar->bins, w.matrix));
+        for (const std::string& l : sweep_lines) sessions_.send(*c, l, true);
+      }
+      if (new_fix && c->topics.count("gps")) {
+        if (gps_line.empty()) gps_line = proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps);
+        sessions_.sendLimited(*c, kRateGps, v, nsToSeconds(ss.gps_stamp_ns), gps_line);
+      }
+    }
+    ss.laser_pending.clear();
+    ss.sonar_pending.clear();
+    ss.sweeps_pending.clear();
+  }
+}
+
+std::string Publisher::peersLine() const {
+  json list = json::array();
+  for (const auto& a : adapters_) {
+    const AdapterStatus st = a->status();
+    list.push_back({{"kind", st.kind}, {"endpoint", st.endpoint}, {"up", st.up}, {"peers", st.peers},
+                    {"rx", st.rx}, {"tx", st.tx}, {"drops", st.drops}, {"last_error", st.last_error}});
+  }
+  json clients = json::array();
+  for (const auto& [id, c] : sessions_.clients())
+    if (!c->gone) clients.push_back({{"id", id}, {"name", c->name}, {"endpoint", c->endpoint}});
+  return json{{"type", "peers"}, {"t_s", run_.timeSeconds()}, {"clients", clients}, {"adapters", list}}.dump() + "\n";
+}
+
+void Publisher::publishPeers() {
+  std::string line;
+  for (auto& [id, c] : sessions_.clients()) {
+    if (!c->subscribed("status")) continue;
+    if (line.empty()) line = peersLine();
+    sessions_.send(*c, line, true);
+  }
+}
+
+}  // namespace asvsim::service

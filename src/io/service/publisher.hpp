@@ -1,0 +1,86 @@
+#pragma once
+// The publisher: encodes each message once and fans it out to the sessions
+// subscribed to its topic (state, environment, world, events, status, laser,
+// sonar_ping, sonar_sweep, gps), through their rate limits and back-pressure.
+// It keeps the event log of summary.json.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <QObject>
+#include <nlohmann/json.hpp>
+
+#include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/sim/runner.hpp"
+#include "sessions.hpp"
+
+namespace asvsim::service {
+
+class Publisher {
+ public:
+  /// `run` is read (and its sensor queues drained, publishSensors); world
+  /// updates skip a client with more than `skip_state_bytes` unsent;
+  /// `stopping` tells when the run is over (a deferred world update is then dropped).
+  Publisher(Sessions& sessions, ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
+            ServiceReport& report, std::size_t skip_state_bytes, bool quiet, QObject* context,
+            std::function<bool()> stopping);
+
+  /// The samples of the present period, one per vessel (computed once here).
+  void refreshSamples();
+  const std::vector<Sample>& samples() const { return samples_; }
+
+  /// An `events` message to the subscribers, the event log and stderr.
+  void publishEvent(const protocol::Event& e);
+  /// An event with the present time and no client.
+  void publishEvent(const std::string& kind, std::optional<std::size_t> vessel, const std::string& detail);
+  /// The run's own events of the last step (groundings, collisions, bad commands, faults).
+  void publishSimEvents();
+  /// The run's events so far are not published again (after a reset).
+  void skipSimEvents() { sim_events_seen_ = run_.state().events.size(); }
+
+  void publishStates();
+  /// The present state at once, limit or not (and starts the limit's interval).
+  void sendState(Client& c);
+  void publishEnvironment();
+  void sendEnvironment(Client& c);
+  /// Sends the world (every boat and shallow) to the `world` subscribers, or to `only`.
+  void publishWorld(Client* only = nullptr);
+  /// After an edit: the world goes out once the messages handled together are done.
+  void worldChanged();
+  /// The sensor readings of the last step; the sensor queues are cleared.
+  void publishSensors();
+  /// Sensors' fixes seen so far are not published again (after a reset).
+  void skipGpsFixes();
+  std::string peersLine() const;
+  void publishPeers();
+
+  const std::vector<nlohmann::json>& eventLog() const { return event_log_; }
+  std::uint64_t eventsNotLogged() const { return events_not_logged_; }
+
+ private:
+  protocol::EnvironmentReport environmentReport(std::size_t vessel) const;
+
+  Sessions& sessions_;
+  ScenarioRun& run_;
+  const std::vector<std::shared_ptr<Adapter>>& adapters_;
+  ServiceReport& report_;
+  std::size_t skip_state_bytes_;
+  bool quiet_;
+  QObject* context_;
+  std::function<bool()> stopping_;
+  std::vector<Sample> samples_;
+  std::size_t sim_events_seen_ = 0;  ///< run_.state().events already published
+  std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
+  std::uint64_t world_seq_ = 0;  ///< `seq` of the latest world update
+  bool world_pending_ = false;   ///< an edit's world update is queued
+  static constexpr std::size_t kMaxLoggedEvents = 10000;
+  std::vector<nlohmann::json> event_log_;  ///< every published event, for summary.json
+  std::uint64_t events_not_logged_ = 0;
+};
+
+}  // namespace asvsim::service

@@ -1,0 +1,84 @@
+// The run directory: its creation and checks, the timeseries CSVs, the JSON files.
+
+#include "run_dir.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include "asvsim/io/service/service.hpp"
+
+namespace asvsim::service {
+namespace fs = std::filesystem;
+
+namespace {
+std::string prepareRunDir(const std::string& requested) {
+  if (requested.empty()) {
+    const char* xdg = std::getenv("XDG_RUNTIME_DIR");
+    std::string base = (xdg && *xdg && fs::is_directory(xdg)) ? xdg : "/tmp";
+    std::string templ = base + "/asvsim-XXXXXX";
+    if (!::mkdtemp(templ.data())) throw ServiceError("cannot create a run directory under " + base);
+    return templ;  // mkdtemp creates it 0700
+  }
+  struct stat st {};
+  if (::stat(requested.c_str(), &st) != 0) {
+    std::error_code ec;
+    fs::create_directories(fs::path(requested).parent_path().empty() ? fs::path(".") : fs::path(requested).parent_path(),
+                           ec);
+    if (::mkdir(requested.c_str(), 0700) != 0)
+      throw ServiceError("--run-dir " + requested + ": cannot create the directory");
+    return requested;
+  }
+  if (!S_ISDIR(st.st_mode)) throw ServiceError("--run-dir " + requested + ": exists and is not a directory");
+  if (st.st_uid != ::geteuid() || (st.st_mode & 022) != 0)
+    throw ServiceError("--run-dir " + requested +
+                       ": must be owned by you and not writable by group or others (the sockets live there)");
+  return requested;
+}
+}  // namespace
+
+RunDirectory::RunDirectory(const std::string& requested) : path_(prepareRunDir(requested)) {}
+
+std::string RunDirectory::file(const std::string& name) const { return (fs::path(path_) / name).string(); }
+
+std::string RunDirectory::csvName(std::size_t v) const {
+  return v == 0 ? "timeseries.csv" : "timeseries_" + std::to_string(v) + "_" + vessel_names_[v] + ".csv";
+}
+
+void RunDirectory::openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first) {
+  vessel_names_ = vessel_names;
+  for (std::size_t v = 0; v < vessel_names_.size(); ++v) {
+    csv_.push_back(std::make_unique<CsvTimeseriesWriter>(file(csvName(v))));
+    csv_.back()->write(first[v]);
+  }
+}
+
+void RunDirectory::writeRows(const std::vector<Sample>& samples) {
+  for (std::size_t v = 0; v < csv_.size(); ++v) csv_[v]->write(samples[v]);
+}
+
+void RunDirectory::rotateForReset(std::uint64_t reset, const std::vector<Sample>& first) {
+  // the time series so far is kept beside the new one: timeseries.csv -> timeseries.reset-1.csv
+  for (std::size_t v = 0; v < csv_.size(); ++v) {
+    csv_[v].reset();
+    const fs::path now = file(csvName(v));
+    fs::path kept = now;
+    kept.replace_extension(".reset-" + std::to_string(reset) + ".csv");
+    std::error_code ec;
+    fs::rename(now, kept, ec);
+    csv_[v] = std::make_unique<CsvTimeseriesWriter>(now.string());
+    csv_[v]->write(first[v]);
+  }
+}
+
+void RunDirectory::flush() {
+  for (auto& w : csv_) w->flush();
+}
+
+void RunDirectory::writeJson(const std::string& name, const nlohmann::json& j) const {
+  writeFileAtomically(file(name), j.dump(2) + "\n");
+}
+
+}  // namespace asvsim::service

@@ -1,0 +1,47 @@
+#pragma once
+// The run directory (docs/protocol.md, Run directory): a private directory
+// for the sockets, endpoints.json once listening, one timeseries CSV per
+// vessel (kept beside the new one on a reset) and summary.json at the end.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "asvsim/io/recorder.hpp"
+#include "asvsim/sim/sample.hpp"
+
+namespace asvsim::service {
+
+class RunDirectory {
+ public:
+  /// `requested` empty: a fresh private directory under $XDG_RUNTIME_DIR or
+  /// /tmp; else that directory, created 0700 or checked to be private.
+  /// Throws ServiceError naming what is wrong.
+  explicit RunDirectory(const std::string& requested);
+
+  const std::string& path() const { return path_; }
+  std::string file(const std::string& name) const;
+
+  /// One timeseries CSV per vessel (timeseries.csv, timeseries_V_NAME.csv), each starting with `first`.
+  void openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first);
+  bool recording() const { return !csv_.empty(); }
+  /// One row per vessel.
+  void writeRows(const std::vector<Sample>& samples);
+  /// After reset number `reset`: the files so far become timeseries.reset-N.csv and new ones start with `first`.
+  void rotateForReset(std::uint64_t reset, const std::vector<Sample>& first);
+  void flush();
+
+  /// Writes a JSON document atomically.
+  void writeJson(const std::string& name, const nlohmann::json& j) const;
+
+ private:
+  std::string csvName(std::size_t vessel) const;
+
+  std::string path_;
+  std::vector<std::string> vessel_names_;
+  std::vector<std::unique_ptr<CsvTimeseriesWriter>> csv_;
+};
+
+}  // namespace asvsim::service

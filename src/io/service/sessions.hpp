@@ -1,0 +1,147 @@
+#pragma once
+// Client sessions of the native protocol: each connection's line buffer,
+// greeting, role, subscriptions and rate limits (subscribe max_hz, held
+// messages), and the back-pressure every send goes through (a slow client
+// skips droppable messages beyond skip_state_bytes and is dropped beyond
+// drop_client_bytes). Removal is deferred to the event loop, so no handler
+// holds a dangling Client&.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <QIODevice>
+#include <QObject>
+#include <QTimer>
+
+#include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/service/service.hpp"
+#include "topics.hpp"
+
+namespace asvsim::service {
+
+/// A subscription's rate limit on one topic (subscribe max_hz).
+struct RateLimit {
+  double interval_s = 0.0;  ///< 1 / max_hz, in the clock below [s]
+  protocol::RateClock clock = protocol::RateClock::kWall;
+};
+
+/// Per client, topic and vessel: when the last message went out and the newest one held back.
+struct HeldMessage {
+  double last_sent_s = -std::numeric_limits<double>::infinity();  ///< in the limit's clock [s]
+  bool pending = false;
+  std::string line;
+};
+
+struct Client {
+  std::uint64_t id = 0;
+  QIODevice* dev = nullptr;          ///< QLocalSocket or QTcpSocket, deleted with deleteLater
+  std::function<void()> disconnect;  ///< graceful close: pending bytes are written first
+  std::function<void()> abort;       ///< immediate close
+  std::string name;
+  std::string endpoint;
+  bool greeted = false;
+  protocol::Role role = protocol::Role::kObserver;
+  std::set<std::string> topics;
+  /// rate limits of the rate-limited topics (kRateTopics order); none: every message
+  std::array<std::optional<RateLimit>, kRateTopics> limits;
+  std::vector<std::array<HeldMessage, kRateTopics>> held;  ///< per vessel
+  std::string inbuf;
+  bool closing = false;  ///< no more reading (a fatal error was sent)
+  bool gone = false;     ///< disconnected, waiting to be reaped
+
+  bool live() const { return !gone; }
+  bool subscribed(const char* topic) const { return !gone && topics.count(topic) > 0; }
+};
+
+/// The limits every session shares (ServiceOptions).
+struct SessionLimits {
+  std::size_t max_clients = kDefaultMaxClients;
+  std::size_t skip_state_bytes = 256 * 1024;
+  std::size_t drop_client_bytes = 4 * 1024 * 1024;
+};
+
+/// Qt stops reading from the socket when kClientReadBufferBytes are buffered and unread.
+void limitReadBuffer(QIODevice* dev);
+/// Closes a QLocalSocket or QTcpSocket at once.
+void abortDevice(QIODevice* dev);
+/// Pushes what the socket accepts now without blocking.
+void flushDevice(QIODevice* dev);
+
+class Sessions {
+ public:
+  using ClientMap = std::map<std::uint64_t, std::unique_ptr<Client>>;
+
+  /// `context` receives the connections' signals (the event loop's thread);
+  /// `report` gets the counters (accepted, refused, dropped, errors, ...).
+  Sessions(SessionLimits limits, std::size_t vessels, QObject* context, ServiceReport& report);
+
+  /// A complete line from a live client (without its newline).
+  void onLine(std::function<void(Client&, std::string_view)> handler) { on_line_ = std::move(handler); }
+  /// A client is removed (its vessels are released by the arbitration).
+  void onGone(std::function<void(const Client&)> handler) { on_gone_ = std::move(handler); }
+  /// After the removed clients of one pass are gone.
+  void onReaped(std::function<void()> handler) { on_reaped_ = std::move(handler); }
+
+  /// A new connection; beyond max_clients it gets one fatal error and is closed.
+  void adopt(QIODevice* dev, std::function<void()> disconnect, std::function<void()> abort, std::string endpoint);
+
+  /// Sends a line; `droppable` lines are skipped for a client with more than
+  /// skip_state_bytes unsent. False when not sent.
+  bool send(Client& c, const std::string& line, bool droppable = false);
+  /// A message of a rate-limited topic: sent at once without a limit or when the
+  /// limit's interval has passed since the last one (or `force`); else held back,
+  /// replacing an older held one, and sent when the interval has passed (wall
+  /// clock, by a timer) or when the run stops.
+  bool sendLimited(Client& c, int topic, std::size_t vessel, double t_sim_s, const std::string& line, bool force = false);
+  void sendError(Client& c, std::string_view field, std::string_view message, std::string_view in_reply_to,
+                 bool fatal = false);
+  /// Sends the held messages whose wall interval has passed, or all (the run stops).
+  void flushHeld(bool all);
+  void stopHeldTimer() { held_timer_.stop(); }
+  /// Sets (or clears) a client's limit on a rate-limited topic; what it held is dropped.
+  void setLimit(Client& c, int topic, std::optional<RateLimit> limit, bool forget_last_sent);
+  void flushAll();
+
+  ClientMap& clients() { return clients_; }
+  const ClientMap& clients() const { return clients_; }
+  /// A live client by id, or nullptr.
+  const Client* live(std::uint64_t id) const;
+  bool anySubscribed(const char* topic) const;
+  std::uint64_t maxConcurrent() const { return max_concurrent_; }
+
+  /// The run stopped: each client gets 100 ms for what is queued, then every connection is closed.
+  void closeAll();
+  /// Deletes every connection's device (after the listeners closed).
+  void deleteAll();
+
+ private:
+  void markGone(std::uint64_t id);
+  void reap();
+  void onReadable(Client& c);
+  void scheduleHeldFlush(double due_wall_s);
+
+  SessionLimits limits_;
+  std::size_t vessels_;
+  QObject* context_;
+  ServiceReport& report_;
+  ClientMap clients_;
+  std::uint64_t next_id_ = 1;
+  bool reap_pending_ = false;
+  std::uint64_t max_concurrent_ = 0;
+  QTimer held_timer_;        ///< sends held rate-limited messages (wall clock)
+  double held_due_s_ = 0.0;  ///< when held_timer_ fires [wall s]
+  std::function<void(Client&, std::string_view)> on_line_;
+  std::function<void(const Client&)> on_gone_;
+  std::function<void()> on_reaped_;
+};
+
+}  // namespace asvsim::service
