@@ -35,11 +35,12 @@ class CruiseAdapter final : public service::Adapter {
     started_ = true;
   }
 
-  void onOutputs(const service::PeriodOutputs& out) override {
+  void onOutputs(const ScenarioRun& run, const StepOutputs& out) override {
     ++periods_;
     // one sample per vessel, of this period's state
-    if (out.samples.size() != out.run.model().vessels.size()) last_error_ = "samples are not one per vessel";
-    if (std::abs(out.samples[vessel_].t_s - out.run.timeSeconds()) > 1e-9) last_error_ = "a sample of another period";
+    if (out.samples.size() != run.model().vessels.size()) last_error_ = "samples are not one per vessel";
+    if (out.period != run.controlPeriods()) last_error_ = "the outputs of another period";
+    if (std::abs(out.samples[vessel_].t_s - run.timeSeconds()) > 1e-9) last_error_ = "a sample of another time";
     if (out.samples[vessel_].t_s <= last_t_s_) last_error_ = "time did not advance between two periods";
     last_t_s_ = out.samples[vessel_].t_s;
     max_u_mps_ = std::max(max_u_mps_, out.samples[vessel_].u_mps);

@@ -65,8 +65,7 @@ class CanAdapter final : public service::Adapter {
 
   std::vector<service::AdapterCommand> pollCommands() override { return std::exchange(commands_, {}); }
 
-  void onOutputs(const service::PeriodOutputs& out) override {
-    const ScenarioRun& run = out.run;
+  void onOutputs(const ScenarioRun& run, const StepOutputs& out) override {
     const double t = run.timeSeconds();
     // a can_node_silent fault (scenario faults:, logged as fault_start/fault_end by the core)
     const CanNodeFaults nf = activeCanNodeFaults(run.model().faults, run.state().faults, layout_.vessel);

@@ -77,8 +77,7 @@ class NmeaAdapter final : public service::Adapter {
     }
   }
 
-  void onOutputs(const service::PeriodOutputs& out) override {
-    const ScenarioRun& run = out.run;
+  void onOutputs(const ScenarioRun& run, const StepOutputs& out) override {
     const double t = run.timeSeconds();
     if (t + 1e-9 < last_t_s_) {  // the run was reset
       gps_.next_s = heading_.next_s = wind_.next_s = depth_.next_s = ais_.next_s = ais_static_.next_s = t;

@@ -45,7 +45,7 @@ void MessageHandlers::environmentEdited(Client& c, const std::optional<WorldEdit
   e.client = c.name;
   e.detail = type;
   ctx_.publisher.publishEvent(e);
-  ctx_.publisher.refreshSamples();  // the environment at the vessels changed now, between periods
+  ctx_.publisher.stateEdited();  // the environment at the vessels changed now, between periods
   ctx_.publisher.publishEnvironment();
 }
 
@@ -69,7 +69,7 @@ void MessageHandlers::worldObjectEdited(Client& c, const char* type, std::uint64
   e.client = c.name;
   e.detail = std::string(type) + " id " + std::to_string(id);
   ctx_.publisher.publishEvent(e);
-  ctx_.publisher.refreshSamples();  // a shallow moved under a vessel changes its depth now
+  ctx_.publisher.stateEdited();  // a shallow moved under a vessel changes its depth now
   ctx_.publisher.worldChanged();
 }
 

@@ -10,18 +10,17 @@ namespace asvsim::service {
 namespace proto = asvsim::protocol;
 using nlohmann::json;
 
-Publisher::Publisher(Sessions& sessions, ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
+Publisher::Publisher(Sessions& sessions, const ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
                      ServiceReport& report, std::size_t skip_state_bytes, bool quiet, QObject* context,
                      std::function<bool()> stopping)
     : sessions_(sessions), run_(run), adapters_(adapters), report_(report), skip_state_bytes_(skip_state_bytes),
-      quiet_(quiet), context_(context), stopping_(std::move(stopping)) {
-  skipGpsFixes();
-  refreshSamples();
-}
+      quiet_(quiet), context_(context), stopping_(std::move(stopping)) {}
 
-void Publisher::refreshSamples() {
-  samples_.clear();
-  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) samples_.push_back(run_.sample(v));
+void Publisher::stateEdited() {
+  // not a period: the edited state's samples, computed here once for this edit
+  edited_samples_.clear();
+  for (std::size_t v = 0; v < run_.model().vessels.size(); ++v) edited_samples_.push_back(run_.sample(v));
+  edited_ = true;
 }
 
 void Publisher::publishEvent(const proto::Event& e) {
@@ -70,24 +69,24 @@ void Publisher::publishStates() {
   for (auto& [id, c] : sessions_.clients()) {
     if (!c->subscribed("state")) continue;
     if (lines.empty())
-      for (std::size_t v = 0; v < samples_.size(); ++v)
-        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, samples_[v], run_.state().vessels[v]));
+      for (std::size_t v = 0; v < samples().size(); ++v)
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v]));
     for (std::size_t v = 0; v < lines.size(); ++v)
       if (sessions_.sendLimited(*c, kRateState, v, run_.timeSeconds(), lines[v])) ++report_.states_sent;
   }
 }
 
 void Publisher::sendState(Client& c) {
-  for (std::size_t v = 0; v < samples_.size(); ++v) {
+  for (std::size_t v = 0; v < samples().size(); ++v) {
     if (sessions_.sendLimited(c, kRateState, v, run_.timeSeconds(),
-                              proto::encodeState(v, run_.model().vessels[v].name, samples_[v], run_.state().vessels[v]),
+                              proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v]),
                               true))
       ++report_.states_sent;
   }
 }
 
 proto::EnvironmentReport Publisher::environmentReport(std::size_t vessel) const {
-  const Sample& s = samples_[vessel];
+  const Sample& s = samples()[vessel];
   const EnvironmentParams& p = run_.model().environment;
   proto::EnvironmentReport e;
   e.vessel = vessel;
@@ -108,7 +107,7 @@ proto::EnvironmentReport Publisher::environmentReport(std::size_t vessel) const 
 }
 
 void Publisher::sendEnvironment(Client& c) {
-  for (std::size_t v = 0; v < samples_.size(); ++v)
+  for (std::size_t v = 0; v < samples().size(); ++v)
     sessions_.send(c, proto::encodeEnvironment(environmentReport(v)), true);
 }
 
@@ -117,7 +116,7 @@ void Publisher::publishEnvironment() {
   for (auto& [id, c] : sessions_.clients()) {
     if (!c->subscribed("environment")) continue;
     if (lines.empty())
-      for (std::size_t v = 0; v < samples_.size(); ++v) lines.push_back(proto::encodeEnvironment(environmentReport(v)));
+      for (std::size_t v = 0; v < samples().size(); ++v) lines.push_back(proto::encodeEnvironment(environmentReport(v)));
     for (const std::string& l : lines) sessions_.send(*c, l, true);
   }
 }
@@ -157,18 +156,31 @@ void Publisher::worldChanged() {
   }, Qt::QueuedConnection);
 }
 
-void Publisher::skipGpsFixes() {
-  gps_fixes_seen_.resize(run_.state().sensors.size());
-  for (std::size_t v = 0; v < gps_fixes_seen_.size(); ++v) gps_fixes_seen_[v] = run_.state().sensors[v].gps_fixes;
+void Publisher::carryInitialReadings() {
+  carried_ = run_.outputs().sensors;
+  carried_.gps_fixes.clear();  // a fix is news only in the period it was taken
 }
 
 void Publisher::publishSensors() {
-  for (std::size_t v = 0; v < run_.state().sensors.size(); ++v) {
-    SensorSuiteState& ss = run_.mutableState().sensors[v];
+  const SensorRecords& now = run_.outputs().sensors;
+  for (std::size_t v = 0; v < run_.model().sensors.size(); ++v) {
     const SensorSuiteParams& sp = run_.model().sensors[v];
-    const bool new_fix = ss.gps_fixes != gps_fixes_seen_[v];
-    gps_fixes_seen_[v] = ss.gps_fixes;
-    if (ss.laser_pending.empty() && ss.sonar_pending.empty() && ss.sweeps_pending.empty() && !new_fix) continue;
+    // this vessel's readings: the carried initial ones first, then the period's; of the fixes only the latest
+    std::vector<const LaserScan*> scans;
+    std::vector<const SonarPingRecord*> pings;
+    std::vector<const SonarSweepRecord*> sweeps;
+    for (const SensorRecords* r : {static_cast<const SensorRecords*>(&carried_), &now}) {
+      for (const LaserScanRecord& l : r->laser_scans)
+        if (l.vessel == v) scans.push_back(&l.scan);
+      for (const SonarPingRecord& p : r->sonar_pings)
+        if (p.vessel == v) pings.push_back(&p);
+      for (const SonarSweepRecord& w : r->sonar_sweeps)
+        if (w.vessel == v) sweeps.push_back(&w);
+    }
+    const GpsFixRecord* fix = nullptr;
+    for (const GpsFixRecord& f : now.gps_fixes)
+      if (f.vessel == v) fix = &f;
+    if (scans.empty() && pings.empty() && sweeps.empty() && fix == nullptr) continue;
     // each message encoded once, for the first subscriber that needs it
     std::vector<std::string> laser_lines, ping_lines, sweep_lines;
     std::string gps_line;
@@ -176,33 +188,31 @@ void Publisher::publishSensors() {
       if (c->gone) continue;
       if (c->topics.count("laser") && sp.laser) {
         if (laser_lines.empty())
-          for (const LaserScan& scan : ss.laser_pending) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, scan));
+          for (const LaserScan* scan : scans) laser_lines.push_back(proto::encodeLaser(v, *sp.laser, *scan));
         for (std::size_t i = 0; i < laser_lines.size(); ++i)
-          sessions_.sendLimited(*c, kRateLaser, v, nsToSeconds(ss.laser_pending[i].stamp_ns), laser_lines[i]);
+          sessions_.sendLimited(*c, kRateLaser, v, nsToSeconds(scans[i]->stamp_ns), laser_lines[i]);
       }
       if (c->topics.count("sonar_ping")) {
         if (ping_lines.empty())
-          for (const auto& p : ss.sonar_pending)
-            ping_lines.push_back(proto::encodeSonarPing(v, nsToSeconds(p.t_ns), p.ping));
+          for (const SonarPingRecord* p : pings)
+            ping_lines.push_back(proto::encodeSonarPing(v, nsToSeconds(p->t_ns), p->ping));
         for (std::size_t i = 0; i < ping_lines.size(); ++i)
-          sessions_.sendLimited(*c, kRateSonarPing, v, nsToSeconds(ss.sonar_pending[i].t_ns), ping_lines[i]);
+          sessions_.sendLimited(*c, kRateSonarPing, v, nsToSeconds(pings[i]->t_ns), ping_lines[i]);
       }
       if (c->topics.count("sonar_sweep") && sp.sonar) {
         if (sweep_lines.empty())
-          for (const auto& w : ss.sweeps_pending)
+          for (const SonarSweepRecord* w : sweeps)
             sweep_lines.push_back(
-                proto::encodeSonarSweep(v, nsToSeconds(w.t_ns), sp.sonar->scanlines, sp.sonar->bins, w.matrix));
+                proto::encodeSonarSweep(v, nsToSeconds(w->t_ns), sp.sonar->scanlines, sp.sonar->bins, w->matrix));
         for (const std::string& l : sweep_lines) sessions_.send(*c, l, true);
       }
-      if (new_fix && c->topics.count("gps")) {
-        if (gps_line.empty()) gps_line = proto::encodeGps(v, nsToSeconds(ss.gps_stamp_ns), ss.gps);
-        sessions_.sendLimited(*c, kRateGps, v, nsToSeconds(ss.gps_stamp_ns), gps_line);
+      if (fix != nullptr && c->topics.count("gps")) {
+        if (gps_line.empty()) gps_line = proto::encodeGps(v, nsToSeconds(fix->t_ns), fix->fix);
+        sessions_.sendLimited(*c, kRateGps, v, nsToSeconds(fix->t_ns), gps_line);
       }
     }
-    ss.laser_pending.clear();
-    ss.sonar_pending.clear();
-    ss.sweeps_pending.clear();
   }
+  carried_.clear();
 }
 
 std::string Publisher::peersLine() const {

@@ -23,16 +23,20 @@ namespace asvsim::service {
 
 class Publisher {
  public:
-  /// `run` is read (and its sensor queues drained, publishSensors); world
+  /// `run` is read, never written; world
   /// updates skip a client with more than `skip_state_bytes` unsent;
   /// `stopping` tells when the run is over (a deferred world update is then dropped).
-  Publisher(Sessions& sessions, ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
+  Publisher(Sessions& sessions, const ScenarioRun& run, const std::vector<std::shared_ptr<Adapter>>& adapters,
             ServiceReport& report, std::size_t skip_state_bytes, bool quiet, QObject* context,
             std::function<bool()> stopping);
 
-  /// The samples of the present period, one per vessel (computed once here).
-  void refreshSamples();
-  const std::vector<Sample>& samples() const { return samples_; }
+  /// The samples now, one per vessel: the last period's outputs (computed
+  /// once by the run), or after an edit between periods, the edited state's.
+  const std::vector<Sample>& samples() const { return edited_ ? edited_samples_ : run_.outputs().samples; }
+  /// An edit between periods changed what the vessels sample (environment, shallows).
+  void stateEdited();
+  /// A period was stepped: its outputs are the samples again.
+  void periodDone() { edited_ = false; }
 
   /// An `events` message to the subscribers, the event log and stderr.
   void publishEvent(const protocol::Event& e);
@@ -52,10 +56,11 @@ class Publisher {
   void publishWorld(Client* only = nullptr);
   /// After an edit: the world goes out once the messages handled together are done.
   void worldChanged();
-  /// The sensor readings of the last step; the sensor queues are cleared.
+  /// The sensor readings of the last period's outputs (and the carried initial ones).
   void publishSensors();
-  /// Sensors' fixes seen so far are not published again (after a reset).
-  void skipGpsFixes();
+  /// The laser and sonar readings of the initial state (at start, after a
+  /// reset) go out with the next period's.
+  void carryInitialReadings();
   std::string peersLine() const;
   void publishPeers();
 
@@ -66,16 +71,17 @@ class Publisher {
   protocol::EnvironmentReport environmentReport(std::size_t vessel) const;
 
   Sessions& sessions_;
-  ScenarioRun& run_;
+  const ScenarioRun& run_;
   const std::vector<std::shared_ptr<Adapter>>& adapters_;
   ServiceReport& report_;
   std::size_t skip_state_bytes_;
   bool quiet_;
   QObject* context_;
   std::function<bool()> stopping_;
-  std::vector<Sample> samples_;
+  bool edited_ = false;
+  std::vector<Sample> edited_samples_;  ///< after an edit between periods
   std::size_t sim_events_seen_ = 0;  ///< run_.state().events already published
-  std::vector<std::uint64_t> gps_fixes_seen_;  ///< per vessel: fixes already published
+  SensorRecords carried_;  ///< laser and sonar readings of the initial state, published with the next period's
   std::uint64_t world_seq_ = 0;  ///< `seq` of the latest world update
   bool world_pending_ = false;   ///< an edit's world update is queued
   static constexpr std::size_t kMaxLoggedEvents = 10000;

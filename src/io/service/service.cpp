@@ -167,8 +167,10 @@ Server::Server(const Scenario& scenario, const ServiceOptions& options)
     any_laser = any_laser || sp.laser.has_value();
     any_sonar = any_sonar || sp.sonar.has_value();
   }
-  // every reading is queued for the sensor topics and drained each tick, as runScenario's recorder does
-  run_.setRecording(any_laser, any_sonar);
+  // the sensor topics publish every reading of each period's outputs; the initial state's
+  // readings (kept when the scenario records them) go out with the first period's
+  publisher_.carryInitialReadings();
+  run_.setOutputOptions({.samples = true, .laser = any_laser, .sonar = any_sonar});
   if (const std::string e = vesselIndexError(options.nav_vessel, run_.state().vessels.size()); !e.empty())
     throw ServiceError("--nav-vessel: " + e);
   if (options.nav == NavMode::kExternal) {
@@ -209,14 +211,15 @@ void Server::stepOnce() {
   const std::int64_t t_start = monotonicNs();
   if (first_step_ns_ < 0) first_step_ns_ = t_start;
   run_.stepControlPeriod();
-  publisher_.refreshSamples();  // the period's one Sample per vessel, for every consumer below
+  // the period's outputs (one Sample per vessel, computed once by the run) for every reader below
+  const StepOutputs& outputs = run_.outputs();
+  publisher_.periodDone();
   publisher_.publishSimEvents();
   missions_.check();
-  if (run_dir_->recording()) run_dir_->writeRows(publisher_.samples());
+  if (run_dir_->recording()) run_dir_->writeRows(outputs.samples);
   publisher_.publishSensors();
   publisher_.publishStates();
-  const PeriodOutputs outputs{run_, publisher_.samples()};
-  for (auto& a : opt_.adapters) a->onOutputs(outputs);
+  for (auto& a : opt_.adapters) a->onOutputs(run_, outputs);
   if (run_.controlPeriods() % env_every_ == 0) {
     publisher_.publishEnvironment();
     publisher_.publishWorld();
@@ -251,12 +254,12 @@ void Server::reset() {
   publisher_.publishSimEvents();
   run_.resetTo(*initial_run_);
   publisher_.skipSimEvents();
-  publisher_.refreshSamples();
+  publisher_.periodDone();  // the samples are the initial state's (period 0 of the outputs)
   missions_.invalidate();  // fresh controllers: their missions go out again
   missions_.check();
   publisher_.worldChanged();  // world subscribers get the world as it is at the start again
   arbitration_.restoreCommands(held);
-  publisher_.skipGpsFixes();
+  publisher_.carryInitialReadings();  // the initial readings go out with the next period's, as at the start
   ++resets_;
   if (run_dir_->recording()) run_dir_->rotateForReset(resets_, publisher_.samples());
   for (auto& a : opt_.adapters) a->afterReset();
@@ -382,7 +385,6 @@ void Server::shutDown() {
   SummaryInputs in{scenario_.name, clockName(opt_.clock), opt_.speed, opt_.spin_ns,
                    nsToSeconds(run_.model().control_period_ns), resets_, publisher_.eventLog(),
                    publisher_.eventsNotLogged(), sessions_.maxConcurrent(), {}, json()};
-  publisher_.refreshSamples();
   for (std::size_t v = 0; v < run_.model().vessels.size(); ++v)
     in.final_samples.emplace_back(run_.model().vessels[v].name, publisher_.samples()[v]);
   if (!report_.adapters.empty()) in.adapters = json::parse(publisher_.peersLine())["adapters"];

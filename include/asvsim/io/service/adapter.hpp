@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "asvsim/scenario/scenario.hpp"
+#include "asvsim/sim/outputs.hpp"
 #include "asvsim/sim/runner.hpp"
 
 namespace asvsim::service {
@@ -39,12 +40,6 @@ struct AdapterStatus {
   std::uint64_t tx = 0;            ///< frames/packets/sentences sent
   std::uint64_t drops = 0;         ///< received and rejected (wrong id, length, magic, ...)
   std::string last_error;          ///< the latest problem in words, empty if none
-};
-
-/// What one control period produced, handed to every adapter once per period.
-struct PeriodOutputs {
-  const ScenarioRun& run;              ///< the run after the period: model, state, time
-  const std::vector<Sample>& samples;  ///< one per vessel, computed once for every consumer
 };
 
 /// A command an adapter wants for a vessel; the service's arbitration
@@ -80,8 +75,13 @@ class Adapter {
   /// Opens the transport; throws ServiceError (printed, exit code 2) when it
   /// cannot (port in use, no such CAN plugin).
   virtual void start(AdapterHost& host) = 0;
-  /// Called once per control period, after the step, with its outputs.
-  virtual void onOutputs(const PeriodOutputs& outputs) { (void)outputs; }
+  /// Called after every control period (not for the initial state) with the
+  /// run after it and the period's outputs (sim/outputs.hpp: its events,
+  /// sensor readings and one Sample per vessel, computed once for every reader).
+  virtual void onOutputs(const ScenarioRun& run, const StepOutputs& outputs) {
+    (void)run;
+    (void)outputs;
+  }
   /// The commands received since the last call, oldest first; the service
   /// calls it before every control period.
   virtual std::vector<AdapterCommand> pollCommands() { return {}; }
