@@ -28,26 +28,12 @@ nlohmann::json sampleJson(const Sample& s) {
   return j;
 }
 
+// the window, then every averaged field of the sample table
 nlohmann::json steadyJson(const SteadyStats& s) {
-  return {{"from_s", s.from_s},
-          {"to_s", s.to_s},
-          {"samples", s.samples},
-          {"heading_deg", s.heading_deg},
-          {"course_deg", s.course_deg},
-          {"sog_mps", s.sog_mps},
-          {"u_mps", s.u_mps},
-          {"v_mps", s.v_mps},
-          {"r_dps", s.r_dps},
-          {"x_m", s.x_m},
-          {"y_m", s.y_m},
-          {"rudder_deg", s.rudder_deg},
-          {"nl_rpm", s.nl_rpm},
-          {"nr_rpm", s.nr_rpm},
-          {"pitch_deg", s.pitch_deg},
-          {"roll_deg", s.roll_deg},
-          {"wave_amplitude_m", s.wave_amplitude_m},
-          {"wave_period_s", s.wave_period_s},
-          {"wave_length_m", s.wave_length_m}};
+  nlohmann::json j = {{"from_s", s.from_s}, {"to_s", s.to_s}, {"samples", s.samples}};
+  for (const SampleField& f : kSampleFields)
+    if (f.steady != SteadyMean::kNone) j[f.name] = s.*f.steady_value;
+  return j;
 }
 
 nlohmann::json navigationJson(const NavigationSummary& n) {

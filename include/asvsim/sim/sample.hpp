@@ -5,8 +5,11 @@
 /// from the model and state by makeSample(), and the steady-state means over
 /// a window of samples.
 
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "asvsim/sim/simulation.hpp"
@@ -33,11 +36,6 @@ struct Sample {
   double wave_amplitude_m = 0.0, wave_period_s = 0.0, wave_length_m = 0.0;
 };
 
-/// Column names of Sample, in order (the CSV header).
-const std::vector<std::string>& sampleColumns();
-/// The Sample's values in the order of sampleColumns().
-std::vector<double> sampleValues(const Sample& s);
-
 /// Means over a window of samples; angles are circular means in [0, 360).
 struct SteadyStats {
   double heading_deg = 0.0, course_deg = 0.0, sog_mps = 0.0, u_mps = 0.0, v_mps = 0.0, r_dps = 0.0;
@@ -48,6 +46,66 @@ struct SteadyStats {
   double from_s = 0.0, to_s = 0.0;  ///< the window
   std::uint64_t samples = 0;
 };
+
+/// How `steady` averages a sample field over its window.
+enum class SteadyMean {
+  kNone,      ///< not averaged (time, lat/lon, the fields at the vessel)
+  kLinear,    ///< arithmetic mean
+  kCircular,  ///< circular mean of an angle in degrees, in [0, 360)
+};
+
+/// One field of Sample: the one table every output of a sample is built
+/// from (the CSV header and rows, the protocol's `state` encode and decode,
+/// the steady statistics and summary.json's `steady`, the GUI's properties).
+/// A new field is a member of Sample (and of SteadyStats when averaged) and
+/// one row of kSampleFields.
+struct SampleField {
+  const char* name;   ///< CSV column and JSON key
+  const char* unit;   ///< "m", "deg", "mps", ... ("" for none)
+  const char* label;  ///< for display ("heading [°]")
+  double Sample::*value;
+  SteadyMean steady = SteadyMean::kNone;
+  double SteadyStats::*steady_value = nullptr;  ///< set when steady is not kNone
+};
+
+/// The fields of Sample in output order (the CSV's columns).
+inline constexpr SampleField kSampleFields[] = {
+    {"t_s", "s", "t [s]", &Sample::t_s},
+    {"x_m", "m", "x (north) [m]", &Sample::x_m, SteadyMean::kLinear, &SteadyStats::x_m},
+    {"y_m", "m", "y (east) [m]", &Sample::y_m, SteadyMean::kLinear, &SteadyStats::y_m},
+    {"lat_deg", "deg", "latitude [°]", &Sample::lat_deg},
+    {"lon_deg", "deg", "longitude [°]", &Sample::lon_deg},
+    {"heading_deg", "deg", "ψ heading [°]", &Sample::heading_deg, SteadyMean::kCircular, &SteadyStats::heading_deg},
+    {"course_deg", "deg", "course [°]", &Sample::course_deg, SteadyMean::kCircular, &SteadyStats::course_deg},
+    {"sog_mps", "m/s", "SOG [m/s]", &Sample::sog_mps, SteadyMean::kLinear, &SteadyStats::sog_mps},
+    {"u_mps", "m/s", "u surge [m/s]", &Sample::u_mps, SteadyMean::kLinear, &SteadyStats::u_mps},
+    {"v_mps", "m/s", "v sway [m/s]", &Sample::v_mps, SteadyMean::kLinear, &SteadyStats::v_mps},
+    {"r_dps", "deg/s", "r yaw rate [°/s]", &Sample::r_dps, SteadyMean::kLinear, &SteadyStats::r_dps},
+    {"rdot_dps2", "deg/s^2", "ṙ [°/s²]", &Sample::rdot_dps2},
+    {"nl_rpm", "rpm", "nL [rpm]", &Sample::nl_rpm, SteadyMean::kLinear, &SteadyStats::nl_rpm},
+    {"nr_rpm", "rpm", "nR [rpm]", &Sample::nr_rpm, SteadyMean::kLinear, &SteadyStats::nr_rpm},
+    {"rudder_deg", "deg", "δ rudder [°]", &Sample::rudder_deg, SteadyMean::kLinear, &SteadyStats::rudder_deg},
+    {"uflow_mps", "m/s", "u flowmeter [m/s]", &Sample::uflow_mps},
+    {"pitch_deg", "deg", "θ pitch [°]", &Sample::pitch_deg, SteadyMean::kLinear, &SteadyStats::pitch_deg},
+    {"roll_deg", "deg", "φ roll [°]", &Sample::roll_deg, SteadyMean::kLinear, &SteadyStats::roll_deg},
+    {"current_speed_mps", "m/s", "current speed [m/s]", &Sample::current_speed_mps},
+    {"current_toward_deg", "deg", "current toward [°]", &Sample::current_toward_deg},
+    {"wind_speed_mps", "m/s", "wind speed [m/s]", &Sample::wind_speed_mps},
+    {"wind_from_deg", "deg", "wind from [°]", &Sample::wind_from_deg},
+    {"wave_amplitude_m", "m", "wave amplitude [m]", &Sample::wave_amplitude_m, SteadyMean::kLinear,
+     &SteadyStats::wave_amplitude_m},
+    {"wave_period_s", "s", "wave period [s]", &Sample::wave_period_s, SteadyMean::kLinear, &SteadyStats::wave_period_s},
+    {"wave_length_m", "m", "wave length [m]", &Sample::wave_length_m, SteadyMean::kLinear, &SteadyStats::wave_length_m},
+};
+inline constexpr std::size_t kSampleFieldCount = std::size(kSampleFields);
+
+/// The row of kSampleFields named `name`; nullptr when there is none.
+const SampleField* findSampleField(std::string_view name);
+
+/// Column names of Sample, in order (the CSV header): kSampleFields' names.
+const std::vector<std::string>& sampleColumns();
+/// The Sample's values in the order of sampleColumns().
+std::vector<double> sampleValues(const Sample& s);
 
 /// The sample of one vessel at the state's time: positions and velocities
 /// from the state, lat/lon through the model's georeference, the current and
@@ -61,12 +119,10 @@ class SteadyAccumulator {
   SteadyStats result() const;
 
  private:
-  struct Circ {
-    double s = 0.0, c = 0.0;
-  };
   std::uint64_t n_ = 0;
-  Circ heading_, course_;
-  double sum_[14] = {};
+  // per field of kSampleFields: the sum (linear), the sums of sine and cosine (circular)
+  double sum_[kSampleFieldCount] = {};
+  double sin_[kSampleFieldCount] = {}, cos_[kSampleFieldCount] = {};
   double from_s_ = 0.0, to_s_ = 0.0;
 };
 

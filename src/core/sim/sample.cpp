@@ -14,22 +14,27 @@ double circularMeanDeg(double s, double c) {
 
 }  // namespace
 
+const SampleField* findSampleField(std::string_view name) {
+  for (const SampleField& f : kSampleFields)
+    if (name == f.name) return &f;
+  return nullptr;
+}
+
 const std::vector<std::string>& sampleColumns() {
-  static const std::vector<std::string> columns = {
-      "t_s",          "x_m",          "y_m",        "lat_deg",           "lon_deg",
-      "heading_deg",  "course_deg",   "sog_mps",    "u_mps",             "v_mps",
-      "r_dps",        "rdot_dps2",    "nl_rpm",     "nr_rpm",            "rudder_deg",
-      "uflow_mps",    "pitch_deg",    "roll_deg",   "current_speed_mps", "current_toward_deg",
-      "wind_speed_mps", "wind_from_deg", "wave_amplitude_m", "wave_period_s", "wave_length_m"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c;
+    c.reserve(kSampleFieldCount);
+    for (const SampleField& f : kSampleFields) c.emplace_back(f.name);
+    return c;
+  }();
   return columns;
 }
 
 std::vector<double> sampleValues(const Sample& s) {
-  return {s.t_s,          s.x_m,          s.y_m,        s.lat_deg,           s.lon_deg,
-          s.heading_deg,  s.course_deg,   s.sog_mps,    s.u_mps,             s.v_mps,
-          s.r_dps,        s.rdot_dps2,    s.nl_rpm,     s.nr_rpm,            s.rudder_deg,
-          s.uflow_mps,    s.pitch_deg,    s.roll_deg,   s.current_speed_mps, s.current_toward_deg,
-          s.wind_speed_mps, s.wind_from_deg, s.wave_amplitude_m, s.wave_period_s, s.wave_length_m};
+  std::vector<double> v;
+  v.reserve(kSampleFieldCount);
+  for (const SampleField& f : kSampleFields) v.push_back(s.*f.value);
+  return v;
 }
 
 Sample makeSample(const SimModel& model, const SimState& state, std::size_t vessel) {
@@ -71,13 +76,18 @@ void SteadyAccumulator::add(const Sample& s) {
   if (n_ == 0) from_s_ = s.t_s;
   to_s_ = s.t_s;
   ++n_;
-  heading_.s += std::sin(degToRad(s.heading_deg));
-  heading_.c += std::cos(degToRad(s.heading_deg));
-  course_.s += std::sin(degToRad(s.course_deg));
-  course_.c += std::cos(degToRad(s.course_deg));
-  const double v[14] = {s.sog_mps,    s.u_mps,  s.v_mps,     s.r_dps,     s.x_m,       s.y_m,           s.rudder_deg,
-                        s.nl_rpm,     s.nr_rpm, s.pitch_deg, s.roll_deg, s.wave_amplitude_m, s.wave_period_s, s.wave_length_m};
-  for (int i = 0; i < 14; ++i) sum_[i] += v[i];
+  for (std::size_t i = 0; i < kSampleFieldCount; ++i) {
+    const SampleField& f = kSampleFields[i];
+    const double v = s.*f.value;
+    switch (f.steady) {
+      case SteadyMean::kNone: break;
+      case SteadyMean::kLinear: sum_[i] += v; break;
+      case SteadyMean::kCircular:
+        sin_[i] += std::sin(degToRad(v));
+        cos_[i] += std::cos(degToRad(v));
+        break;
+    }
+  }
 }
 
 SteadyStats SteadyAccumulator::result() const {
@@ -87,11 +97,14 @@ SteadyStats SteadyAccumulator::result() const {
   r.to_s = to_s_;
   if (n_ == 0) return r;
   const double k = 1.0 / static_cast<double>(n_);
-  r.heading_deg = circularMeanDeg(heading_.s, heading_.c);
-  r.course_deg = circularMeanDeg(course_.s, course_.c);
-  double* out[14] = {&r.sog_mps,    &r.u_mps,  &r.v_mps,     &r.r_dps,     &r.x_m,       &r.y_m,           &r.rudder_deg,
-                     &r.nl_rpm,     &r.nr_rpm, &r.pitch_deg, &r.roll_deg, &r.wave_amplitude_m, &r.wave_period_s, &r.wave_length_m};
-  for (int i = 0; i < 14; ++i) *out[i] = sum_[i] * k;
+  for (std::size_t i = 0; i < kSampleFieldCount; ++i) {
+    const SampleField& f = kSampleFields[i];
+    switch (f.steady) {
+      case SteadyMean::kNone: break;
+      case SteadyMean::kLinear: r.*f.steady_value = sum_[i] * k; break;
+      case SteadyMean::kCircular: r.*f.steady_value = circularMeanDeg(sin_[i], cos_[i]); break;
+    }
+  }
   return r;
 }
 

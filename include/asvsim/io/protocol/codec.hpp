@@ -223,6 +223,9 @@ using ClientMessage =
 
 /// The wire name of a client message ("hello", "actuators", ...).
 const char* typeName(const ClientMessage& m);
+/// Every client message type, in the order of ClientMessage's alternatives
+/// (the codec's one message table).
+std::vector<std::string_view> clientMessageTypes();
 
 /// Why a line is not a valid message: the offending field ("" for the line
 /// itself, "type" for an unknown type), a message saying what was expected
@@ -271,12 +274,22 @@ struct Welcome {
 
 std::string encodeWelcome(const Welcome& w);
 
-/// `state` of one vessel: every column of sampleColumns() plus vessel and name.
+/// `state` of one vessel: every field of kSampleFields plus vessel and name.
 std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s);
 /// The same plus the state in the core's own units (psi_rad, r_radps,
 /// vn_mps, ve_mps), so a controller in another process sees the numbers an
 /// in-process one sees, bit for bit.
 std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw);
+
+/// A `state` line read back: the vessel, its name and the whole Sample (each
+/// field of kSampleFields; a null, a number that was not finite, is NaN).
+struct StateMsg {
+  std::size_t vessel = 0;
+  std::string name;
+  Sample sample;
+};
+/// nullopt: not a state line, or a field of the table missing or not a number.
+std::optional<StateMsg> decodeState(std::string_view line);
 
 /// A controller's view of a `state` line: the VesselState fields the
 /// reference navigation and autopilots read (x, y, psi, nu_r, vn, ve, and

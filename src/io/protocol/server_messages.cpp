@@ -1,0 +1,253 @@
+// The server's messages (server -> client): welcome, state and its decoders,
+// the sensor topics, environment, events, errors, pong and ack; and the
+// codec's shared number and line writers.
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <string>
+
+#include "asvsim/core/units.hpp"
+#include "codec_detail.hpp"
+
+namespace asvsim::protocol {
+
+namespace detail {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  // shortest form for round numbers
+  char shortbuf[32];
+  std::snprintf(shortbuf, sizeof shortbuf, "%g", v);
+  return std::strtod(shortbuf, nullptr) == v ? shortbuf : buf;
+}
+
+std::string line(const json& j) {
+  std::string s = j.dump(-1, ' ', false, json::error_handler_t::replace);
+  s.push_back('\n');
+  return s;
+}
+
+}  // namespace detail
+
+using namespace detail;
+
+std::string encodeWelcome(const Welcome& w) {
+  json j;
+  j["type"] = "welcome";
+  j["version"] = w.version;
+  j["server"] = w.server;
+  j["client_id"] = w.client_id;
+  j["control_period_s"] = w.control_period_s;
+  j["physics_step_s"] = w.physics_step_s;
+  j["clock"] = w.clock;
+  j["speed"] = w.speed;
+  j["t_s"] = w.t_s;
+  j["duration_s"] = w.duration_s;
+  j["max_line_bytes"] = kMaxLineBytes;
+  json vessels = json::array();
+  for (const VesselInfo& v : w.vessels) vessels.push_back({{"index", v.index}, {"name", v.name}, {"model", v.model}});
+  j["vessels"] = vessels;
+  j["topics"] = w.topics;
+  j["planned_topics"] = w.planned_topics;
+  return line(j);
+}
+
+// ---- state: every field of the sample table -------------------------------------------
+
+namespace {
+void putSample(json& j, const Sample& s) {
+  for (const SampleField& f : kSampleFields) j[f.name] = s.*f.value;
+}
+}  // namespace
+
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s) {
+  json j;
+  j["type"] = "state";
+  j["vessel"] = vessel;
+  j["name"] = name;
+  putSample(j, s);
+  return line(j);
+}
+
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw) {
+  json j;
+  j["type"] = "state";
+  j["vessel"] = vessel;
+  j["name"] = name;
+  putSample(j, s);
+  j["psi_rad"] = raw.psi_rad;
+  j["r_radps"] = raw.nu_r.r;
+  j["vn_mps"] = raw.vn_mps;
+  j["ve_mps"] = raw.ve_mps;
+  j["rudder_rad"] = raw.actuators.rudder_rad;
+  return line(j);
+}
+
+std::optional<StateMsg> decodeState(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (!j.is_object() || j.value("type", "") != "state") return std::nullopt;
+  StateMsg m;
+  const auto vessel = j.find("vessel");
+  if (vessel == j.end() || !vessel->is_number_unsigned()) return std::nullopt;
+  m.vessel = vessel->get<std::size_t>();
+  if (const auto name = j.find("name"); name != j.end() && name->is_string()) m.name = name->get<std::string>();
+  for (const SampleField& f : kSampleFields) {
+    const auto it = j.find(f.name);
+    if (it == j.end()) return std::nullopt;
+    // a number that is not finite went out as null
+    if (it->is_null()) m.sample.*f.value = std::numeric_limits<double>::quiet_NaN();
+    else if (it->is_number()) m.sample.*f.value = it->get<double>();
+    else return std::nullopt;
+  }
+  return m;
+}
+
+std::optional<StateView> decodeStateView(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (!j.is_object() || j.value("type", "") != "state") return std::nullopt;
+  auto get = [&j](const char* k, double& out) {
+    auto it = j.find(k);
+    if (it == j.end() || !it->is_number()) return false;
+    out = it->get<double>();
+    return true;
+  };
+  StateView v;
+  double vessel = 0.0, r_dps = 0.0, heading_deg = 0.0, rudder_deg = 0.0;
+  VesselState& s = v.state;
+  if (!get("vessel", vessel) || !get("t_s", v.t_s) || !get("x_m", s.x_m) || !get("y_m", s.y_m) ||
+      !get("u_mps", s.nu_r.u) || !get("v_mps", s.nu_r.v) || !get("nl_rpm", s.actuators.nL_rpm) ||
+      !get("nr_rpm", s.actuators.nR_rpm) || !get("uflow_mps", s.uflow_mps))
+    return std::nullopt;
+  v.vessel = static_cast<std::size_t>(vessel);
+  // the exact fields when the server sends them, else from the display units
+  if (!get("psi_rad", s.psi_rad)) {
+    if (!get("heading_deg", heading_deg)) return std::nullopt;
+    s.psi_rad = degToRad(heading_deg);
+  }
+  if (!get("r_radps", s.nu_r.r)) {
+    if (!get("r_dps", r_dps)) return std::nullopt;
+    s.nu_r.r = degToRad(r_dps);
+  }
+  if (!get("vn_mps", s.vn_mps) || !get("ve_mps", s.ve_mps)) {
+    double sog = 0.0, course = 0.0;
+    if (!get("sog_mps", sog) || !get("course_deg", course)) return std::nullopt;
+    s.vn_mps = sog * std::cos(degToRad(course));
+    s.ve_mps = sog * std::sin(degToRad(course));
+  }
+  if (!get("rudder_rad", s.actuators.rudder_rad)) {
+    if (get("rudder_deg", rudder_deg)) s.actuators.rudder_rad = degToRad(rudder_deg);
+  }
+  return v;
+}
+
+std::string encodeLaser(std::size_t vessel, const LaserParams& laser, const LaserScan& scan) {
+  const double increment_deg = laser.beam_count > 1 ? radToDeg(laser.fov_rad) / (laser.beam_count - 1) : 0.0;
+  std::string s = "{\"type\":\"laser\",\"vessel\":" + std::to_string(vessel) +
+                  ",\"t_s\":" + json(nsToSeconds(scan.stamp_ns)).dump() +
+                  ",\"angle_min_deg\":" + json(-0.5 * radToDeg(laser.fov_rad)).dump() +
+                  ",\"angle_increment_deg\":" + json(increment_deg).dump() +
+                  ",\"range_max_m\":" + json(laser.max_range_m).dump() + ",\"ranges_mm\":[";
+  for (std::size_t i = 0; i < scan.ranges_mm.size(); ++i) {
+    if (i) s.push_back(',');
+    s += std::to_string(scan.ranges_mm[i]);
+  }
+  s += "],\"hits\":[";
+  for (std::size_t i = 0; i < scan.hits.size(); ++i) {
+    if (i) s.push_back(',');
+    s.push_back(static_cast<char>('0' + static_cast<int>(scan.hits[i])));
+  }
+  s += "]}\n";
+  return s;
+}
+
+std::string encodeSonarPing(std::size_t vessel, double t_s, const SonarPing& ping) {
+  json j{{"type", "sonar_ping"},      {"vessel", vessel},       {"t_s", t_s},
+         {"line", ping.line},          {"bearing_deg", radToDeg(ping.bearing_rad)},
+         {"range_m", ping.range_m},    {"duration_s", nsToSeconds(ping.duration_ns)},
+         {"bins", ping.bins}};
+  return line(j);
+}
+
+std::string encodeSonarSweep(std::size_t vessel, double t_s, int scanlines, int bins,
+                             const std::vector<std::uint8_t>& matrix) {
+  json j{{"type", "sonar_sweep"}, {"vessel", vessel}, {"t_s", t_s}, {"scanlines", scanlines}, {"bins", bins},
+         {"matrix", matrix}};
+  return line(j);
+}
+
+std::string encodeGps(std::size_t vessel, double t_s, const GpsFix& fix) {
+  json j{{"type", "gps"},
+         {"vessel", vessel},
+         {"t_s", t_s},
+         {"lat_deg", fix.position.lat_deg},
+         {"lon_deg", fix.position.lon_deg},
+         {"sog_mps", fix.sog_mps},
+         {"cog_deg", radToDeg(fix.cog_rad)}};
+  return line(j);
+}
+
+std::string messageType(std::string_view text) {
+  const json j = json::parse(text.begin(), text.end(), nullptr, false);
+  if (!j.is_object()) return "";
+  auto it = j.find("type");
+  return it != j.end() && it->is_string() ? it->get<std::string>() : "";
+}
+
+std::string encodeEnvironment(const EnvironmentReport& e) {
+  json j;
+  j["type"] = "environment";
+  j["vessel"] = e.vessel;
+  j["t_s"] = e.t_s;
+  j["current"] = {{"mode", e.current_manual ? "manual" : "auto"},
+                  {"speed_kn", e.current_speed_kn},
+                  {"toward_deg", e.current_toward_deg}};
+  j["wind"] = {{"mode", e.wind_manual ? "manual" : "auto"}, {"speed_kn", e.wind_speed_kn}, {"from_deg", e.wind_from_deg}};
+  j["waves"] = {{"mode", e.waves_mode},
+                {"amplitude_m", e.wave_amplitude_m},
+                {"period_s", e.wave_period_s},
+                {"length_m", e.wave_length_m},
+                {"toward_deg", e.wave_toward_deg}};
+  return line(j);
+}
+
+std::string encodeEvent(const Event& e) {
+  json j;
+  j["type"] = "events";
+  j["kind"] = e.kind;
+  j["t_s"] = e.t_s;
+  if (e.vessel) j["vessel"] = *e.vessel;
+  if (!e.client.empty()) j["client"] = e.client;
+  if (!e.source.empty()) j["source"] = e.source;
+  if (!e.detail.empty()) j["detail"] = e.detail;
+  if (e.x_m) j["x_m"] = *e.x_m;
+  if (e.y_m) j["y_m"] = *e.y_m;
+  if (!e.other.empty()) j["other"] = e.other;
+  return line(j);
+}
+
+std::string encodeError(std::string_view field, std::string_view message, std::string_view in_reply_to, bool fatal) {
+  json j;
+  j["type"] = "error";
+  j["field"] = std::string(field);
+  j["message"] = std::string(message);
+  if (!in_reply_to.empty()) j["in_reply_to"] = std::string(in_reply_to);
+  j["fatal"] = fatal;
+  return line(j);
+}
+
+std::string encodePong(std::string_view id, double t_s) {
+  return line(json{{"type", "pong"}, {"id", std::string(id)}, {"t_s", t_s}});
+}
+
+std::string encodeAck(std::string_view in_reply_to, double t_s, std::optional<std::uint64_t> id,
+                      std::string_view detail) {
+  json j{{"type", "ack"}, {"in_reply_to", std::string(in_reply_to)}, {"t_s", t_s}};
+  if (id) j["id"] = *id;
+  if (!detail.empty()) j["detail"] = std::string(detail);
+  return line(j);
+}
+
+}  // namespace asvsim::protocol
