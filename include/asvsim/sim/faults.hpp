@@ -5,10 +5,13 @@
 /// start and end is logged as a SimEvent ("fault_start", "fault_end") so the
 /// summary shows when the vehicle under test lost what.
 
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "asvsim/core/time.hpp"
@@ -67,9 +70,56 @@ struct CanNodeFaults {
 CanNodeFaults activeCanNodeFaults(const std::vector<FaultDef>& defs, const std::vector<FaultState>& states,
                                   std::size_t vessel);
 
+/// What a fault kind acts on.
+enum class FaultTarget {
+  kPropeller,  ///< one propeller (`propeller`: left or right)
+  kRudder,
+  kSensor,     ///< one of the vessel's sensors (`sensor`), which it must carry
+  kGps,        ///< the vessel's GPS, which it must carry
+  kLaser,      ///< the vessel's laser, which it must carry
+  kCanNode,    ///< the simulator's CAN node of the vessel
+};
+
+/// One fault kind: the one table of fault names (the scenario's `faults:`
+/// key, the protocol's inject_fault, event texts and their errors read it).
+struct FaultKindInfo {
+  FaultKind kind;
+  const char* name;  ///< the scenario word
+  FaultTarget target;
+  /// The kind's own keys beside t_s, duration_s, kind and vessel (nullptr: none).
+  std::array<const char*, 2> params{};
+};
+
+/// Every fault kind, in the order error messages list them.
+inline constexpr FaultKindInfo kFaultKinds[] = {
+    {FaultKind::kPropellerStuck, "propeller_stuck", FaultTarget::kPropeller, {"propeller", "rpm"}},
+    {FaultKind::kPropellerLost, "propeller_lost", FaultTarget::kPropeller, {"propeller"}},
+    {FaultKind::kRudderJammed, "rudder_jammed", FaultTarget::kRudder, {"angle_deg"}},
+    {FaultKind::kSensorDropout, "sensor_dropout", FaultTarget::kSensor, {"sensor"}},
+    {FaultKind::kSensorFrozen, "sensor_frozen", FaultTarget::kSensor, {"sensor"}},
+    {FaultKind::kGpsNoiseBurst, "gps_noise_burst", FaultTarget::kGps, {"std_m"}},
+    {FaultKind::kLaserNoData, "laser_no_data", FaultTarget::kLaser, {}},
+    {FaultKind::kCanNodeSilent, "can_node_silent", FaultTarget::kCanNode, {"direction"}},
+};
+
+/// The keys every fault has, before its kind's own.
+inline constexpr const char* kFaultCommonKeys[] = {"t_s", "duration_s", "kind", "vessel"};
+
+/// The sensors a sensor fault can name, in the order error messages list them.
+inline constexpr std::pair<FaultSensor, const char*> kFaultSensors[] = {
+    {FaultSensor::kLaser, "laser"}, {FaultSensor::kSonar, "sonar"}, {FaultSensor::kGps, "gps"},
+    {FaultSensor::kCompass, "compass"}, {FaultSensor::kDepth, "depth"}};
+
+/// The table's row of a kind.
+const FaultKindInfo& faultKindInfo(FaultKind kind);
+/// The kind a scenario word names; nullopt for none.
+std::optional<FaultKind> faultKindFromName(std::string_view name);
 /// The scenario word for a kind ("propeller_stuck") and for a sensor ("gps").
 const char* faultKindName(FaultKind kind);
 const char* faultSensorName(FaultSensor sensor);
+/// Every key a fault of `kind` may have: kFaultCommonKeys, then its own.
+std::vector<std::string_view> faultKeys(FaultKind kind);
+
 /// "propeller_stuck left", "sensor_dropout gps", "gps_noise_burst 5 m", "can_node_silent tx" (the event's `other`).
 std::string describeFault(const FaultDef& f);
 

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "asvsim/sim/simulation.hpp"
+#include "asvsim/world/validate.hpp"
 
 namespace asvsim {
 
@@ -24,15 +25,7 @@ inline constexpr double kMaxWaveAmplitudeM = 20.0;  ///< wave amplitude limit [m
 inline constexpr double kMaxWavePeriodS = 60.0;     ///< wave period limit [s]
 inline constexpr double kMaxWaveLengthM = 5000.0;   ///< wave length limit [m]
 
-// boats and shallows (scenario `world.boats` / `world.shallows`, service add_boat / add_shallow)
-inline constexpr double kMaxPositionM = 1e7;          ///< |x_m|, |y_m| limit of a position [m]
-inline constexpr double kMaxBoatSpeedMps = 30.0;      ///< boat speed over ground [0, 30] [m/s]
-inline constexpr double kMaxBoatLengthM = 400.0;      ///< boat length (0, 400] [m]
-inline constexpr double kMaxBoatWidthM = 100.0;       ///< boat width (0, 100] [m]
-inline constexpr double kMaxBoatHeightM = 100.0;      ///< boat freeboard [0, 100] [m]
-inline constexpr double kMaxBoatDraftM = 30.0;        ///< boat draft [0, 30] [m]
-inline constexpr double kMaxShallowSizeM = 1e4;       ///< shallow length and width (0, 1e4] [m]
-inline constexpr double kMaxShallowDepthM = 11000.0;  ///< shallow top depth [0, 11000] [m]
+// boats and shallows: their limits and validator are the world module's (world/validate.hpp)
 inline constexpr std::size_t kMaxBoats = 10000;       ///< boats a run-time edit may bring the world to
 inline constexpr std::size_t kMaxShallows = 1000;     ///< shallows a run-time edit may bring the world to
 
@@ -55,22 +48,12 @@ struct WaveEdit {
 
 /// What is wrong with an edit: the field (as spelled in scenario files and on
 /// the wire) and a message with the expected range and the value found.
-struct WorldEditError {
-  std::string field;
-  std::string message;
-};
+using WorldEditError = DefError;
 
 /// Checks an edit against the scenario's ranges; nothing is changed.
 std::optional<WorldEditError> validateCurrentEdit(const FieldEdit& e);
 std::optional<WorldEditError> validateWindEdit(const FieldEdit& e);
 std::optional<WorldEditError> validateWaveEdit(const WaveEdit& e);
-
-/// Checks a boat definition against the scenario's ranges (field names as in
-/// scenario files: x_m, y_m, speed_mps, length_m, ...) and that the boat is
-/// not on land of `map`.
-std::optional<WorldEditError> validateBoatDef(const BoatDef& d, const LandMap& map);
-/// Checks a shallow definition against the scenario's ranges (width_m <= length_m).
-std::optional<WorldEditError> validateShallowDef(const ShallowDef& d);
 
 /// Validates and applies an edit; on error nothing is changed.
 std::optional<WorldEditError> applyCurrentEdit(SimModel& model, SimState& state, const FieldEdit& e);

@@ -213,6 +213,12 @@ void rejectLand(const MapView& m, const LandMap& map, const PointNed& p, const s
   }
 }
 
+// a row of the boat or shallow table as the reader's range
+template <class Def>
+Range limitRange(const DefLimit<Def>& l) {
+  return l.lo_open ? Range::openClosed(l.lo, l.hi) : Range::closed(l.lo, l.hi);
+}
+
 WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin) {
   m.allow({"map", "coast_height_m", "depth_m", "boats", "shallows"});
   WorldConfig w;
@@ -246,12 +252,11 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
     d.x_m = p.x_m;
     d.y_m = p.y_m;
     d.heading_rad = optionalAngle(b, "heading_deg").value_or(0.0);
-    d.speed_mps = b.number("speed_mps", 0.0, Range::closed(0.0, kMaxBoatSpeedMps));
-    d.length_m = b.number("length_m", d.length_m, Range::openClosed(0.0, kMaxBoatLengthM));
-    d.width_m = b.number("width_m", d.width_m, Range::openClosed(0.0, kMaxBoatWidthM));
-    d.height_m = b.number("height_m", d.height_m, Range::closed(0.0, kMaxBoatHeightM));
-    d.draft_m = b.number("draft_m", d.draft_m, Range::closed(0.0, kMaxBoatDraftM));
-    rejectLand(b, *w.map, p, b.has("x_m") ? "x_m" : "lat_deg", "the boat");
+    // the ranges of the one boat table (world/validate.hpp), read here so a bad value is located in the file
+    for (const DefLimit<BoatDef>& l : kBoatLimits)
+      if (l.value != &BoatDef::x_m && l.value != &BoatDef::y_m) d.*l.value = b.number(l.field, d.*l.value, limitRange(l));
+    if (const auto err = validateBoatDef(d, w.map.get()))
+      b.fail(err->field == "x_m" && !b.has("x_m") ? "lat_deg" : err->field, err->message);
     w.boats.push_back(d);
   }
 
@@ -264,13 +269,9 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
     d.x_m = p.x_m;
     d.y_m = p.y_m;
     d.axis_rad = optionalAngle(sh, "axis_deg").value_or(0.0);
-    d.length_m = sh.number("length_m", d.length_m, Range::openClosed(0.0, kMaxShallowSizeM));
-    d.width_m = sh.number("width_m", d.width_m, Range::openClosed(0.0, kMaxShallowSizeM));
-    if (d.width_m > d.length_m) {
-      sh.fail("width_m", "expected width_m <= length_m (the length is the long axis), found " + formatNumber(d.width_m) +
-                             " > " + formatNumber(d.length_m));
-    }
-    d.depth_m = sh.number("depth_m", d.depth_m, Range::closed(0.0, kMaxShallowDepthM));
+    for (const DefLimit<ShallowDef>& l : kShallowLimits)
+      if (l.value != &ShallowDef::x_m && l.value != &ShallowDef::y_m) d.*l.value = sh.number(l.field, d.*l.value, limitRange(l));
+    if (const auto err = validateShallowDef(d)) sh.fail(err->field, err->message);
     w.shallows.push_back(d);
   }
   return w;
@@ -761,31 +762,24 @@ EnvironmentParams readEnvironment(const MapView& m) {
 // ---------------------------------------------------------------------------
 // faults: injected hardware failures (sim/faults.hpp)
 
-
 FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, const SensorSuiteParams* suites,
                    double duration_s) {
   FaultDef f;
-  f.kind = m.choice("kind", FaultKind::kPropellerLost,
-                    {{"propeller_stuck", FaultKind::kPropellerStuck},
-                     {"propeller_lost", FaultKind::kPropellerLost},
-                     {"rudder_jammed", FaultKind::kRudderJammed},
-                     {"sensor_dropout", FaultKind::kSensorDropout},
-                     {"sensor_frozen", FaultKind::kSensorFrozen},
-                     {"gps_noise_burst", FaultKind::kGpsNoiseBurst},
-                     {"laser_no_data", FaultKind::kLaserNoData},
-                     {"can_node_silent", FaultKind::kCanNodeSilent}});
+  // the words of the fault-name table (sim/faults.hpp)
+  static const std::vector<std::pair<std::string_view, FaultKind>> kinds = [] {
+    std::vector<std::pair<std::string_view, FaultKind>> v;
+    for (const FaultKindInfo& k : kFaultKinds) v.emplace_back(k.name, k.kind);
+    return v;
+  }();
+  static const std::vector<std::pair<std::string_view, FaultSensor>> sensors = [] {
+    std::vector<std::pair<std::string_view, FaultSensor>> v;
+    for (const auto& [sensor, name] : kFaultSensors) v.emplace_back(name, sensor);
+    return v;
+  }();
+  f.kind = m.choice("kind", FaultKind::kPropellerLost, kinds);
   if (!m.has("kind")) m.failHere("expected a fault with a kind, found none");
-  std::vector<std::string_view> keys{"t_s", "duration_s", "kind", "vessel"};
-  switch (f.kind) {
-    case FaultKind::kPropellerStuck: keys.insert(keys.end(), {"propeller", "rpm"}); break;
-    case FaultKind::kPropellerLost: keys.push_back("propeller"); break;
-    case FaultKind::kRudderJammed: keys.push_back("angle_deg"); break;
-    case FaultKind::kSensorDropout:
-    case FaultKind::kSensorFrozen: keys.push_back("sensor"); break;
-    case FaultKind::kGpsNoiseBurst: keys.push_back("std_m"); break;
-    case FaultKind::kLaserNoData: break;
-    case FaultKind::kCanNodeSilent: keys.push_back("direction"); break;
-  }
+  const FaultTarget target = faultKindInfo(f.kind).target;
+  const std::vector<std::string_view> keys = faultKeys(f.kind);
   m.allow(keys, std::string("for kind ") + faultKindName(f.kind));
   f.t_s = m.requiredNumber("t_s", Range::closed(0.0, duration_s));
   f.duration_s = m.number("duration_s", f.duration_s, Range::positive());
@@ -813,21 +807,18 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
   const ActuatorParams& a = vessels[f.vessel].params.actuators;
   if (m.has("propeller")) {
     f.propeller = m.choice("propeller", f.propeller, {{"left", FaultPropeller::kLeft}, {"right", FaultPropeller::kRight}});
-  } else if (f.kind == FaultKind::kPropellerStuck || f.kind == FaultKind::kPropellerLost) {
+  } else if (target == FaultTarget::kPropeller) {
     m.failHere("expected a propeller (left or right), found none");
   }
   f.rpm = m.optionalNumber("rpm", Range::closed(a.rpm_min, a.rpm_max), "rpm");
   if (const auto deg = m.optionalNumber("angle_deg", Range::closed(-radToDeg(a.rudder_max_rad), radToDeg(a.rudder_max_rad)), "deg")) {
     f.angle_rad = degToRad(*deg);
   }
-  if (f.kind == FaultKind::kSensorDropout || f.kind == FaultKind::kSensorFrozen) {
-    if (!m.has("sensor")) m.failHere("expected a sensor (laser, sonar, gps, compass or depth), found none");
-    f.sensor = m.choice("sensor", f.sensor,
-                        {{"laser", FaultSensor::kLaser},
-                         {"sonar", FaultSensor::kSonar},
-                         {"gps", FaultSensor::kGps},
-                         {"compass", FaultSensor::kCompass},
-                         {"depth", FaultSensor::kDepth}});
+  if (target == FaultTarget::kSensor) {
+    std::vector<std::string_view> words;
+    for (const auto& w : sensors) words.push_back(w.first);
+    if (!m.has("sensor")) m.failHere("expected a sensor (" + scenario_detail::wordList(words) + "), found none");
+    f.sensor = m.choice("sensor", f.sensor, sensors);
   }
   if (f.kind == FaultKind::kCanNodeSilent)
     f.can_direction = m.choice("direction", f.can_direction,
@@ -836,9 +827,14 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
   // a fault of a sensor the vessel does not carry would silently do nothing
   const SensorSuiteParams& ss = suites[f.vessel];
   const bool fitted = [&] {
-    if (f.kind == FaultKind::kGpsNoiseBurst) return ss.gps.has_value();
-    if (f.kind == FaultKind::kLaserNoData) return ss.laser.has_value();
-    if (f.kind != FaultKind::kSensorDropout && f.kind != FaultKind::kSensorFrozen) return true;
+    switch (target) {
+      case FaultTarget::kGps: return ss.gps.has_value();
+      case FaultTarget::kLaser: return ss.laser.has_value();
+      case FaultTarget::kSensor: break;
+      case FaultTarget::kPropeller:
+      case FaultTarget::kRudder:
+      case FaultTarget::kCanNode: return true;
+    }
     switch (f.sensor) {
       case FaultSensor::kLaser: return ss.laser.has_value();
       case FaultSensor::kSonar: return ss.sonar.has_value();
@@ -849,9 +845,9 @@ FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, c
     return true;
   }();
   if (!fitted) {
-    const std::string which = f.kind == FaultKind::kGpsNoiseBurst ? "gps"
-                              : f.kind == FaultKind::kLaserNoData  ? "laser"
-                                                                  : faultSensorName(f.sensor);
+    const std::string which = target == FaultTarget::kGps     ? "gps"
+                              : target == FaultTarget::kLaser ? "laser"
+                                                              : faultSensorName(f.sensor);
     m.fail(m.has("sensor") ? "sensor" : "kind",
            "expected a sensor vessel '" + vessels[f.vessel].params.name + "' carries, found " + which +
                " (not in its sensors)");

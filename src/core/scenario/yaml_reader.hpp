@@ -135,6 +135,21 @@ class MapView {
     fail(key, "expected " + wordList(words) + ", found " + describe(v));
   }
 
+  /// The same over a table's words (a list of (word, value) pairs).
+  template <class E>
+  E choice(std::string_view key, E def, const std::vector<std::pair<std::string_view, E>>& options) const {
+    if (!has(key)) return def;
+    const YAML::Node v = value(key);
+    std::vector<std::string_view> words;
+    for (const auto& option : options) words.push_back(option.first);
+    if (v.IsScalar()) {
+      for (const auto& [word, e] : options) {
+        if (v.Scalar() == word) return e;
+      }
+    }
+    fail(key, "expected " + wordList(words) + ", found " + describe(v));
+  }
+
   /// A nested map; absent -> an empty view (defaults apply).
   MapView map(std::string_view key) const;
 

@@ -2,32 +2,41 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 namespace asvsim {
 
-const char* faultKindName(FaultKind kind) {
-  switch (kind) {
-    case FaultKind::kPropellerStuck: return "propeller_stuck";
-    case FaultKind::kPropellerLost: return "propeller_lost";
-    case FaultKind::kRudderJammed: return "rudder_jammed";
-    case FaultKind::kSensorDropout: return "sensor_dropout";
-    case FaultKind::kSensorFrozen: return "sensor_frozen";
-    case FaultKind::kGpsNoiseBurst: return "gps_noise_burst";
-    case FaultKind::kLaserNoData: return "laser_no_data";
-    case FaultKind::kCanNodeSilent: return "can_node_silent";
-  }
+namespace {
+// the table holds every kind once, in the enum's order, so a kind is its row's index
+constexpr bool kindsInEnumOrder() {
+  for (std::size_t i = 0; i < std::size(kFaultKinds); ++i)
+    if (kFaultKinds[i].kind != static_cast<FaultKind>(i)) return false;
+  return std::size(kFaultKinds) == static_cast<std::size_t>(FaultKind::kCanNodeSilent) + 1;
+}
+static_assert(kindsInEnumOrder(), "kFaultKinds: one row per FaultKind, in its order");
+}  // namespace
+
+const FaultKindInfo& faultKindInfo(FaultKind kind) { return kFaultKinds[static_cast<std::size_t>(kind)]; }
+
+std::optional<FaultKind> faultKindFromName(std::string_view name) {
+  for (const FaultKindInfo& k : kFaultKinds)
+    if (name == k.name) return k.kind;
+  return std::nullopt;
+}
+
+const char* faultKindName(FaultKind kind) { return faultKindInfo(kind).name; }
+
+const char* faultSensorName(FaultSensor sensor) {
+  for (const auto& [s, name] : kFaultSensors)
+    if (s == sensor) return name;
   return "unknown";
 }
 
-const char* faultSensorName(FaultSensor sensor) {
-  switch (sensor) {
-    case FaultSensor::kLaser: return "laser";
-    case FaultSensor::kSonar: return "sonar";
-    case FaultSensor::kGps: return "gps";
-    case FaultSensor::kCompass: return "compass";
-    case FaultSensor::kDepth: return "depth";
-  }
-  return "unknown";
+std::vector<std::string_view> faultKeys(FaultKind kind) {
+  std::vector<std::string_view> keys(std::begin(kFaultCommonKeys), std::end(kFaultCommonKeys));
+  for (const char* p : faultKindInfo(kind).params)
+    if (p) keys.emplace_back(p);
+  return keys;
 }
 
 std::string describeFault(const FaultDef& f) {

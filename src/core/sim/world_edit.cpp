@@ -47,34 +47,6 @@ void ensureArrows(const VectorFieldParams& p, std::vector<Arrow>& arrows, Rng& r
 
 }  // namespace
 
-std::optional<WorldEditError> validateBoatDef(const BoatDef& d, const LandMap& map) {
-  if (auto err = checkRange("x_m", d.x_m, -kMaxPositionM, kMaxPositionM)) return err;
-  if (auto err = checkRange("y_m", d.y_m, -kMaxPositionM, kMaxPositionM)) return err;
-  if (auto err = checkAngle("heading_deg", d.heading_rad)) return err;
-  if (auto err = checkRange("speed_mps", d.speed_mps, 0.0, kMaxBoatSpeedMps)) return err;
-  if (auto err = checkRange("length_m", d.length_m, 0.0, kMaxBoatLengthM, true)) return err;
-  if (auto err = checkRange("width_m", d.width_m, 0.0, kMaxBoatWidthM, true)) return err;
-  if (auto err = checkRange("height_m", d.height_m, 0.0, kMaxBoatHeightM)) return err;
-  if (auto err = checkRange("draft_m", d.draft_m, 0.0, kMaxBoatDraftM)) return err;
-  if (map.isLand({d.x_m, d.y_m}))
-    return WorldEditError{"x_m", "expected the boat on water, found a point on land of the map (x " + fmt(d.x_m) +
-                                     " m, y " + fmt(d.y_m) + " m)"};
-  return std::nullopt;
-}
-
-std::optional<WorldEditError> validateShallowDef(const ShallowDef& d) {
-  if (auto err = checkRange("x_m", d.x_m, -kMaxPositionM, kMaxPositionM)) return err;
-  if (auto err = checkRange("y_m", d.y_m, -kMaxPositionM, kMaxPositionM)) return err;
-  if (auto err = checkAngle("axis_deg", d.axis_rad)) return err;
-  if (auto err = checkRange("length_m", d.length_m, 0.0, kMaxShallowSizeM, true)) return err;
-  if (auto err = checkRange("width_m", d.width_m, 0.0, kMaxShallowSizeM, true)) return err;
-  if (d.width_m > d.length_m)
-    return WorldEditError{"width_m", "expected width_m <= length_m (the length is the long axis), found " +
-                                         fmt(d.width_m) + " > " + fmt(d.length_m)};
-  if (auto err = checkRange("depth_m", d.depth_m, 0.0, kMaxShallowDepthM)) return err;
-  return std::nullopt;
-}
-
 std::optional<WorldEditError> validateCurrentEdit(const FieldEdit& e) {
   return validateField(e, kMaxCurrentSpeedKn);
 }

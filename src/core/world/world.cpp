@@ -5,6 +5,7 @@
 #include <string>
 
 #include "asvsim/core/units.hpp"
+#include "asvsim/world/validate.hpp"
 
 namespace asvsim {
 
@@ -129,9 +130,9 @@ void World::reindex(std::uint32_t slot) {
 }
 
 BoatId World::addBoat(const BoatDef& def) {
-  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.height_m >= 0.0) || !(def.draft_m >= 0.0))
-    throw std::invalid_argument("addBoat: length and width must be > 0, height and draft >= 0 (got length " + std::to_string(def.length_m) +
-                                " m, width " + std::to_string(def.width_m) + " m)");
+  // the shape the geometry needs; the scenario's ranges are checked by whoever adds (loader, world edits)
+  if (const auto err = validateBoatDef(def, nullptr, DefRules::kShape))
+    throw std::invalid_argument("addBoat: " + err->field + ": " + err->message);
   if (!map_->inBounds({def.x_m, def.y_m}))
     throw std::invalid_argument("addBoat: position (" + std::to_string(def.x_m) + ", " + std::to_string(def.y_m) + ") m is off the map");
   std::uint32_t slot;
@@ -241,8 +242,8 @@ void World::stepTraffic(const WaveState& waves, double dt_s) {
 // ---------------------------------------------------------------- shallows
 
 ShallowId World::addShallow(const ShallowDef& def) {
-  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.depth_m >= 0.0))
-    throw std::invalid_argument("addShallow: length and width must be > 0 and depth >= 0");
+  if (const auto err = validateShallowDef(def, DefRules::kShape))
+    throw std::invalid_argument("addShallow: " + err->field + ": " + err->message);
   std::uint32_t slot;
   if (!free_shallows_.empty()) {
     slot = free_shallows_.back();
@@ -275,8 +276,8 @@ const ShallowDef& World::shallow(ShallowId id) const {
 
 void World::setShallow(ShallowId id, const ShallowDef& def) {
   if (!contains(id)) throw std::invalid_argument("stale or unknown " + describe("shallow", id.index, id.generation));
-  if (!(def.length_m > 0.0) || !(def.width_m > 0.0) || !(def.depth_m >= 0.0))
-    throw std::invalid_argument("setShallow: length and width must be > 0 and depth >= 0");
+  if (const auto err = validateShallowDef(def, DefRules::kShape))
+    throw std::invalid_argument("setShallow: " + err->field + ": " + err->message);
   shallows_[id.index].def = def;
 }
 
