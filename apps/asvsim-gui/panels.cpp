@@ -2,27 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include <QHeaderView>
 #include <QPainter>
 #include <QPainterPath>
 
 #include "asvsim/core/units.hpp"
+#include "asvsim/sim/sample.hpp"
 
 namespace asvsim::gui {
 namespace {
 
+// the thesis's Properties panel: which sample fields, in its order, with how
+// many decimals; label and value come from the sample table (kSampleFields)
 struct Row {
   const char* key;
-  const char* label;
+  const char* field;  ///< a kSampleFields name; nullptr: the two rows of the run (live, t)
+  int decimals;
+  const char* label;  ///< the run's rows only
 };
 const Row kRows[] = {
-    {"x", "x (north) [m]"},       {"y", "y (east) [m]"},       {"psi", "ψ heading [°]"},     {"u", "u surge [m/s]"},
-    {"nL", "nL [rpm]"},           {"nR", "nR [rpm]"},          {"r", "r yaw rate [°/s]"},     {"rdot", "ṙ [°/s²]"},
-    {"rudder", "δ rudder [°]"},   {"uflow", "u flowmeter [m/s]"}, {"lat", "latitude [°]"},   {"lon", "longitude [°]"},
-    {"pitch", "θ pitch [°]"},     {"roll", "φ roll [°]"},      {"course", "course [°]"},     {"sog", "SOG [m/s]"},
-    {"live", "live"},             {"t", "t [s]"},
+    {"x", "x_m", 2, nullptr},          {"y", "y_m", 2, nullptr},          {"psi", "heading_deg", 1, nullptr},
+    {"u", "u_mps", 3, nullptr},        {"nL", "nl_rpm", 0, nullptr},      {"nR", "nr_rpm", 0, nullptr},
+    {"r", "r_dps", 2, nullptr},        {"rdot", "rdot_dps2", 2, nullptr}, {"rudder", "rudder_deg", 1, nullptr},
+    {"uflow", "uflow_mps", 3, nullptr}, {"lat", "lat_deg", 6, nullptr},   {"lon", "lon_deg", 6, nullptr},
+    {"pitch", "pitch_deg", 2, nullptr}, {"roll", "roll_deg", 2, nullptr}, {"course", "course_deg", 1, nullptr},
+    {"sog", "sog_mps", 3, nullptr},    {"live", nullptr, 0, "live"},      {"t", nullptr, 2, "t [s]"},
 };
+
+const SampleField* fieldOf(const Row& r) { return r.field ? findSampleField(r.field) : nullptr; }
 
 QString num(double v, int d) { return QString::number(v, 'f', d); }
 
@@ -40,7 +49,8 @@ PropertiesPanel::PropertiesPanel(QWidget* parent) : QTableWidget(static_cast<int
   horizontalHeader()->setStretchLastSection(true);
   setEditTriggers(QAbstractItemView::NoEditTriggers);
   for (int i = 0; i < rowCount(); ++i) {
-    setItem(i, 0, new QTableWidgetItem(QString::fromUtf8(kRows[i].label)));
+    const SampleField* f = fieldOf(kRows[i]);
+    setItem(i, 0, new QTableWidgetItem(QString::fromUtf8(f ? f->label : kRows[i].label)));
     auto* v = new QTableWidgetItem("–");
     v->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     setItem(i, 1, v);
@@ -66,13 +76,15 @@ QString PropertiesPanel::valueText(const QString& key) const {
 void PropertiesPanel::setSnapshot(const SnapshotPtr& s) {
   if (!s || s->vessels.empty()) return;
   const Sample& v = s->vessels[0].sample;
-  const QString values[] = {
-      num(v.x_m, 2),        num(v.y_m, 2),      num(v.heading_deg, 1), num(v.u_mps, 3),    num(v.nl_rpm, 0),
-      num(v.nr_rpm, 0),     num(v.r_dps, 2),    num(v.rdot_dps2, 2),   num(v.rudder_deg, 1), num(v.uflow_mps, 3),
-      num(v.lat_deg, 6),    num(v.lon_deg, 6),  num(v.pitch_deg, 2),   num(v.roll_deg, 2), num(v.course_deg, 1),
-      num(v.sog_mps, 3),    s->running ? QString("running") : QString("paused"), num(s->t_s, 2),
-  };
-  for (int i = 0; i < rowCount(); ++i) item(i, 1)->setText(values[i]);
+  for (int i = 0; i < rowCount(); ++i) {
+    const Row& r = kRows[i];
+    const SampleField* f = fieldOf(r);
+    QString text;
+    if (f) text = num(v.*f->value, r.decimals);
+    else if (std::string_view(r.key) == "live") text = s->running ? QString("running") : QString("paused");
+    else text = num(s->t_s, r.decimals);
+    item(i, 1)->setText(text);
+  }
 }
 
 // ---------------------------------------------------------------------------
