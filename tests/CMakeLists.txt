@@ -1,8 +1,9 @@
 # each tests/<domain>/*_test.cpp is its own GoogleTest binary, registered with ctest
 include(GoogleTest)
 file(GLOB_RECURSE ASVSIM_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
-# tests/gui/* are QTest programs over the GUI's widgets (below)
-list(FILTER ASVSIM_TEST_SOURCES EXCLUDE REGEX "/gui/")
+# tests/gui/* are QTest programs over the GUI's widgets (below); matched below
+# this folder, so a checkout under a directory named gui keeps its tests
+list(FILTER ASVSIM_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/gui/")
 foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   # the folder (domain) labels the tests: ctest -L service (the tsan preset runs the threaded ones)
