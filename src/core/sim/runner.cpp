@@ -6,29 +6,15 @@
 #include <string>
 
 #include "asvsim/core/units.hpp"
+#include "asvsim/sim/controller_factory.hpp"
 
 namespace asvsim {
-namespace {
-
-std::unique_ptr<Controller> makeController(const ControlConfig& c, const Georef& georef) {
-  switch (c.mode) {
-    case ControlConfig::Mode::kAutopilot:
-      return std::make_unique<AutopilotController>(c.gains, c.setpoints);
-    case ControlConfig::Mode::kNavigation:
-      return std::make_unique<NavigationController>(c.navigation, c.gains, c.mission, georef);
-    case ControlConfig::Mode::kDirect:
-      break;
-  }
-  return std::make_unique<DirectController>(c.direct);
-}
-
-}  // namespace
 
 ScenarioRun::ScenarioRun(const Scenario& scenario)
     : model_(makeModel(scenario)),
       state_(makeInitialState(model_, scenario)),
       end_ns_(secondsToNs(scenario.duration_s)) {
-  for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control, model_.georef));
+  for (const VesselConfig& v : scenario.vessels) controllers_.push_back(makeController(v.control, model_));
   overrides_.resize(controllers_.size());
 }
 
