@@ -3,6 +3,6 @@ target_link_libraries(asvsim PRIVATE asvsim::core asvsim::io asvsim::service asv
 
 # the reference navigation as its own process, a client of `asvsim serve`
 add_executable(asvsim-nav asvsim-nav/main.cpp)
-target_link_libraries(asvsim-nav PRIVATE asvsim::core asvsim::io CLI11::CLI11 nlohmann_json::nlohmann_json asvsim_warnings)
+target_link_libraries(asvsim-nav PRIVATE asvsim::core asvsim::io CLI11::CLI11 asvsim_warnings)
 
 add_subdirectory(asvsim-gui)

@@ -20,9 +20,11 @@
 #include <sys/un.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -31,13 +33,14 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstring>
-#include <nlohmann/json.hpp>
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/protocol/server_decode.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
+#include "asvsim/sim/controller_factory.hpp"
 #include "asvsim/sim/simulation.hpp"
 
 namespace {
@@ -193,6 +196,7 @@ int main(int argc, char** argv) {
   const asvsim::ControlConfig& cc = scenario.vessels[a.vessel].control;
 
   std::vector<asvsim::MoveTo> mission;
+  std::unique_ptr<asvsim::NavigationController> nav;
   try {
     if (!a.mission.empty()) {
       for (const proto::MoveToMsg& m : readMissionFile(a.mission)) {
@@ -203,12 +207,12 @@ int main(int argc, char** argv) {
     } else if (!a.no_mission && cc.mode == asvsim::ControlConfig::Mode::kNavigation) {
       mission = cc.mission;
     }
+    // the same construction as the in-process run (sim/controller_factory.hpp), so the commands are the same numbers
+    nav = asvsim::makeNavigation(cc, model, mission);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "asvsim-nav: error: %s\n", e.what());
     return kExitBadInput;
   }
-  // the same construction as the in-process run (sim/runner.cpp), so the commands are the same numbers
-  asvsim::NavigationController nav(cc.navigation, cc.gains, mission, model.georef);
 
   Connection conn;
   std::string error;
@@ -233,11 +237,15 @@ int main(int argc, char** argv) {
       return kExitRuntime;
     }
     if (proto::messageType(*line) == "welcome") {
-      const auto j = nlohmann::json::parse(*line, nullptr, false);
-      dt_s = j.value("control_period_s", dt_s);
-      t0_s = j.value("t_s", t0_s);
-      if (const auto it = j.find("topics"); it != j.end() && it->is_array())
-        for (const auto& t : *it) report_mission = report_mission || t == "mission";
+      const auto welcome = proto::decodeWelcome(*line);
+      if (const auto* err = std::get_if<proto::DecodeError>(&welcome)) {
+        std::fprintf(stderr, "asvsim-nav: error: %s\n", proto::describe(*err).c_str());
+        return kExitRuntime;
+      }
+      const proto::Welcome& w = std::get<proto::Welcome>(welcome);
+      dt_s = w.control_period_s;
+      t0_s = w.t_s;
+      report_mission = std::find(w.topics.begin(), w.topics.end(), "mission") != w.topics.end();
       break;
     }
   }
@@ -248,10 +256,10 @@ int main(int argc, char** argv) {
   std::uint64_t reported_revision = 0;
   bool reported = false;
   const auto reportMission = [&](double t_s) {
-    if (!report_mission || (reported && nav.missionRevision() == reported_revision)) return true;
+    if (!report_mission || (reported && nav->missionRevision() == reported_revision)) return true;
     reported = true;
-    reported_revision = nav.missionRevision();
-    return conn.send(proto::encodeClientMessage(proto::MissionMsg{proto::missionReport(a.vessel, t_s, nav)}));
+    reported_revision = nav->missionRevision();
+    return conn.send(proto::encodeClientMessage(proto::MissionMsg{proto::missionReport(a.vessel, t_s, *nav)}));
   };
   reportMission(t0_s);
   if (!a.quiet)
@@ -266,7 +274,7 @@ int main(int argc, char** argv) {
       if (!view || view->vessel != a.vessel) continue;
       const asvsim::ControllerInput in{view->t_s, dt_s, &params, &view->state};
       t0_s = view->t_s;  // the latest state's time: a report after a moveTo carries it
-      const asvsim::ActuatorCommand cmd = nav.update(in);
+      const asvsim::ActuatorCommand cmd = nav->update(in);
       // before the command: in lockstep the command steps, and the report is of this time
       if (!reportMission(view->t_s)) break;
       proto::Actuators act;
@@ -286,14 +294,19 @@ int main(int argc, char** argv) {
       auto r = proto::toMoveTo(*mv, cc.navigation.defaults);
       try {
         if (const auto* err = std::get_if<proto::DecodeError>(&r)) throw std::invalid_argument(err->message);
-        nav.send(std::get<asvsim::MoveTo>(r));
+        nav->send(std::get<asvsim::MoveTo>(r));
         if (!a.quiet) std::fprintf(stderr, "asvsim-nav: moveTo received\n");
         reportMission(t0_s);
       } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "asvsim-nav: moveTo rejected: %s\n", e.what());
       }
     } else if (type == "error") {
-      std::fprintf(stderr, "asvsim-nav: server error: %s\n", line->c_str());
+      const auto err = proto::decodeError(*line);
+      if (const auto* e = std::get_if<proto::ErrorMsg>(&err))
+        std::fprintf(stderr, "asvsim-nav: server error: %s%s%s%s\n", e->in_reply_to.c_str(), e->in_reply_to.empty() ? "" : ": ",
+                     e->field.empty() ? "" : (e->field + ": ").c_str(), e->message.c_str());
+      else
+        std::fprintf(stderr, "asvsim-nav: server error: %s\n", line->c_str());
     }
   }
   if (!a.quiet) std::fprintf(stderr, "asvsim-nav: the server closed the connection after %llu commands\n",

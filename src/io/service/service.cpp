@@ -51,8 +51,10 @@
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/protocol/laser_codec.hpp"
+#include "asvsim/io/protocol/server_decode.hpp"
 #include "asvsim/io/recorder.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
+#include "asvsim/sim/controller_factory.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
 
@@ -252,9 +254,7 @@ class Server : private AdapterHost {
     } else if (options.nav == NavMode::kInternal &&
                !dynamic_cast<const NavigationController*>(run_.controller(options.nav_vessel))) {
       const ControlConfig& cc = scenario.vessels[options.nav_vessel].control;
-      run_.setController(options.nav_vessel,
-                         std::make_unique<NavigationController>(cc.navigation, cc.gains, std::vector<MoveTo>{},
-                                                                run_.model().georef));
+      run_.setController(options.nav_vessel, makeNavigation(cc, run_.model()));
     }
     const double period_s = nsToSeconds(run_.model().control_period_ns);
     env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
@@ -1770,16 +1770,15 @@ void Server::event(const std::string& kind, std::optional<std::size_t> vessel, c
 }
 
 std::string Server::peersLine() const {
-  json list = json::array();
+  proto::PeersReport r;
+  r.t_s = run_.timeSeconds();
   for (const auto& a : opt_.adapters) {
     const AdapterStatus st = a->status();
-    list.push_back({{"kind", st.kind}, {"endpoint", st.endpoint}, {"up", st.up}, {"peers", st.peers},
-                    {"rx", st.rx}, {"tx", st.tx}, {"drops", st.drops}, {"last_error", st.last_error}});
+    r.adapters.push_back({st.kind, st.endpoint, st.up, st.peers, st.rx, st.tx, st.drops, st.last_error});
   }
-  json clients = json::array();
   for (const auto& [id, c] : clients_)
-    if (!c->gone) clients.push_back({{"id", id}, {"name", c->name}, {"endpoint", c->endpoint}});
-  return json{{"type", "peers"}, {"t_s", run_.timeSeconds()}, {"clients", clients}, {"adapters", list}}.dump() + "\n";
+    if (!c->gone) r.clients.push_back({id, c->name, c->endpoint});
+  return proto::encodePeers(r);
 }
 
 void Server::publishPeers() {
