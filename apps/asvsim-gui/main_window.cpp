@@ -192,15 +192,16 @@ void MainWindow::applyCapabilities() {
     a->setToolTip(on ? a->property("asvsimTip").toString() : why);
   };
   applied_caps_ = {c.move_to, c.boats, c.shallows};
+  // the run's controls, open and save: only where the source has RunControls
+  const bool run = source_->runControls() != nullptr;
   QToolBar* tb = findChild<QToolBar*>("runToolBar");
   for (QAction* a : tb->actions()) {
     const QString n = a->objectName();
-    if (n == "startAction" || n == "pauseAction" || n == "stepAction") gateAction(a, c.run_controls, c.why_run);
-    else if (n == "resetAction") gateAction(a, c.reset, c.why_run);
-    else if (n == "recordAction") gateAction(a, c.recording, c.why_recording);
-    else if (n == "openAction" || n == "saveAction" || n == "saveOriginalAction") gateAction(a, c.open_scenario, c.why_open);
+    if (n == "startAction" || n == "pauseAction" || n == "stepAction" || n == "resetAction") gateAction(a, run, c.why_run);
+    else if (n == "recordAction") gateAction(a, run, c.why_recording);
+    else if (n == "openAction" || n == "saveAction" || n == "saveOriginalAction") gateAction(a, run, c.why_open);
   }
-  gate(speed_, c.run_controls, c.why_run);
+  gate(speed_, run, c.why_run);
   gate(panel_->move_to, c.move_to, c.why_move_to);
   gate(panel_->boat_icon, c.boats, c.why_boats);
   gate(panel_->shallow_icon, c.shallows, c.why_shallows);
@@ -424,7 +425,12 @@ bool MainWindow::openScenarioFile(const QString& path, QString* error) {
     scenario_ = s;
     yaml_text_ = ss.str();
     path_ = path.toStdString();
-    source_->load(std::move(s), yaml_text_);
+    RunControls* run = source_->runControls();
+    if (run == nullptr) {
+      if (error) *error = source_->capabilities().why_open;
+      return false;
+    }
+    run->load(std::move(s), yaml_text_);
     events_shown_ = 0;
     events_->clear();
     initPanelFrom(scenario_);
@@ -479,16 +485,25 @@ bool MainWindow::saveScenarioFile(const QString& path, QString* error, SaveStart
   }
 }
 
-void MainWindow::startRun() { source_->start(); }
-void MainWindow::pauseRun() { source_->pause(); }
-void MainWindow::stepRun() { source_->stepOnce(); }
+void MainWindow::startRun() {
+  if (RunControls* run = source_->runControls()) run->start();
+}
+void MainWindow::pauseRun() {
+  if (RunControls* run = source_->runControls()) run->pause();
+}
+void MainWindow::stepRun() {
+  if (RunControls* run = source_->runControls()) run->stepOnce();
+}
 void MainWindow::resetRun() {
-  if (!source_->capabilities().reset) return;
+  RunControls* run = source_->runControls();
+  if (run == nullptr) return;
   events_shown_ = 0;
   events_->clear();
-  source_->reset();
+  run->reset();
 }
-void MainWindow::setSpeed(double factor) { source_->setSpeed(factor); }
+void MainWindow::setSpeed(double factor) {
+  if (RunControls* run = source_->runControls()) run->setSpeed(factor);
+}
 void MainWindow::runFor(double seconds) {
   source_->runFor(seconds);
   refresh();
@@ -500,7 +515,14 @@ void MainWindow::setRecording(bool on, const QString& csv_path) {
     path = QString("timeseries-%1-%2.csv")
                .arg(QString::fromStdString(scenario_.name))
                .arg(QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss"));
-  source_->setRecording(on ? path.toStdString() : std::string());
+  RunControls* run = source_->runControls();
+  if (run == nullptr) {
+    // the server records into its run directory: nothing to switch here
+    if (on) statusBar()->showMessage(source_->capabilities().why_recording, 8000);
+    on = false;
+  } else {
+    run->setRecording(on ? path.toStdString() : std::string());
+  }
   if (record_->isChecked() != on) {
     const QSignalBlocker b(record_);
     record_->setChecked(on);

@@ -4,14 +4,10 @@
 #include <chrono>
 #include <functional>
 #include <map>
-#include <set>
 #include <cmath>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLocalSocket>
 #include <QNetworkProxy>
 #include <QTcpSocket>
@@ -19,43 +15,12 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/protocol/server_decode.hpp"
 #include "asvsim/sim/runner.hpp"
+#include "snapshot_builder.hpp"
 
 namespace asvsim::gui {
 namespace {
-
-/// The state message's fields (docs/protocol.md section 5), onto the Sample.
-struct StateField {
-  const char* name;
-  double Sample::* member;
-};
-constexpr StateField kStateFields[] = {
-    {"t_s", &Sample::t_s},
-    {"x_m", &Sample::x_m},
-    {"y_m", &Sample::y_m},
-    {"lat_deg", &Sample::lat_deg},
-    {"lon_deg", &Sample::lon_deg},
-    {"heading_deg", &Sample::heading_deg},
-    {"course_deg", &Sample::course_deg},
-    {"sog_mps", &Sample::sog_mps},
-    {"u_mps", &Sample::u_mps},
-    {"v_mps", &Sample::v_mps},
-    {"r_dps", &Sample::r_dps},
-    {"rdot_dps2", &Sample::rdot_dps2},
-    {"nl_rpm", &Sample::nl_rpm},
-    {"nr_rpm", &Sample::nr_rpm},
-    {"rudder_deg", &Sample::rudder_deg},
-    {"uflow_mps", &Sample::uflow_mps},
-    {"pitch_deg", &Sample::pitch_deg},
-    {"roll_deg", &Sample::roll_deg},
-    {"current_speed_mps", &Sample::current_speed_mps},
-    {"current_toward_deg", &Sample::current_toward_deg},
-    {"wind_speed_mps", &Sample::wind_speed_mps},
-    {"wind_from_deg", &Sample::wind_from_deg},
-    {"wave_amplitude_m", &Sample::wave_amplitude_m},
-    {"wave_period_s", &Sample::wave_period_s},
-    {"wave_length_m", &Sample::wave_length_m},
-};
 
 /// Topics the window can draw, in the order they are asked for.
 const QStringList kWantedTopics = {"state", "environment", "events", "laser", "sonar_ping", "gps", "status", "world", "mission"};
@@ -68,39 +33,19 @@ const QStringList kWantedTopics = {"state", "environment", "events", "laser", "s
 const QStringList kDisplayRateTopics = {"state", "laser", "gps"};
 constexpr double kDisplayHz = 30.0;
 
-QStringList stringList(const QJsonValue& v) {
+QStringList toQStrings(const std::vector<std::string>& v) {
   QStringList out;
-  for (const QJsonValue& e : v.toArray()) out << e.toString();
+  for (const std::string& e : v) out << QString::fromStdString(e);
   return out;
 }
 
-/// One line for a client or peer of a `status` message, whatever fields it has.
-QString describe(const QJsonValue& v) {
-  if (v.isString()) return v.toString();
-  if (!v.isObject()) return QString::fromUtf8(QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact)).mid(1).chopped(1);
-  const QJsonObject o = v.toObject();
-  QStringList head, rest;
-  for (const char* k : {"name", "client", "kind", "protocol", "role", "state", "connected", "address", "endpoint"}) {
-    const QJsonValue f = o.value(k);
-    if (f.isUndefined() || f.isNull()) continue;
-    head << (f.isBool() ? QString("%1 %2").arg(k, f.toBool() ? "yes" : "no") : f.toVariant().toString());
-  }
-  for (auto it = o.begin(); it != o.end(); ++it) {
-    const QString k = it.key();
-    if (QStringList{"name", "client", "kind", "protocol", "role", "state", "connected", "address", "endpoint"}.contains(k)) continue;
-    if (it->isObject() || it->isArray()) continue;
-    rest << QString("%1 %2").arg(k, it->toVariant().toString());
-  }
-  return head.join(" · ") + (rest.isEmpty() ? QString() : "  (" + rest.join(", ") + ")");
-}
-
-std::vector<Arrow> uniformArrows(const VectorFieldParams& p) {
-  std::vector<Arrow> out;
-  for (int r = 0; r < p.rows; ++r)
-    for (int c = 0; c < p.cols; ++c)
-      out.push_back({p.origin_x_m + r * p.spacing_m, p.origin_y_m + c * p.spacing_m, p.manual_speed_mps, p.manual_toward_rad});
-  return out;
-}
+/// Calls the overload of `Fs` that takes the alternative a variant holds.
+template <class... Fs>
+struct Overloaded : Fs... {
+  using Fs::operator()...;
+};
+template <class... Fs>
+Overloaded(Fs...) -> Overloaded<Fs...>;
 
 }  // namespace
 
@@ -120,6 +65,7 @@ class RemoteClient : public QObject {
       laser_ = m.sensors[0].laser;
       sonar_ = m.sensors[0].sonar;
     }
+    if (!scenario.vessels.empty()) default_tolerance_m_ = scenario.vessels[0].control.navigation.defaults.tolerance_m;
     run.state().world.forEachShallow([&](const ShallowDef& d, ShallowId id) { shallows_.push_back({id, d}); });
   }
 
@@ -256,54 +202,40 @@ class RemoteClient : public QObject {
       if (line.endsWith('\r')) line.chop(1);
       if (line.isEmpty()) continue;
       ++received_;
-      if (line.startsWith("{\"type\":\"world\"")) {  // the server's own encoding: parsed by the codec
-        onWorld(line);
-        continue;
-      }
-      QJsonParseError err{};
-      const QJsonDocument doc = QJsonDocument::fromJson(line, &err);
-      if (!doc.isObject()) continue;
-      if (doc.object().value("type").toString() == "mission") {  // parsed by the codec
-        onMission(line);
-        continue;
-      }
-      handle(doc.object());
+      // the protocol library's decoders (io/protocol/server_decode.hpp); a line
+      // this window cannot read is skipped, as a newer server's messages are
+      auto decoded = protocol::decodeServerMessage(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
+      if (auto* m = std::get_if<protocol::ServerMessage>(&decoded)) handle(*m);
     }
   }
 
-  void handle(const QJsonObject& o) {
-    const QString type = o.value("type").toString();
-    if (type == "state") onState(o);
-    else if (type == "environment") onEnvironment(o);
-    else if (type == "events") onEvent(o);
-    else if (type == "welcome") onWelcome(o);
-    else if (type == "error") onServerError(o);
-    else if (type == "peers" || type == "status") onStatus(o);
-    else if (type == "ack") onAck(o);
-    else if (type == "laser") onLaser(o);
-    else if (type == "sonar_ping") onSonarPing(o);
-    else if (type == "world") onWorld(QJsonDocument(o).toJson(QJsonDocument::Compact));
-    // pong, gps, sonar_sweep: nothing to draw (the gps positions are in `state`)
+  void handle(const protocol::ServerMessage& m) {
+    std::visit(Overloaded{
+                   [this](const protocol::Welcome& w) { onWelcome(w); },
+                   [this](const protocol::StateMsg& st) { onState(st); },
+                   [this](const protocol::EnvironmentReport& e) { onEnvironment(e); },
+                   [this](const protocol::Event& e) { onEvent(e); },
+                   [this](const protocol::ErrorMsg& e) { onServerError(e); },
+                   [this](const protocol::PeersReport& r) { onStatus(r); },
+                   [this](const protocol::AckMsg& a) { onAck(a); },
+                   [this](const protocol::LaserMsg& l) { onLaser(l); },
+                   [this](const protocol::SonarPingMsg& p) { onSonarPing(p); },
+                   [this](const protocol::WorldPart& w) { onWorld(w); },
+                   [this](const protocol::MissionReport& r) { onMission(r); },
+                   // pong, gps, sonar_sweep, move_to: nothing to draw (the gps positions are in `state`)
+                   [](const auto&) {},
+               },
+               m);
   }
 
-  void onWelcome(const QJsonObject& o) {
-    const double t = o.value("t_s").toDouble();
-    if (t + 1e-9 < t_s_) {  // a new run behind the same address: start the drawing over
-      tracks_.clear();
-      history_.clear();
-      events_.clear();
-      reached_listed_.clear();
-      next_history_s_ = 0.0;
-    }
-    t_s_ = t;
-    duration_s_ = o.value("duration_s").toDouble();
-    speed_ = o.value("speed").toDouble();
-    clock_name_ = o.value("clock").toString();
-    names_.clear();
-    for (const QJsonValue& v : o.value("vessels").toArray()) names_.push_back(v.toObject().value("name").toString().toStdString());
-    samples_.resize(std::max(samples_.size(), names_.size()));
-    tracks_.resize(samples_.size());
-    const QStringList offered = stringList(o.value("topics"));
+  void onWelcome(const protocol::Welcome& w) {
+    if (w.t_s + 1e-9 < t_s_) builder_.reset();  // a new run behind the same address: start the drawing over
+    t_s_ = w.t_s;
+    duration_s_ = w.duration_s;
+    speed_ = w.speed;
+    clock_name_ = QString::fromStdString(w.clock);
+    for (std::size_t v = 0; v < w.vessels.size(); ++v) nameVessel(v, w.vessels[v].name);
+    const QStringList offered = toQStrings(w.topics);
     QStringList want, missing;
     for (const QString& t2 : kWantedTopics) (offered.contains(t2) ? want : missing) << t2;
     world_topic_ = want.contains("world");
@@ -328,9 +260,9 @@ class RemoteClient : public QObject {
       dev_->write(line.data(), static_cast<qint64>(line.size()));
     }
     const QString server = QString("%1, clock %2%3, protocol %4")
-                               .arg(o.value("server").toString(), clock_name_,
+                               .arg(QString::fromStdString(w.server), clock_name_,
                                     clock_name_ == "realtime" ? QString(" ×%1").arg(speed_) : QString(),
-                                    QString::number(o.value("version").toInt()));
+                                    QString::number(w.version));
     const bool again = ever_lost_;
     // a server that offers the `move_to` topic speaks the protocol additions of
     // move_to, add_boat, move_boat, add_shallow (docs/protocol.md section 4)
@@ -343,17 +275,17 @@ class RemoteClient : public QObject {
       c.server = server;
       c.topics = want;
       c.unavailable = missing;
-      c.detail = QString("client id %1").arg(o.value("client_id").toInteger());
+      c.detail = QString("client id %1").arg(w.client_id);
       if (again) ++c.reconnects;
     });
     owner_->postMessage(QString("attached to %1 (%2)").arg(address_, server));
     dirty_ = true;
   }
 
-  void onServerError(const QJsonObject& o) {
-    const QString field = o.value("field").toString();
-    const QString msg = o.value("message").toString();
-    if (o.value("in_reply_to").toString() == "subscribe" && field.startsWith("topics[")) {
+  void onServerError(const protocol::ErrorMsg& e) {
+    const QString field = QString::fromStdString(e.field);
+    const QString in = QString::fromStdString(e.in_reply_to);
+    if (in == "subscribe" && field.startsWith("topics[")) {
       // "topic not available": drawn without it (the error comes before the ack of its subscribe)
       const int i = field.mid(7).chopped(1).toInt();
       const QStringList& names = subscriptions_.empty() ? QStringList{} : subscriptions_.front();
@@ -364,57 +296,50 @@ class RemoteClient : public QObject {
       });
       return;
     }
-    const QString in = o.value("in_reply_to").toString();
     if (in == "add_shallow" && !pending_shallows_.empty() && !world_topic_) pending_shallows_.erase(pending_shallows_.begin());
     if (in == "move_to" && !pending_moves_.empty()) pending_moves_.erase(pending_moves_.begin());
-    owner_->postMessage(QString("server: %1%2%3").arg(o.value("in_reply_to").toString(), field.isEmpty() ? "" : " " + field + ": ", msg));
+    owner_->postMessage(QString("server: %1%2%3").arg(in, field.isEmpty() ? "" : " " + field + ": ", QString::fromStdString(e.message)));
   }
 
-  void onState(const QJsonObject& o) {
-    const std::size_t v = static_cast<std::size_t>(std::max<qint64>(0, o.value("vessel").toInteger()));
-    if (v >= 64) return;
-    if (samples_.size() <= v) {
-      samples_.resize(v + 1);
-      tracks_.resize(v + 1);
+  /// Vessel `v` by its served name, with the hull size of the scenario file.
+  void nameVessel(std::size_t v, const std::string& name) {
+    if (v < builder_.vessels()) return builder_.setVesselName(v, name);
+    for (std::size_t i = builder_.vessels(); i <= v; ++i) {
+      const auto hull = i < hulls_.size() ? hulls_[i] : std::pair{2.0, 1.0};
+      builder_.setVessel(i, i == v ? name : std::string(), hull.first, hull.second);
     }
-    if (names_.size() <= v) names_.resize(v + 1);
-    names_[v] = o.value("name").toString().toStdString();
-    Sample& s = samples_[v];
-    for (const StateField& f : kStateFields) s.*(f.member) = o.value(f.name).toDouble();
+  }
+
+  void onState(const protocol::StateMsg& m) {
+    const std::size_t v = m.vessel;
+    if (v >= 64) return;
+    nameVessel(v, m.name);
+    const Sample& s = m.sample;
+    builder_.setSample(v, s);
     have_state_ = true;
     if (v == 0) {
-      if (s.t_s + 1e-9 < t_s_ - 1.0) {  // time went back: a new run
-        tracks_.assign(tracks_.size(), {});
-        history_.clear();
-        next_history_s_ = 0.0;
-      }
+      if (s.t_s + 1e-9 < t_s_ - 1.0) builder_.clearTracks();  // time went back: a new run
       t_s_ = s.t_s;
-      if (s.t_s + 1e-9 >= next_history_s_) {
-        history_.push_back({s.t_s, s.sog_mps, s.u_mps, s.heading_deg, s.course_deg, s.nl_rpm, s.nr_rpm, s.rudder_deg});
-        if (history_.size() > 20000) history_.erase(history_.begin(), history_.begin() + 10000);
-        next_history_s_ = s.t_s + 0.25;
-      }
+      builder_.addHistory(s);
     }
-    auto& tr = tracks_[v];
-    const Vec2 p{s.x_m, s.y_m};
-    if (tr.empty() || std::hypot(p.x - tr.back().x, p.y - tr.back().y) > 0.5) tr.push_back(p);
+    builder_.addPosition(v, s.x_m, s.y_m);
     dirty_ = true;
   }
 
-  void onEnvironment(const QJsonObject& o) {
-    const QJsonObject c = o.value("current").toObject(), w = o.value("wind").toObject(), wv = o.value("waves").toObject();
-    environment_.current.manual = c.value("mode").toString() == "manual";
-    environment_.current.manual_speed_mps = knotsToMps(c.value("speed_kn").toDouble());
-    environment_.current.manual_toward_rad = degToRad(c.value("toward_deg").toDouble());
-    environment_.wind.manual = w.value("mode").toString() == "manual";
-    environment_.wind.manual_speed_mps = knotsToMps(w.value("speed_kn").toDouble());
-    environment_.wind.manual_toward_rad = degToRad(wrap360(w.value("from_deg").toDouble() + 180.0));
-    const QString mode = wv.value("mode").toString();
-    environment_.waves.mode = mode == "manual" ? WaveParams::Mode::kManual : mode == "off" ? WaveParams::Mode::kOff : WaveParams::Mode::kFromWind;
-    waves_.amplitude_m = wv.value("amplitude_m").toDouble();
-    waves_.period_s = wv.value("period_s").toDouble();
-    waves_.length_m = wv.value("length_m").toDouble();
-    waves_.toward_rad = degToRad(wv.value("toward_deg").toDouble());
+  void onEnvironment(const protocol::EnvironmentReport& e) {
+    environment_.current.manual = e.current_manual;
+    environment_.current.manual_speed_mps = knotsToMps(e.current_speed_kn);
+    environment_.current.manual_toward_rad = degToRad(e.current_toward_deg);
+    environment_.wind.manual = e.wind_manual;
+    environment_.wind.manual_speed_mps = knotsToMps(e.wind_speed_kn);
+    environment_.wind.manual_toward_rad = degToRad(wrap360(e.wind_from_deg + 180.0));
+    environment_.waves.mode = e.waves_mode == "manual" ? WaveParams::Mode::kManual
+                              : e.waves_mode == "off"  ? WaveParams::Mode::kOff
+                                                       : WaveParams::Mode::kFromWind;
+    waves_.amplitude_m = e.wave_amplitude_m;
+    waves_.period_s = e.wave_period_s;
+    waves_.length_m = e.wave_length_m;
+    waves_.toward_rad = degToRad(e.wave_toward_deg);
     if (environment_.waves.mode == WaveParams::Mode::kManual) {
       environment_.waves.amplitude_m = waves_.amplitude_m;
       environment_.waves.period_s = waves_.period_s;
@@ -425,50 +350,45 @@ class RemoteClient : public QObject {
     dirty_ = true;
   }
 
-  void onEvent(const QJsonObject& o) {
+  void onEvent(const protocol::Event& ev) {
     SimEvent e;
-    e.t_s = o.value("t_s").toDouble();
-    e.kind = o.value("kind").toString().toStdString();
-    e.vessel = static_cast<std::size_t>(std::max<qint64>(0, o.value("vessel").toInteger()));
-    e.x_m = o.value("x_m").toDouble(samples_.empty() ? 0.0 : samples_[0].x_m);
-    e.y_m = o.value("y_m").toDouble(samples_.empty() ? 0.0 : samples_[0].y_m);
-    QStringList who;
-    for (const char* k : {"client", "source"})
-      if (!o.value(k).toString().isEmpty()) who << o.value(k).toString();
-    QString other = o.value("other").toString();
-    if (other.isEmpty()) other = who.join("/");
-    if (!o.value("detail").toString().isEmpty()) other += (other.isEmpty() ? "" : ": ") + o.value("detail").toString();
-    e.other = other.toStdString();
-    events_.push_back(e);
-    if (events_.size() > 500) events_.erase(events_.begin(), events_.begin() + 100);
+    e.t_s = ev.t_s;
+    e.kind = ev.kind;
+    e.vessel = ev.vessel.value_or(0);
+    const bool known = builder_.vessels() > 0;
+    e.x_m = ev.x_m.value_or(known ? builder_.sample(0).x_m : 0.0);
+    e.y_m = ev.y_m.value_or(known ? builder_.sample(0).y_m : 0.0);
+    std::string other = ev.other;
+    if (other.empty()) {
+      for (const std::string* who : {&ev.client, &ev.source})
+        if (!who->empty()) other += (other.empty() ? "" : "/") + *who;
+    }
+    if (!ev.detail.empty()) other += (other.empty() ? "" : ": ") + ev.detail;
+    e.other = other;
+    builder_.addEvent(std::move(e));
     dirty_ = true;
   }
 
-  void onStatus(const QJsonObject& o) {
+  void onStatus(const protocol::PeersReport& r) {
     QStringList peers;
-    for (const QJsonValue& v : o.value("clients").toArray()) {
-      const QJsonObject cl = v.toObject();
-      peers << QString("client %1 %2 (%3)").arg(cl.value("id").toVariant().toString(), cl.value("name").toString(),
-                                                cl.value("endpoint").toString());
-    }
-    for (const QJsonValue& v : o.value("adapters").toArray()) {
-      const QJsonObject a = v.toObject();
-      QStringList ps;
-      for (const QJsonValue& p : a.value("peers").toArray()) ps << p.toString();
+    for (const protocol::PeerClient& cl : r.clients)
+      peers << QString("client %1 %2 (%3)").arg(cl.id).arg(QString::fromStdString(cl.name), QString::fromStdString(cl.endpoint));
+    for (const protocol::PeerAdapter& a : r.adapters) {
+      const QStringList ps = toQStrings(a.peers);
       QString line = QString("%1 %2 %3: %4; rx %5 tx %6 drops %7")
-                         .arg(a.value("kind").toString(), a.value("endpoint").toString(), a.value("up").toBool() ? "up" : "down",
-                              ps.isEmpty() ? QString("no peer") : ps.join(", "), a.value("rx").toVariant().toString(),
-                              a.value("tx").toVariant().toString(), a.value("drops").toVariant().toString());
-      if (!a.value("last_error").toString().isEmpty()) line += "; " + a.value("last_error").toString();
+                         .arg(QString::fromStdString(a.kind), QString::fromStdString(a.endpoint), a.up ? "up" : "down",
+                              ps.isEmpty() ? QString("no peer") : ps.join(", "))
+                         .arg(a.rx)
+                         .arg(a.tx)
+                         .arg(a.drops);
+      if (!a.last_error.empty()) line += "; " + QString::fromStdString(a.last_error);
       peers << line;
     }
-    for (const char* k : {"peers", "hardware"})  // other shapes: shown as they come
-      for (const QJsonValue& e : o.value(k).toArray()) peers << describe(e);
     setInfo([&](ConnectionInfo& c) { c.peers = peers; });
   }
 
-  void onAck(const QJsonObject& o) {
-    const QString what = o.value("in_reply_to").toString();
+  void onAck(const protocol::AckMsg& a) {
+    const std::string& what = a.in_reply_to;
     if (what == "subscribe" && !subscriptions_.empty()) subscriptions_.erase(subscriptions_.begin());
     if (what == "add_shallow" && !pending_shallows_.empty() && !world_topic_) {
       ShallowView sv{ShallowId{}, pending_shallows_.front()};
@@ -481,12 +401,7 @@ class RemoteClient : public QObject {
       // the server's `mission` for vessel 0 follows and is the one drawn
       if (mission_known_) return;
       if (m.flag == MoveToFlag::kNewWp) waypoints_.clear();
-      WaypointView wv;
-      wv.mode = m.mode;
-      wv.wp1 = resolveWaypoint(m.wp1, &georef_);
-      wv.wp2 = resolveWaypoint(m.wp2, &georef_);
-      wv.tolerance_m = m.params ? m.params->tolerance_m : 3.0;
-      waypoints_.push_back(wv);
+      waypoints_.push_back(waypointView(m, georef_, default_tolerance_m_));
       dirty_ = true;
     }
   }
@@ -495,11 +410,10 @@ class RemoteClient : public QObject {
   /// source "navigation" or "client" it replaces what is drawn; otherwise (a
   /// navigation program that does not report its mission, or none) the moveTos
   /// this window sent are drawn, as acked.
-  void onMission(const QByteArray& line) {
-    const auto m = protocol::decodeMission(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
-    if (!m || m->vessel != 0) return;
+  void onMission(const protocol::MissionReport& m) {
+    if (m.vessel != 0) return;
     // the in-process navigation's, or the one a navigation program (asvsim-nav) reported
-    const bool known = m->source == "navigation" || m->source == "client";
+    const bool known = m.source == "navigation" || m.source == "client";
     if (!known) {
       if (mission_known_) waypoints_.clear();  // the served mission no longer applies
       mission_known_ = false;
@@ -508,28 +422,17 @@ class RemoteClient : public QObject {
     }
     mission_known_ = true;
     waypoints_.clear();
-    for (const MissionLeg& l : m->legs) {
-      WaypointView wv;
-      wv.mode = l.mode;
-      wv.wp1 = l.wp1;
-      wv.wp2 = l.wp2;
-      wv.tolerance_m = l.params.tolerance_m;
-      wv.reached = l.status == MissionLeg::Status::kReached;
-      wv.active = l.status == MissionLeg::Status::kActive;
-      waypoints_.push_back(wv);
+    for (const MissionLeg& l : m.legs) {
+      waypoints_.push_back(waypointView(l));
       // a waypoint reached is listed with the events, as in-process
-      if (wv.reached && reached_listed_.insert(l.index).second) {
-        events_.push_back(waypointReachedEvent(l.index, l.t_reached_s, l.wp2));
-      }
+      if (l.status == MissionLeg::Status::kReached) builder_.legReached(l.index, l.t_reached_s, l.wp2);
     }
     dirty_ = true;
   }
 
   /// A `world` line: every boat and shallow of the served world, in one or more parts.
-  void onWorld(const QByteArray& line) {
-    auto part = protocol::decodeWorldPart(std::string_view(line.constData(), static_cast<std::size_t>(line.size())));
-    if (!part) return;
-    auto whole = world_.feed(std::move(*part));
+  void onWorld(const protocol::WorldPart& part) {
+    auto whole = world_.feed(part);
     if (!whole) return;
     world_t_s_ = whole->t_s;
     boats_.clear();
@@ -587,107 +490,78 @@ class RemoteClient : public QObject {
     moves_.clear();
   }
 
-  void onLaser(const QJsonObject& o) {
-    if (!laser_) return;
-    if (o.contains("vessel") && o.value("vessel").toInteger() != 0) return;
-    const QJsonArray r = o.value(o.contains("ranges_mm") ? "ranges_mm" : "ranges_m").toArray();
-    const double scale = o.contains("ranges_mm") ? 1.0 : 1000.0;
-    laser_scan_.ranges_mm.clear();
-    laser_scan_.hits.clear();
-    for (const QJsonValue& v : r) laser_scan_.ranges_mm.push_back(static_cast<std::uint32_t>(std::max(0.0, v.toDouble() * scale)));
-    const QJsonArray hits = o.value("hits").toArray();
-    if (hits.size() == r.size())
-      for (const QJsonValue& v : hits) laser_scan_.hits.push_back(static_cast<LaserHit>(std::clamp(v.toInt(), 0, 3)));
-    laser_scan_.stamp_ns = secondsToNs(o.value("t_s").toDouble());
+  void onLaser(const protocol::LaserMsg& m) {
+    if (!laser_ || m.vessel != 0) return;
+    laser_scan_ = m.scan;
     dirty_ = true;
   }
 
-  void onSonarPing(const QJsonObject& o) {
-    if (!sonar_) return;
-    if (o.contains("vessel") && o.value("vessel").toInteger() != 0) return;
-    const int line = o.value("line").toInt(-1);
-    const QJsonArray bins = o.value(o.contains("bins") ? "bins" : "echoes").toArray();
+  void onSonarPing(const protocol::SonarPingMsg& m) {
+    if (!sonar_ || m.vessel != 0) return;
+    const int line = m.ping.line;
     const int nb = sonar_->bins, nl = sonar_->scanlines;
     if (line < 0 || line >= nl || nb <= 0) return;
     sonar_matrix_.resize(static_cast<std::size_t>(nl * nb), 0);
-    for (int i = 0; i < nb && i < bins.size(); ++i)
-      sonar_matrix_[static_cast<std::size_t>(line * nb + i)] = static_cast<std::uint8_t>(std::clamp(bins[i].toInt(), 0, 255));
+    for (int i = 0; i < nb && i < static_cast<int>(m.ping.bins.size()); ++i)
+      sonar_matrix_[static_cast<std::size_t>(line * nb + i)] = m.ping.bins[static_cast<std::size_t>(i)];
     sonar_line_ = line;
-    sonar_range_m_ = o.value("range_m").toDouble(sonar_range_m_);
+    sonar_range_m_ = m.ping.range_m;
     dirty_ = true;
   }
 
   void publish() {
-    auto s = std::make_shared<Snapshot>();
-    {
-      std::lock_guard<std::mutex> lock(owner_->mutex_);
-      s->serial = owner_->snapshot_ ? owner_->snapshot_->serial + 1 : 1;
-    }
-    s->scenario_name = scenario_name_;
-    s->t_s = t_s_;
-    s->duration_s = duration_s_;
-    s->running = connected_ && clock_name_ != "lockstep";
-    s->speed_factor = clock_name_ == "realtime" ? speed_ : 0.0;
-    s->realtime_factor = rt_factor_;
-    s->map = map_;
-    s->georef = georef_;
-    for (std::size_t v = 0; v < samples_.size(); ++v) {
-      VesselView vv;
-      vv.name = v < names_.size() ? names_[v] : std::string();
-      if (v < hulls_.size()) {
-        vv.length_m = hulls_[v].first;
-        vv.beam_m = hulls_[v].second;
-      }
-      vv.sample = samples_[v];
-      vv.track = tracks_[v];
-      s->vessels.push_back(std::move(vv));
-    }
-    s->shallows = shallows_;
+    Snapshot s;
+    s.scenario_name = scenario_name_;
+    s.t_s = t_s_;
+    s.duration_s = duration_s_;
+    s.running = connected_ && clock_name_ != "lockstep";
+    s.speed_factor = clock_name_ == "realtime" ? speed_ : 0.0;
+    s.realtime_factor = rt_factor_;
+    s.map = map_;
+    s.georef = georef_;
+    s.shallows = shallows_;
     // boats sail straight at their speed (turning only at land): between the server's
     // world updates (one a simulated second) they are drawn where that puts them now
     const double dt = std::clamp(t_s_ - world_t_s_, 0.0, 2.0);
-    s->boats.reserve(boats_.size());
+    s.boats.reserve(boats_.size());
     for (const BoatView& b : boats_) {
-      BoatView v = b;
-      v.state.x_m += v.state.speed_mps * std::cos(v.state.heading_rad) * dt;
-      v.state.y_m += v.state.speed_mps * std::sin(v.state.heading_rad) * dt;
-      v.hull = heptagonHull(v.def.length_m, v.def.width_m);
-      const double c = std::cos(v.state.heading_rad), sn = std::sin(v.state.heading_rad);
-      for (Vec2& q : v.hull) q = {v.state.x_m + q.x * c - q.y * sn, v.state.y_m + q.x * sn + q.y * c};
-      s->boats.push_back(v);
+      BoatState now = b.state;
+      now.x_m += now.speed_mps * std::cos(now.heading_rad) * dt;
+      now.y_m += now.speed_mps * std::sin(now.heading_rad) * dt;
+      s.boats.push_back(boatView(b.id, b.def, now));
     }
-    s->environment = environment_;
+    s.environment = environment_;
     // the fields: uniform manual values on the grid; an automatic field is only known at the vessels
     const auto fieldOrVessels = [&](const VectorFieldParams& p, bool current) {
-      if (p.manual || !have_state_) return p.manual ? uniformArrows(p) : std::vector<Arrow>{};
+      if (p.manual || !have_state_) return p.manual ? manualFieldArrows(p) : std::vector<Arrow>{};
       std::vector<Arrow> out;
-      for (const Sample& v : samples_)
+      for (std::size_t i = 0; i < builder_.vessels(); ++i) {
+        const Sample& v = builder_.sample(i);
         out.push_back(current ? Arrow{v.x_m, v.y_m, v.current_speed_mps, degToRad(v.current_toward_deg)}
                               : Arrow{v.x_m, v.y_m, v.wind_speed_mps, degToRad(wrap360(v.wind_from_deg + 180.0))});
+      }
       return out;
     };
-    s->current_arrows = fieldOrVessels(environment_.current, true);
-    s->wind_arrows = fieldOrVessels(environment_.wind, false);
-    s->waves = waves_;
-    if (!have_environment_ && !samples_.empty()) {
-      s->waves.amplitude_m = samples_[0].wave_amplitude_m;
-      s->waves.period_s = samples_[0].wave_period_s;
-      s->waves.length_m = samples_[0].wave_length_m;
+    s.current_arrows = fieldOrVessels(environment_.current, true);
+    s.wind_arrows = fieldOrVessels(environment_.wind, false);
+    s.waves = waves_;
+    if (!have_environment_ && builder_.vessels() > 0) {
+      s.waves.amplitude_m = builder_.sample(0).wave_amplitude_m;
+      s.waves.period_s = builder_.sample(0).wave_period_s;
+      s.waves.length_m = builder_.sample(0).wave_length_m;
     }
-    if (s->waves.period_s > 0.0) s->waves.phase_rad = std::fmod(2.0 * kPi * t_s_ / s->waves.period_s, 2.0 * kPi);
-    s->laser = laser_;
-    s->laser_scan = laser_scan_;
-    s->sonar = sonar_;
-    s->sonar_matrix = sonar_matrix_;
-    s->sonar_line = sonar_line_;
-    s->sonar_range_m = sonar_ ? (sonar_range_m_ > 0.0 ? sonar_range_m_ : sonar_->range_slow_m) : 0.0;
-    s->events = events_;
-    s->waypoints = waypoints_;
-    const std::size_t hist_n = std::min<std::size_t>(history_.size(), 2400);
-    s->history.assign(history_.end() - static_cast<std::ptrdiff_t>(hist_n), history_.end());
+    if (s.waves.period_s > 0.0) s.waves.phase_rad = std::fmod(2.0 * kPi * t_s_ / s.waves.period_s, 2.0 * kPi);
+    s.laser = laser_;
+    s.laser_scan = laser_scan_;
+    s.sonar = sonar_;
+    s.sonar_matrix = sonar_matrix_;
+    s.sonar_line = sonar_line_;
+    s.sonar_range_m = sonar_ ? (sonar_range_m_ > 0.0 ? sonar_range_m_ : sonar_->range_slow_m) : 0.0;
+    s.waypoints = waypoints_;
+    SnapshotPtr built = builder_.build(std::move(s));
     {
       std::lock_guard<std::mutex> lock(owner_->mutex_);
-      owner_->snapshot_ = std::move(s);
+      owner_->snapshot_ = std::move(built);
     }
     dirty_ = false;
   }
@@ -708,13 +582,14 @@ class RemoteClient : public QObject {
   double rt_t0_ = 0.0, rt_factor_ = 0.0;
   std::vector<QStringList> subscriptions_;  ///< the topics of each subscribe not acked yet, in order
   bool mission_known_ = false;  ///< the server reports vessel 0's mission (topic mission, source navigation)
-  std::set<std::size_t> reached_listed_;  ///< mission legs whose arrival is in events_
+  SnapshotBuilder builder_;     ///< vessels, tracks, history, events
 
   // from the scenario file
   std::shared_ptr<const LandMap> map_;
   Georef georef_;
   std::string scenario_name_;
-  std::vector<std::pair<double, double>> hulls_;
+  std::vector<std::pair<double, double>> hulls_;  ///< length, beam [m]
+  double default_tolerance_m_ = kDefaultToleranceM;  ///< vessel 0's navigation default
   std::optional<LaserParams> laser_;
   std::optional<SonarParams> sonar_;
   std::vector<ShallowView> shallows_;  ///< replaced by the server's with the `world` topic
@@ -727,12 +602,6 @@ class RemoteClient : public QObject {
   WaveState waves_;
   QString clock_name_;
   double t_s_ = 0.0, duration_s_ = 0.0, speed_ = 0.0;
-  std::vector<std::string> names_;
-  std::vector<Sample> samples_;
-  std::vector<std::vector<Vec2>> tracks_;
-  std::vector<HistoryPoint> history_;
-  double next_history_s_ = 0.0;
-  std::vector<SimEvent> events_;
   std::vector<WaypointView> waypoints_;
   std::vector<ShallowDef> pending_shallows_;
   std::vector<MoveTo> pending_moves_;
@@ -800,7 +669,6 @@ SourceCapabilities RemoteSource::capabilities() const {
     ext = extended_;
   }
   SourceCapabilities c;
-  c.run_controls = c.reset = c.recording = c.open_scenario = false;
   c.move_to = c.boats = c.shallows = ext;
   c.world_edits = true;
   c.why_run = "attached: the server runs the clock (asvsim serve --clock/--speed/--duration); the protocol has no run control";
@@ -843,10 +711,6 @@ void RemoteSource::sendMoveTo(std::size_t vessel, const MoveTo& m) {
   sendLine(protocol::encodeClientMessage(protocol::fromMoveTo(m, vessel)));
 }
 
-void RemoteSource::setRecording(const std::string& path) {
-  if (!path.empty()) emit message(capabilities().why_recording);
-}
-void RemoteSource::load(Scenario, std::string) { emit message(capabilities().why_open); }
 
 void RemoteSource::runFor(double seconds) {
   const double t0 = latest()->t_s;

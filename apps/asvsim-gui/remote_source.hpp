@@ -11,8 +11,8 @@
 /// vessel 0's mission from its `mission` topic; the land map, georeference,
 /// hull sizes, field grids and sensor geometry come from the scenario file
 /// given on the command line (version 1's `welcome` does not name the scenario
-/// or its map). World edits go out as protocol messages; the rest is disabled
-/// (capabilities()).
+/// or its map). World edits go out as protocol messages. It has no RunControls
+/// (the server runs the clock): the window disables them, saying why.
 
 #include <memory>
 #include <mutex>
@@ -47,13 +47,6 @@ class RemoteSource : public SimSource {
   void setCurrent(const FieldEdit& e) override;
   void setWaves(const WaveEdit& e) override;
   void sendMoveTo(std::size_t vessel, const MoveTo& m) override;
-  void setRecording(const std::string& csv_path) override;
-  void load(Scenario scenario, std::string yaml_text) override;
-  void start() override {}
-  void pause() override {}
-  void stepOnce() override {}
-  void setSpeed(double) override {}
-  void reset() override {}
   void runFor(double seconds) override;
 
  private:

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// Where the window's snapshots come from: the small interface the main
-/// window talks to. Two implementations: InProcessSource (a SimWorker in its
+/// window talks to (edits in, snapshots out; the run controls only where the
+/// source has them). Two implementations: InProcessSource (a SimWorker in its
 /// own thread owning the ScenarioRun) and RemoteSource (remote_source.hpp: a
 /// native-protocol client attached to a running `asvsim serve`). The panels
 /// only ever see Snapshots, so they do not care which one runs.
@@ -24,17 +25,35 @@ namespace asvsim::gui {
 
 class SimWorker;
 
-/// What a source can do; a control the source cannot serve is disabled with `why` as its tooltip.
+/// The edits a source can take; an edit it cannot serve is disabled with `why`
+/// as its tooltip. The run controls are not here: a source that has them
+/// offers RunControls (SimSource::runControls()); why_run, why_recording and
+/// why_open say why a source without them has none.
 struct SourceCapabilities {
-  bool run_controls = true;   ///< start, pause, step, speed
-  bool reset = true;
-  bool recording = true;
-  bool open_scenario = true;  ///< Open… and Save…
   bool world_edits = true;    ///< wind, current, waves
   bool move_to = true;
   bool boats = true;          ///< add (drop) and drag boats
   bool shallows = true;
   QString why_run, why_move_to, why_boats, why_shallows, why_recording, why_open;
+};
+
+/// The run's own controls: its clock (start, pause, step, speed, reset), its
+/// recording and the scenario it runs. Offered by a source that owns the run
+/// (in-process); an attached source has none (the server runs the clock).
+class RunControls {
+ public:
+  virtual ~RunControls() = default;
+  virtual void start() = 0;
+  virtual void pause() = 0;
+  virtual void stepOnce() = 0;
+  /// Simulated seconds per wall second; 0 = as fast as possible.
+  virtual void setSpeed(double factor) = 0;
+  /// Back to t = 0 of the loaded scenario, paused.
+  virtual void reset() = 0;
+  /// Starts (non-empty path) or stops recording vessel 0's time series.
+  virtual void setRecording(const std::string& csv_path) = 0;
+  /// Replaces the run by a new scenario.
+  virtual void load(Scenario scenario, std::string yaml_text) = 0;
 };
 
 /// The connection as the connection panel shows it.
@@ -77,17 +96,9 @@ class SimSource : public QObject {
   virtual void setCurrent(const FieldEdit& e) = 0;
   virtual void setWaves(const WaveEdit& e) = 0;
   virtual void sendMoveTo(std::size_t vessel, const MoveTo& m) = 0;
-  /// Starts (non-empty path) or stops recording vessel 0's time series.
-  virtual void setRecording(const std::string& csv_path) = 0;
-  /// Replaces the run by a new scenario (in-process only).
-  virtual void load(Scenario scenario, std::string yaml_text) = 0;
 
-  // run controls
-  virtual void start() = 0;
-  virtual void pause() = 0;
-  virtual void stepOnce() = 0;
-  virtual void setSpeed(double factor) = 0;
-  virtual void reset() = 0;
+  /// The run controls, when the source has them (nullptr: it has none).
+  virtual RunControls* runControls() { return nullptr; }
   /// In-process: runs `seconds` as fast as possible (blocking). Attached: waits
   /// (processing events) until the served time advanced by `seconds` or a wall limit.
   virtual void runFor(double seconds) = 0;
@@ -108,7 +119,7 @@ class SimSource : public QObject {
 };
 
 /// The simulation in this process: a SimWorker in its own QThread.
-class InProcessSource : public SimSource {
+class InProcessSource : public SimSource, public RunControls {
   Q_OBJECT
  public:
   InProcessSource(Scenario scenario, std::string yaml_text, QObject* parent = nullptr);
@@ -128,6 +139,10 @@ class InProcessSource : public SimSource {
   void setCurrent(const FieldEdit& e) override;
   void setWaves(const WaveEdit& e) override;
   void sendMoveTo(std::size_t vessel, const MoveTo& m) override;
+  RunControls* runControls() override { return this; }
+  void runFor(double seconds) override;
+
+  // RunControls
   void setRecording(const std::string& csv_path) override;
   void load(Scenario scenario, std::string yaml_text) override;
   void start() override;
@@ -135,7 +150,6 @@ class InProcessSource : public SimSource {
   void stepOnce() override;
   void setSpeed(double factor) override;
   void reset() override;
-  void runFor(double seconds) override;
 
  private:
   SimWorker* worker_ = nullptr;

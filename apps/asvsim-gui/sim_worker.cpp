@@ -7,6 +7,7 @@
 #include <QTimer>
 
 #include "asvsim/core/units.hpp"
+#include "asvsim/sim/controller_factory.hpp"
 
 namespace asvsim::gui {
 namespace {
@@ -18,13 +19,7 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) { return std::ch
 /// The arrows as drawn: the state's automatic field, or the uniform manual
 /// value at the field's grid points.
 std::vector<Arrow> fieldArrows(const VectorFieldParams& p, const std::vector<Arrow>& state_arrows) {
-  if (!p.manual) return state_arrows;
-  std::vector<Arrow> out;
-  out.reserve(static_cast<std::size_t>(p.rows * p.cols));
-  for (int r = 0; r < p.rows; ++r)
-    for (int c = 0; c < p.cols; ++c)
-      out.push_back({p.origin_x_m + r * p.spacing_m, p.origin_y_m + c * p.spacing_m, p.manual_speed_mps, p.manual_toward_rad});
-  return out;
+  return p.manual ? manualFieldArrows(p) : state_arrows;
 }
 
 }  // namespace
@@ -39,26 +34,18 @@ SimWorker::~SimWorker() = default;
 
 void SimWorker::rebuild() {
   run_ = std::make_unique<ScenarioRun>(scenario_);
-  const std::size_t n = run_->model().vessels.size();
-  gui_nav_.clear();
-  gui_nav_.resize(n);
-  tracks_.assign(n, {});
-  history_.clear();
-  next_history_s_ = 0.0;
+  const SimModel& model = run_->model();
+  builder_.reset();
+  for (std::size_t v = 0; v < model.vessels.size(); ++v)
+    builder_.setVessel(v, model.vessels[v].name, model.vessels[v].hull.length_m, model.vessels[v].hull.beam_m);
+  events_seen_ = 0;
   moves_.clear();
   moves_received_ = 0;
-  leg_reported_.clear();
-  gui_events_.clear();
   // the scenario's own mission (vessel 0) is drawn from the start
   if (!scenario_.vessels.empty() && scenario_.vessels[0].control.mode == ControlConfig::Mode::kNavigation) {
     for (const MoveTo& m : scenario_.vessels[0].control.mission) {
       if (m.flag == MoveToFlag::kNewWp) moves_.clear();
-      WaypointView v;
-      v.mode = m.mode;
-      v.wp1 = resolveWaypoint(m.wp1, &run_->model().georef);
-      v.wp2 = resolveWaypoint(m.wp2, &run_->model().georef);
-      v.tolerance_m = m.params ? m.params->tolerance_m : scenario_.vessels[0].control.navigation.defaults.tolerance_m;
-      moves_.push_back({moves_received_++, v});
+      moves_.push_back({moves_received_++, waypointView(m, model.georef, scenario_.vessels[0].control.navigation.defaults.tolerance_m)});
     }
   }
   running_ = false;
@@ -140,22 +127,17 @@ void SimWorker::sendMoveTo(std::size_t vessel, const MoveTo& m) {
   post([vessel, m](SimWorker& w) {
     ScenarioRun& run = w.run();
     if (vessel >= run.model().vessels.size()) return;
+    const ControlConfig& control = w.scenario_.vessels[vessel].control;
     auto* nav = dynamic_cast<NavigationController*>(run.mutableController(vessel));
     if (nav == nullptr) {
-      // the scenario steers this vessel otherwise: the GUI's navigation takes it over
-      if (!w.gui_nav_[vessel]) {
-        const VesselConfig& vc = w.scenario_.vessels[vessel];
-        std::shared_ptr<const LandMap> map = run.model().map;
-        w.gui_nav_[vessel] = std::make_unique<NavigationController>(
-            vc.control.navigation, vc.control.gains, std::vector<MoveTo>{}, run.model().georef,
-            [map](double x, double y) { return !map->isLand({x, y}); });
-        if (vessel == 0) {
-          w.moves_.clear();
-          w.moves_received_ = 0;
-          w.leg_reported_.clear();
-        }
+      // the scenario steers this vessel otherwise: the reference navigation takes it over
+      run.setController(vessel, makeNavigation(control, run.model()));
+      nav = static_cast<NavigationController*>(run.mutableController(vessel));
+      if (vessel == 0) {
+        w.moves_.clear();
+        w.moves_received_ = 0;
+        w.builder_.forgetReachedLegs();
       }
-      nav = w.gui_nav_[vessel].get();
     }
     try {
       nav->send(m);
@@ -165,12 +147,7 @@ void SimWorker::sendMoveTo(std::size_t vessel, const MoveTo& m) {
     }
     if (vessel == 0) {
       if (m.flag == MoveToFlag::kNewWp) w.moves_.clear();
-      WaypointView v;
-      v.mode = m.mode;
-      v.wp1 = resolveWaypoint(m.wp1, &run.model().georef);
-      v.wp2 = resolveWaypoint(m.wp2, &run.model().georef);
-      v.tolerance_m = m.params ? m.params->tolerance_m : w.scenario_.vessels[0].control.navigation.defaults.tolerance_m;
-      w.moves_.push_back({w.moves_received_++, v});
+      w.moves_.push_back({w.moves_received_++, waypointView(m, run.model().georef, control.navigation.defaults.tolerance_m)});
     }
   });
 }
@@ -271,28 +248,14 @@ void SimWorker::applyCommands() { commands_->drain(); }
 
 void SimWorker::stepOne() {
   ScenarioRun& run = *run_;
-  const double dt = nsToSeconds(run.model().control_period_ns);
-  for (std::size_t v = 0; v < gui_nav_.size(); ++v) {
-    if (!gui_nav_[v]) continue;
-    const ControllerInput in{run.timeSeconds(), dt, &run.model().vessels[v], &run.state().vessels[v]};
-    run.setCommandOverride(v, gui_nav_[v]->update(in));
-  }
   run.stepControlPeriod();
   dirty_ = true;
-  const double t = run.timeSeconds();
-  for (std::size_t v = 0; v < tracks_.size(); ++v) {
-    const VesselState& s = run.state().vessels[v];
-    const Vec2 p{s.x_m, s.y_m};
-    if (tracks_[v].empty() || std::hypot(p.x - tracks_[v].back().x, p.y - tracks_[v].back().y) > 0.5) tracks_[v].push_back(p);
-  }
+  const SimState& state = run.state();
+  for (std::size_t v = 0; v < state.vessels.size(); ++v) builder_.addPosition(v, state.vessels[v].x_m, state.vessels[v].y_m);
+  for (; events_seen_ < state.events.size(); ++events_seen_) builder_.addEvent(state.events[events_seen_]);
   if (!run.model().vessels.empty()) {
     if (recorder_) recorder_->write(run.sample(0));
-    if (t + 1e-9 >= next_history_s_) {
-      const Sample s = run.sample(0);
-      history_.push_back({s.t_s, s.sog_mps, s.u_mps, s.heading_deg, s.course_deg, s.nl_rpm, s.nr_rpm, s.rudder_deg});
-      if (history_.size() > 20000) history_.erase(history_.begin(), history_.begin() + 10000);
-      next_history_s_ = t + 0.25;
-    }
+    if (builder_.historyDue(run.timeSeconds())) builder_.addHistory(run.sample(0));
   }
 }
 
@@ -332,78 +295,55 @@ void SimWorker::publish() {
   const ScenarioRun& run = *run_;
   const SimModel& model = run.model();
   const SimState& state = run.state();
-  auto s = std::make_shared<Snapshot>();
-  s->serial = ++serial_;
-  s->scenario_name = scenario_.name;
-  s->t_s = run.timeSeconds();
-  s->duration_s = scenario_.duration_s;
-  s->running = running_;
-  s->speed_factor = speed_;
-  s->realtime_factor = realtime_factor_;
-  s->recording = recorder_ != nullptr;
-  s->recording_path = recording_path_;
-  s->map = model.map;
-  s->georef = model.georef;
-  for (std::size_t v = 0; v < model.vessels.size(); ++v) {
-    VesselView vv;
-    vv.name = model.vessels[v].name;
-    vv.length_m = model.vessels[v].hull.length_m;
-    vv.beam_m = model.vessels[v].hull.beam_m;
-    vv.sample = run.sample(v);
-    vv.track = tracks_[v];
-    s->vessels.push_back(std::move(vv));
-  }
-  state.world.forEachBoat([&](const Boat& b, BoatId id) { s->boats.push_back({id, b.def, b.state, b.hull}); });
-  state.world.forEachShallow([&](const ShallowDef& d, ShallowId id) { s->shallows.push_back({id, d}); });
-  s->environment = model.environment;
-  s->current_arrows = fieldArrows(model.environment.current, state.environment.current_arrows);
-  s->wind_arrows = fieldArrows(model.environment.wind, state.environment.wind_arrows);
-  s->waves = state.environment.waves;
+  Snapshot s;
+  s.scenario_name = scenario_.name;
+  s.t_s = run.timeSeconds();
+  s.duration_s = scenario_.duration_s;
+  s.running = running_;
+  s.speed_factor = speed_;
+  s.realtime_factor = realtime_factor_;
+  s.recording = recorder_ != nullptr;
+  s.recording_path = recording_path_;
+  s.map = model.map;
+  s.georef = model.georef;
+  for (std::size_t v = 0; v < model.vessels.size(); ++v) builder_.setSample(v, run.sample(v));
+  state.world.forEachBoat([&](const Boat& b, BoatId id) { s.boats.push_back({id, b.def, b.state, b.hull}); });
+  state.world.forEachShallow([&](const ShallowDef& d, ShallowId id) { s.shallows.push_back({id, d}); });
+  s.environment = model.environment;
+  s.current_arrows = fieldArrows(model.environment.current, state.environment.current_arrows);
+  s.wind_arrows = fieldArrows(model.environment.wind, state.environment.wind_arrows);
+  s.waves = state.environment.waves;
   if (!model.sensors.empty()) {
     const SensorSuiteParams& sp = model.sensors[0];
     const SensorSuiteState& ss = state.sensors[0];
-    s->laser = sp.laser;
-    if (sp.laser) s->laser_scan = ss.laser;
-    s->sonar = sp.sonar;
+    s.laser = sp.laser;
+    if (sp.laser) s.laser_scan = ss.laser;
+    s.sonar = sp.sonar;
     if (sp.sonar) {
-      s->sonar_matrix = ss.sonar.matrix;
-      s->sonar_line = ss.sonar_pings > 0 ? ss.sonar_ping.line : -1;
-      s->sonar_range_m = ss.sonar_pings > 0 ? ss.sonar_ping.range_m : sp.sonar->range_slow_m;
+      s.sonar_matrix = ss.sonar.matrix;
+      s.sonar_line = ss.sonar_pings > 0 ? ss.sonar_ping.line : -1;
+      s.sonar_range_m = ss.sonar_pings > 0 ? ss.sonar_ping.range_m : sp.sonar->range_slow_m;
     }
   }
 
   // the mission of vessel 0 and its reached legs
-  const NavigationController* nav = nullptr;
-  if (!model.vessels.empty()) {
-    nav = gui_nav_[0] ? gui_nav_[0].get() : dynamic_cast<const NavigationController*>(run.controller(0));
-  }
+  const auto* nav = model.vessels.empty() ? nullptr : dynamic_cast<const NavigationController*>(run.controller(0));
   if (nav != nullptr) {
-    const std::vector<LegResult> legs = nav->legResults();
-    if (leg_reported_.size() < moves_received_) leg_reported_.resize(moves_received_, false);
-    for (const LegResult& leg : legs) {
+    for (const LegResult& leg : nav->legResults()) {
       for (MoveRecord& m : moves_)
         if (m.index == leg.index) {
           m.view.reached = leg.reached;
           m.view.active = !leg.finished;
         }
-      if (leg.reached && leg.index < leg_reported_.size() && !leg_reported_[leg.index]) {
-        leg_reported_[leg.index] = true;
-        gui_events_.push_back(waypointReachedEvent(leg.index, leg.t_reached_s, leg.wp2));
-      }
+      if (leg.reached && leg.index < moves_received_) builder_.legReached(leg.index, leg.t_reached_s, leg.wp2);
     }
   }
-  for (const MoveRecord& m : moves_) s->waypoints.push_back(m.view);
+  for (const MoveRecord& m : moves_) s.waypoints.push_back(m.view);
 
-  s->events = state.events;
-  s->events.insert(s->events.end(), gui_events_.begin(), gui_events_.end());
-  std::stable_sort(s->events.begin(), s->events.end(), [](const SimEvent& a, const SimEvent& b) { return a.t_s < b.t_s; });
-  if (s->events.size() > 500) s->events.erase(s->events.begin(), s->events.end() - 500);
-  const std::size_t hist_n = std::min<std::size_t>(history_.size(), 2400);
-  s->history.assign(history_.end() - static_cast<std::ptrdiff_t>(hist_n), history_.end());
-
+  SnapshotPtr built = builder_.build(std::move(s));
   {
     std::lock_guard<std::mutex> lock(snapshot_mutex_);
-    snapshot_ = std::move(s);
+    snapshot_ = std::move(built);
   }
   dirty_ = false;
   last_publish_ = Clock::now();

@@ -20,11 +20,11 @@
 #include <QString>
 
 #include "asvsim/io/recorder.hpp"
-#include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "call_queue.hpp"
 #include "snapshot.hpp"
+#include "snapshot_builder.hpp"
 
 class QTimer;
 
@@ -94,20 +94,14 @@ class SimWorker : public QObject {
   Scenario scenario_;
   std::string yaml_text_;
   std::unique_ptr<ScenarioRun> run_;
-  /// per vessel: the GUI's own navigation when the scenario's controller is
-  /// not a NavigationController (its commands go in as an override)
-  std::vector<std::unique_ptr<NavigationController>> gui_nav_;
   struct MoveRecord {
     std::size_t index;  ///< order among the moveTos the vessel received
     WaypointView view;
   };
   std::vector<MoveRecord> moves_;      ///< vessel 0's moveTos still drawn
   std::size_t moves_received_ = 0;
-  std::vector<bool> leg_reported_;     ///< per received moveTo: its "reached" event was emitted
-  std::vector<SimEvent> gui_events_;   ///< waypoint events
-  std::vector<std::vector<Vec2>> tracks_;
-  std::vector<HistoryPoint> history_;
-  double next_history_s_ = 0.0;
+  std::size_t events_seen_ = 0;        ///< run events already given to the builder
+  SnapshotBuilder builder_;            ///< tracks, history, events
   std::unique_ptr<CsvTimeseriesWriter> recorder_;
   std::string recording_path_;
 
@@ -120,7 +114,6 @@ class SimWorker : public QObject {
   double rt_wall_s_ = 0.0, rt_sim_s_ = 0.0;  ///< for the measured realtime factor
   double realtime_factor_ = 0.0;
   bool dirty_ = true;
-  std::uint64_t serial_ = 0;
 
   CallQueue* commands_ = nullptr;  ///< a child: it lives in the worker's thread with it
   std::function<void(QString)> message_sink_;

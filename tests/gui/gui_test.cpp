@@ -17,6 +17,9 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QAction>
+#include <QComboBox>
+#include <QStatusBar>
 #include <QWheelEvent>
 
 #include "asvsim/core/units.hpp"
@@ -26,6 +29,7 @@
 #include "main_window.hpp"
 #include "map_view.hpp"
 #include "panels.hpp"
+#include "sim_source.hpp"
 #include "sim_worker.hpp"
 #include "gui_test_support.hpp"
 
@@ -52,6 +56,43 @@ environment:
   wind: {mode: manual, speed_kn: 0}
   waves: {mode: from_wind}
 )";
+
+/// A source without run controls (as the attached one): a fixed snapshot, edits taken and dropped.
+class NoRunControlsSource : public SimSource {
+ public:
+  explicit NoRunControlsSource(const Scenario& s) {
+    auto snap = std::make_shared<Snapshot>();
+    snap->scenario_name = s.name;
+    snap->t_s = 12.5;
+    snap_ = snap;
+  }
+  SnapshotPtr latest() const override { return snap_; }
+  SourceCapabilities capabilities() const override {
+    SourceCapabilities c;
+    c.why_run = "no clock here";
+    c.why_recording = "no recorder here";
+    c.why_open = "no scenario here";
+    return c;
+  }
+  ConnectionInfo connection() const override {
+    ConnectionInfo c;
+    c.state = ConnectionInfo::State::kConnected;
+    return c;
+  }
+  bool inProcess() const override { return false; }
+  void addBoat(const BoatDef&) override { ++edits; }
+  void moveBoat(BoatId, double, double) override { ++edits; }
+  void addShallow(const ShallowDef&) override { ++edits; }
+  void setWind(const FieldEdit&) override { ++edits; }
+  void setCurrent(const FieldEdit&) override { ++edits; }
+  void setWaves(const WaveEdit&) override { ++edits; }
+  void sendMoveTo(std::size_t, const MoveTo&) override { ++edits; }
+  void runFor(double) override { QApplication::processEvents(); }
+  int edits = 0;
+
+ private:
+  SnapshotPtr snap_;
+};
 
 }  // namespace
 
@@ -427,6 +468,51 @@ environment:
     w->runFor(0.0);
     QCOMPARE(w->snapshot()->t_s, 0.0);
     QVERIFY(!w->snapshot()->running);
+  }
+
+  void theInProcessSourceOffersRunControlsAndTheWindowEnablesThem() {
+    auto w = window();
+    QVERIFY(w->source().runControls() != nullptr);
+    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction", "recordAction", "openAction"}) {
+      auto* a = w->findChild<QAction*>(name);
+      QVERIFY2(a && a->isEnabled(), name);
+    }
+    QVERIFY(w->findChild<QComboBox*>("speedCombo")->isEnabled());
+  }
+
+  void aSourceWithoutRunControlsHasThemDisabledAndSaysWhy() {
+    Scenario s = parseScenario(kBase, "<gui test>");
+    auto src = std::make_unique<NoRunControlsSource>(s);
+    NoRunControlsSource* raw = src.get();
+    QVERIFY(raw->runControls() == nullptr);
+    MainWindow w(s, kBase, "", std::move(src));
+    w.resize(1000, 700);
+    w.show();
+    QApplication::processEvents();
+    for (const char* name : {"startAction", "pauseAction", "stepAction", "resetAction"}) {
+      auto* a = w.findChild<QAction*>(name);
+      QVERIFY2(a && !a->isEnabled(), name);
+      QCOMPARE(a->toolTip(), QString("no clock here"));
+    }
+    QVERIFY(!w.findChild<QComboBox*>("speedCombo")->isEnabled());
+    QCOMPARE(w.findChild<QAction*>("recordAction")->toolTip(), QString("no recorder here"));
+    QCOMPARE(w.findChild<QAction*>("openAction")->toolTip(), QString("no scenario here"));
+    // called anyway (a shortcut, a script): nothing runs, the window says why
+    w.startRun();
+    w.stepRun();
+    w.resetRun();
+    w.setSpeed(4.0);
+    w.refresh();
+    QCOMPARE(w.snapshot()->t_s, 12.5);
+    w.setRecording(true, "never.csv");
+    QVERIFY(!w.findChild<QAction*>("recordAction")->isChecked());
+    QCOMPARE(w.statusBar()->currentMessage(), QString("no recorder here"));
+    QVERIFY(!QFile::exists("never.csv"));
+    QString err;
+    QVERIFY(!w.openScenarioFile(QString(ASVSIM_SOURCE_DIR) + "/scenarios/default.yaml", &err));
+    QCOMPARE(err, QString("no scenario here"));
+    // the edits still go to the source
+    QVERIFY(w.commandPanel()->wind_manual->isEnabled());
   }
 
   void recordingWritesTheTimeSeries() {
