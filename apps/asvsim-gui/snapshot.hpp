@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// What the simulation worker publishes for the GUI to draw: a plain copy of
-/// the parts of the run the panels show (docs/gui.md). The GUI thread
+/// What a source publishes for the GUI to draw: a plain copy of the parts
+/// of the run the panels show (docs/gui.md), put together by the
+/// SnapshotBuilder (snapshot_builder.hpp) for both sources. The GUI thread
 /// never touches the ScenarioRun; it reads the latest Snapshot.
 
 #include <array>
@@ -99,7 +100,7 @@ struct Snapshot {
 
   std::vector<SimEvent> events;            ///< groundings, collisions, waypoints reached (kind "waypoint")
   std::vector<WaypointView> waypoints;     ///< vessel 0's mission
-  std::vector<HistoryPoint> history;       ///< vessel 0, about every 0.25 s
+  std::vector<HistoryPoint> history;       ///< vessel 0, about every kHistoryPeriodS
 };
 
 using SnapshotPtr = std::shared_ptr<const Snapshot>;
