@@ -389,6 +389,12 @@ Decoded<PeersReport> decodePeers(std::string_view line) {
 }
 
 Decoded<ServerMessage> decodeServerMessage(std::string_view line) {
+  // a world line (the longest, up to kMaxLineBytes) starts with its type: read once, by its decoder
+  constexpr std::string_view kWorldStart = R"({"type":"world")";
+  if (line.starts_with(kWorldStart)) {
+    if (auto part = decodeWorldPart(line)) return ServerMessage{std::move(*part)};
+    return DecodeError{"", "expected a world update part with every field (docs/protocol.md section 5)", "world"};
+  }
   // the type first (the codec's own reader), then the message's decoder
   const std::string type = messageType(line);
   const auto wrap = [](auto decoded) -> Decoded<ServerMessage> {
