@@ -1,6 +1,7 @@
 // Handlers of move_to (to the navigation programs subscribed to it, else the
 // in-process navigation) and of the navigation programs' mission reports.
 
+#include "asvsim/sim/controller_factory.hpp"
 #include "handlers.hpp"
 
 namespace asvsim::service {
@@ -19,9 +20,7 @@ void MessageHandlers::handle(Client& c, const proto::MoveToMsg& m) {
   }
   const MoveTo& mv = std::get<MoveTo>(resolved);
   // the scenario's checks: waypoints on water of the map, follow-line points apart, ...
-  const LandMap& map = run.state().world.map();
-  const IsWater is_water = [&map](double x_m, double y_m) { return !map.isLand({x_m, y_m}); };
-  if (const std::string err = validateMoveTo(mv, is_water, &run.model().georef); !err.empty()) {
+  if (const std::string err = validateMoveTo(mv, waterOf(run.model()), &run.model().georef); !err.empty()) {
     // "moveTo.params.min_speed_mps: expected ..." -> field min_speed_mps; "moveTo.wp2: ..." -> wp2
     std::string field = "wp2";
     if (const auto colon = err.find(':'); err.starts_with("moveTo.") && colon != std::string::npos) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "asvsim/core/format.hpp"
+#include "asvsim/io/protocol/server_decode.hpp"
 #include "asvsim/core/units.hpp"
 
 namespace asvsim::service {
@@ -215,16 +216,15 @@ void Publisher::publishSensors() {
 }
 
 std::string Publisher::peersLine() const {
-  json list = json::array();
+  proto::PeersReport r;
+  r.t_s = run_.timeSeconds();
   for (const auto& a : adapters_) {
     const AdapterStatus st = a->status();
-    list.push_back({{"kind", st.kind}, {"endpoint", st.endpoint}, {"up", st.up}, {"peers", st.peers},
-                    {"rx", st.rx}, {"tx", st.tx}, {"drops", st.drops}, {"last_error", st.last_error}});
+    r.adapters.push_back({st.kind, st.endpoint, st.up, st.peers, st.rx, st.tx, st.drops, st.last_error});
   }
-  json clients = json::array();
   for (const auto& [id, c] : sessions_.clients())
-    if (!c->gone) clients.push_back({{"id", id}, {"name", c->name}, {"endpoint", c->endpoint}});
-  return json{{"type", "peers"}, {"t_s", run_.timeSeconds()}, {"clients", clients}, {"adapters", list}}.dump() + "\n";
+    if (!c->gone) r.clients.push_back({id, c->name, c->endpoint});
+  return proto::encodePeers(r);
 }
 
 void Publisher::publishPeers() {

@@ -27,6 +27,7 @@
 
 #include "arbitration.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
+#include "asvsim/sim/controller_factory.hpp"
 #include "child_process.hpp"
 #include "handlers.hpp"
 #include "laser_endpoint.hpp"
@@ -179,8 +180,7 @@ Server::Server(const Scenario& scenario, const ServiceOptions& options)
   } else if (options.nav == NavMode::kInternal &&
              !dynamic_cast<const NavigationController*>(run_.controller(options.nav_vessel))) {
     const ControlConfig& cc = scenario.vessels[options.nav_vessel].control;
-    run_.setController(options.nav_vessel, std::make_unique<NavigationController>(
-                                               cc.navigation, cc.gains, std::vector<MoveTo>{}, run_.model().georef));
+    run_.setController(options.nav_vessel, makeNavigation(cc, run_.model()));
   }
   const double period_s = nsToSeconds(run_.model().control_period_ns);
   env_every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(1.0 / period_s)));
