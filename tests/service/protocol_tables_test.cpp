@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "asvsim/io/protocol/codec.hpp"
+#include "asvsim/io/protocol/server_decode.hpp"
 
 namespace asvsim::protocol {
 namespace {
@@ -22,7 +23,8 @@ TEST(StateTable, EveryFieldOfTheTableRoundTrips) {
   double v = 0.1;
   for (const SampleField& f : kSampleFields) s.*f.value = (v *= 1.7);  // a value each, not round
   const std::string line = encodeState(3, "alpha", s);
-  const auto back = decodeState(line);
+  const auto decoded = decodeState(line);
+  const StateMsg* back = std::get_if<StateMsg>(&decoded);
   ASSERT_TRUE(back) << line;
   EXPECT_EQ(back->vessel, 3u);
   EXPECT_EQ(back->name, "alpha");
@@ -41,7 +43,8 @@ TEST(StateTable, TheRawStateLineDecodesTooAndNonFiniteIsNaN) {
   s.sog_mps = std::numeric_limits<double>::infinity();  // goes out as null
   VesselState raw;
   raw.psi_rad = 0.25;
-  const auto back = decodeState(encodeState(0, "v", s, raw));
+  const auto decoded = decodeState(encodeState(0, "v", s, raw));
+  const StateMsg* back = std::get_if<StateMsg>(&decoded);
   ASSERT_TRUE(back);
   EXPECT_TRUE(std::isnan(back->sample.sog_mps));
   EXPECT_EQ(back->sample.x_m, 0.0);
@@ -49,16 +52,17 @@ TEST(StateTable, TheRawStateLineDecodesTooAndNonFiniteIsNaN) {
 
 TEST(StateTable, AStateLineWithoutAFieldOfTheTableIsRefused) {
   json j = json::parse(encodeState(0, "v", Sample{}));
-  ASSERT_TRUE(decodeState(j.dump()));
+  const auto isState = [](std::string_view text) { return std::holds_alternative<StateMsg>(decodeState(text)); };
+  ASSERT_TRUE(isState(j.dump()));
   for (const SampleField& f : kSampleFields) {
     json k = j;
     k.erase(f.name);
-    EXPECT_FALSE(decodeState(k.dump())) << f.name;
+    EXPECT_FALSE(isState(k.dump())) << f.name;
     k[f.name] = "text";
-    EXPECT_FALSE(decodeState(k.dump())) << f.name;
+    EXPECT_FALSE(isState(k.dump())) << f.name;
   }
-  EXPECT_FALSE(decodeState(R"({"type":"welcome"})"));
-  EXPECT_FALSE(decodeState("not json"));
+  EXPECT_FALSE(isState(R"({"type":"welcome"})"));
+  EXPECT_FALSE(isState("not json"));
 }
 
 // one message of each type, as a client would send it

@@ -53,6 +53,7 @@ class Reader {
     return *v;
   }
   double number(const char* key) const { return asNumber(key, need(key)); }
+  bool isNull(const char* key) const { return need(key).is_null(); }
   std::optional<double> optNumber(const char* key) const {
     const json* v = find(key);
     return v ? std::optional<double>(asNumber(key, *v)) : std::nullopt;
@@ -160,40 +161,6 @@ Decoded<T> decodeWith(std::string_view line, const char* type, F body) {
   }
 }
 
-// the state message's fields onto the Sample: encodeState writes sampleColumns()
-// with sampleValues(); server_decode_test checks this list against them
-struct SampleField {
-  const char* name;
-  double Sample::* member;
-};
-constexpr SampleField kSampleFields[] = {
-    {"t_s", &Sample::t_s},
-    {"x_m", &Sample::x_m},
-    {"y_m", &Sample::y_m},
-    {"lat_deg", &Sample::lat_deg},
-    {"lon_deg", &Sample::lon_deg},
-    {"heading_deg", &Sample::heading_deg},
-    {"course_deg", &Sample::course_deg},
-    {"sog_mps", &Sample::sog_mps},
-    {"u_mps", &Sample::u_mps},
-    {"v_mps", &Sample::v_mps},
-    {"r_dps", &Sample::r_dps},
-    {"rdot_dps2", &Sample::rdot_dps2},
-    {"nl_rpm", &Sample::nl_rpm},
-    {"nr_rpm", &Sample::nr_rpm},
-    {"rudder_deg", &Sample::rudder_deg},
-    {"uflow_mps", &Sample::uflow_mps},
-    {"pitch_deg", &Sample::pitch_deg},
-    {"roll_deg", &Sample::roll_deg},
-    {"current_speed_mps", &Sample::current_speed_mps},
-    {"current_toward_deg", &Sample::current_toward_deg},
-    {"wind_speed_mps", &Sample::wind_speed_mps},
-    {"wind_from_deg", &Sample::wind_from_deg},
-    {"wave_amplitude_m", &Sample::wave_amplitude_m},
-    {"wave_period_s", &Sample::wave_period_s},
-    {"wave_length_m", &Sample::wave_length_m},
-};
-
 constexpr const char* kServerTypes[] = {"welcome", "state",   "environment", "events", "laser",   "sonar_ping",
                                         "sonar_sweep", "gps", "error",       "ack",    "pong",    "peers",
                                         "world",   "mission", "move_to"};
@@ -238,7 +205,10 @@ Decoded<StateMsg> decodeState(std::string_view line) {
     StateMsg m;
     m.vessel = static_cast<std::size_t>(f.count("vessel"));
     m.name = f.string("name");
-    for (const SampleField& field : kSampleFields) m.sample.*(field.member) = f.number(field.name);
+    // the fields of the sample table (sim/sample.hpp); a number that was not finite went out as null
+    for (const SampleField& field : kSampleFields) {
+      m.sample.*(field.value) = f.isNull(field.name) ? std::numeric_limits<double>::quiet_NaN() : f.number(field.name);
+    }
     return m;
   });
 }

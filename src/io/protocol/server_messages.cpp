@@ -80,24 +80,6 @@ std::string encodeState(std::size_t vessel, const std::string& name, const Sampl
   return line(j);
 }
 
-std::optional<StateMsg> decodeState(std::string_view text) {
-  const json j = json::parse(text.begin(), text.end(), nullptr, false);
-  if (!j.is_object() || j.value("type", "") != "state") return std::nullopt;
-  StateMsg m;
-  const auto vessel = j.find("vessel");
-  if (vessel == j.end() || !vessel->is_number_unsigned()) return std::nullopt;
-  m.vessel = vessel->get<std::size_t>();
-  if (const auto name = j.find("name"); name != j.end() && name->is_string()) m.name = name->get<std::string>();
-  for (const SampleField& f : kSampleFields) {
-    const auto it = j.find(f.name);
-    if (it == j.end()) return std::nullopt;
-    // a number that is not finite went out as null
-    if (it->is_null()) m.sample.*f.value = std::numeric_limits<double>::quiet_NaN();
-    else if (it->is_number()) m.sample.*f.value = it->get<double>();
-    else return std::nullopt;
-  }
-  return m;
-}
 
 std::optional<StateView> decodeStateView(std::string_view text) {
   const json j = json::parse(text.begin(), text.end(), nullptr, false);

@@ -281,15 +281,7 @@ std::string encodeState(std::size_t vessel, const std::string& name, const Sampl
 /// in-process one sees, bit for bit.
 std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw);
 
-/// A `state` line read back: the vessel, its name and the whole Sample (each
-/// field of kSampleFields; a null, a number that was not finite, is NaN).
-struct StateMsg {
-  std::size_t vessel = 0;
-  std::string name;
-  Sample sample;
-};
-/// nullopt: not a state line, or a field of the table missing or not a number.
-std::optional<StateMsg> decodeState(std::string_view line);
+/// The `state` line is read back by decodeState (io/protocol/server_decode.hpp).
 
 /// A controller's view of a `state` line: the VesselState fields the
 /// reference navigation and autopilots read (x, y, psi, nu_r, vn, ve, and

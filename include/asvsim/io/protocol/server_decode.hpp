@@ -30,7 +30,9 @@ namespace asvsim::protocol {
 template <class T>
 using Decoded = std::variant<T, DecodeError>;
 
-/// `state`: one vessel's Sample (encodeState), its index and name.
+/// `state`: one vessel's Sample (encodeState), its index and name; every
+/// field of the sample table (kSampleFields), a null (a number that was not
+/// finite) read as NaN.
 struct StateMsg {
   std::size_t vessel = 0;
   std::string name;
