@@ -2,7 +2,9 @@ cmake_minimum_required(VERSION 3.25)
 project(asvsim VERSION 0.1.0 LANGUAGES CXX)
 
 # asvsim: a simulator for small autonomous surface vehicles.
-# Layers (docs/architecture.md): core (no Qt, no sockets) -> io -> apps.
+# Layers (docs/architecture.md): core (no Qt, no sockets) -> io -> service -> adapters -> apps;
+# imagery (GDAL) beside them. With the three options below off, the core, io and their tests
+# build with only Eigen, GeographicLib, yaml-cpp, nlohmann-json and libpng.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +14,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(ASVSIM_WERROR "Treat warnings as errors (CI builds)" OFF)
 option(ASVSIM_BUILD_TESTS "Build the tests" ON)
 option(ASVSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(ASVSIM_BUILD_SERVICE "Build the service, the adapters and the programs (Qt6 Core, Network, SerialBus)" ON)
+option(ASVSIM_BUILD_IMAGERY "Build the imagery library (GDAL)" ON)
+option(ASVSIM_BUILD_GUI "Build the GUI (Qt6 Widgets; needs the service and imagery)" ON)
+if(ASVSIM_BUILD_GUI AND NOT (ASVSIM_BUILD_SERVICE AND ASVSIM_BUILD_IMAGERY))
+  message(FATAL_ERROR "ASVSIM_BUILD_GUI needs ASVSIM_BUILD_SERVICE and ASVSIM_BUILD_IMAGERY (its tests attach to `asvsim serve`; it draws imagery)")
+endif()
 option(ASVSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; -fsanitize=fuzzer,address,undefined)" OFF)
 set(ASVSIM_SANITIZE "" CACHE STRING "Build everything with these sanitizers: address,undefined or thread (empty: none)")
 
@@ -25,12 +33,16 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
-find_package(GDAL CONFIG REQUIRED)  # imagery (src/io/imagery)
 find_package(Threads REQUIRED)
-# the service adapters only (src/io/service); the core stays Qt-free
-find_package(Qt6 REQUIRED COMPONENTS Core Network SerialBus)
+if(ASVSIM_BUILD_IMAGERY)
+  find_package(GDAL CONFIG REQUIRED)  # src/imagery
+endif()
+if(ASVSIM_BUILD_SERVICE)
+  find_package(CLI11 REQUIRED)  # the programs
+  # the service and the adapters only (src/service, src/adapters); the core and io stay Qt-free
+  find_package(Qt6 REQUIRED COMPONENTS Core Network SerialBus)
+endif()
 
 add_library(asvsim_warnings INTERFACE)
 target_compile_options(asvsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -63,7 +75,9 @@ endif()
 set(ASVSIM_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_subdirectory(src)
-add_subdirectory(apps)
+if(ASVSIM_BUILD_SERVICE)
+  add_subdirectory(apps)
+endif()
 
 if(PROJECT_IS_TOP_LEVEL AND ASVSIM_BUILD_TESTS)
   enable_testing()

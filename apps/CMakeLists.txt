@@ -5,4 +5,6 @@ target_link_libraries(asvsim PRIVATE asvsim::core asvsim::io asvsim::service asv
 add_executable(asvsim-nav asvsim-nav/main.cpp)
 target_link_libraries(asvsim-nav PRIVATE asvsim::core asvsim::io CLI11::CLI11 asvsim_warnings)
 
-add_subdirectory(asvsim-gui)
+if(ASVSIM_BUILD_GUI)
+  add_subdirectory(asvsim-gui)
+endif()

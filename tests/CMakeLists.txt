@@ -7,31 +7,52 @@ list(FILTER ASVSIM_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/gui/
 foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   # the folder (domain) labels the tests: ctest -L service (the tsan preset runs the threaded ones)
-  get_filename_component(domain_dir "${src}" DIRECTORY)
-  get_filename_component(domain "${domain_dir}" NAME)
+  file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}" "${src}")
+  get_filename_component(domain "${rel}" DIRECTORY)
+  # what a test needs beyond the core and io: the service's or the adapters' libraries (by
+  # folder), GDAL (imagery), or the programs themselves (it starts asvsim or asvsim-nav)
+  set(needs_service OFF)
+  set(needs_adapters OFF)
+  if(domain STREQUAL "service")
+    set(needs_service ON)
+  elseif(domain MATCHES "^(nmea|can|ardupilot)$" AND NOT name MATCHES "_codec_test$|^sim_json_test$")
+    set(needs_adapters ON)
+  endif()
+  file(STRINGS "${src}" runs_programs REGEX "ASVSIM_CLI|ASVSIM_NAV|process_support\\.hpp|service_test_support\\.hpp")
+  if((needs_service OR needs_adapters OR runs_programs) AND NOT ASVSIM_BUILD_SERVICE)
+    continue()
+  endif()
+  if(domain STREQUAL "imagery" AND NOT ASVSIM_BUILD_IMAGERY)
+    continue()
+  endif()
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
-  target_compile_definitions(${name} PRIVATE
-    ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    ASVSIM_CLI="$<TARGET_FILE:asvsim>"
-    ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
-  add_dependencies(${name} asvsim asvsim-nav)
+  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # only the tests that run a program wait for the programs to link
+  if(runs_programs)
+    target_compile_definitions(${name} PRIVATE ASVSIM_CLI="$<TARGET_FILE:asvsim>" ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
+    add_dependencies(${name} asvsim asvsim-nav)
+  endif()
   # tests/service/* talk to the service (Qt transport) as a client would
-  if(src MATCHES "/service/")
+  if(needs_service)
     target_link_libraries(${name} PRIVATE asvsim::service)
   endif()
-  # tests/{nmea,can,ardupilot}/* run the adapters' Qt transports
-  if(src MATCHES "/(nmea|can|ardupilot)/")
+  # tests/{nmea,can,ardupilot}/* run the adapters' Qt transports (their codec tests need only io)
+  if(needs_adapters)
     target_link_libraries(${name} PRIVATE asvsim::service asvsim::adapters)
   endif()
   # tests/imagery/* write their GeoTIFFs with GDAL itself
-  if(src MATCHES "/imagery/")
+  if(domain STREQUAL "imagery")
     target_link_libraries(${name} PRIVATE asvsim::imagery GDAL::GDAL ${GeographicLib_LIBRARIES})
     target_include_directories(${name} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${domain})
 endforeach()
+
+if(NOT ASVSIM_BUILD_GUI)
+  return()
+endif()
 
 # tests/gui/<name>_test.cpp: QTest programs that drive the GUI's real widgets
 # (asvsim_gui_lib) on the offscreen platform.

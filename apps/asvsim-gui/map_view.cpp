@@ -16,7 +16,7 @@
 #include <QWheelEvent>
 
 #include "asvsim/core/units.hpp"
-#include "asvsim/io/imagery.hpp"
+#include "asvsim/imagery/imagery.hpp"
 
 namespace asvsim::gui {
 namespace {

@@ -67,7 +67,7 @@ class MapView : public QWidget {
   Style style() const { return style_; }
   void setStyle(Style s);
   /// Loads georeferenced imagery (a GeoTIFF in any CRS, a PNG/JPEG with a
-  /// world file, anything GDAL reads: asvsim/io/imagery.hpp); false + the
+  /// world file, anything GDAL reads: asvsim/imagery/imagery.hpp); false + the
   /// message on error, keeping the imagery it had.
   bool loadImagery(const QString& path, QString* error = nullptr);
   bool hasImagery() const { return !imagery_.isNull(); }

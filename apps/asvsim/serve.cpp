@@ -17,8 +17,8 @@
 
 #include <QCoreApplication>
 
-#include "asvsim/io/service/adapter.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/adapter.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
 namespace asvsim::cli {

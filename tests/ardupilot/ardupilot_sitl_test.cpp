@@ -11,7 +11,7 @@
 
 #include <cstring>
 
-#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
+#include "asvsim/adapters/ardupilot/ardupilot_adapter.hpp"
 #include "asvsim/io/ardupilot/sim_json.hpp"
 #include "service/service_test_support.hpp"
 #include "support/sim_json_reader.hpp"

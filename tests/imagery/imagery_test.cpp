@@ -3,7 +3,7 @@
 // a PNG with a world file and no CRS, a palette, reduction of a large image,
 // and the errors a user meets.
 
-#include "asvsim/io/imagery.hpp"
+#include "asvsim/imagery/imagery.hpp"
 
 #include <gtest/gtest.h>
 

@@ -14,7 +14,7 @@
 #include <sstream>
 
 #include "asvsim/io/nmea/nmea.hpp"
-#include "asvsim/io/nmea/nmea_adapter.hpp"
+#include "asvsim/adapters/nmea/nmea_adapter.hpp"
 #include "service/service_test_support.hpp"
 #include "support/gpsd_support.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "asvsim/scenario/scenario.hpp"
-#include "asvsim/sim/faults.hpp"
+#include "asvsim/faults/faults.hpp"
 
 namespace asvsim {
 namespace {

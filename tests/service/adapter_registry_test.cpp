@@ -13,8 +13,8 @@
 #include <QCoreApplication>
 #include <nlohmann/json.hpp>
 
-#include "asvsim/io/service/adapter.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/adapter.hpp"
+#include "asvsim/service/service.hpp"
 #include "service/service_test_support.hpp"
 
 namespace asvsim::testing {

@@ -34,7 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "asvsim/core/units.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "support/process_support.hpp"
 

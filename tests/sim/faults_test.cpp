@@ -1,4 +1,4 @@
-// Hardware-failure injection (sim/faults.hpp): each fault kind changes the run
+// Hardware-failure injection (faults/faults.hpp): each fault kind changes the run
 // the way the failure would, only between its start and end, and both ends
 // are in the event log.
 

@@ -15,7 +15,7 @@
 #include "asvsim/geo/georef.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sensors/suite.hpp"
-#include "asvsim/sim/faults.hpp"
+#include "asvsim/faults/faults.hpp"
 #include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
 

@@ -91,7 +91,7 @@ struct SensorRecords {
   }
 };
 
-/// Injected failures of one vessel's sensors at one step (sim/faults.hpp
+/// Injected failures of one vessel's sensors at one step (faults/faults.hpp
 /// schedules them). A dropped sensor takes no reading (its latest reading and
 /// count stay); a frozen one keeps its schedule and count but repeats its
 /// latest reading.

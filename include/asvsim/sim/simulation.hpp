@@ -15,7 +15,7 @@
 #include "asvsim/core/time.hpp"
 #include "asvsim/environment/environment.hpp"
 #include "asvsim/geo/georef.hpp"
-#include "asvsim/sim/faults.hpp"
+#include "asvsim/faults/faults.hpp"
 #include "asvsim/sensors/suite.hpp"
 #include "asvsim/world/world.hpp"
 #include "asvsim/vessel/vessel.hpp"
@@ -41,7 +41,7 @@ struct SimEvent {
   double t_s = 0.0;           ///< simulated time [s]
   std::string kind;           ///< "grounding" (land or a shallow), "collision" (a boat),
                               ///< "bad_command" (a non-finite actuator command was rejected),
-                              ///< "fault_start", "fault_end" (an injected failure, sim/faults.hpp)
+                              ///< "fault_start", "fault_end" (an injected failure, faults/faults.hpp)
   std::size_t vessel = 0;     ///< index of the vessel
   double x_m = 0.0, y_m = 0.0;  ///< where (a point of the contact) [m]
   std::string other;          ///< what was hit: "land", "boat 3", "shallow 0"; for bad_command
@@ -131,8 +131,8 @@ void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, Curr
 /// every sensor reading, schedule, count and noise stream, and the event log.
 /// Equal states (bit for bit) hash equal. Not hashed: the names of who wrote
 /// the held commands (command_sources: the same controller in process and
-/// over the protocol must hash equal) and the period's outputs on their way
-/// to a consumer. For determinism tests and the golden hashes
+/// over the protocol must hash equal); the period's outputs (sim/outputs.hpp)
+/// are not state. For determinism tests and the golden hashes
 /// (tests/sim/golden_hash_test.cpp); defined in state_hash.cpp.
 std::uint64_t stateHash(const SimState& state);
 

@@ -6,24 +6,18 @@
 /// documented exception to "parameters are fixed for a run") and, where the
 /// automatic field has no arrows yet, seeds them in the state.
 ///
-/// The limits below are the scenario file's ranges (docs/scenarios.md); the
-/// scenario loader reads its limits from these same constants, so a value that
-/// loads from a file is accepted as an edit and the reverse. Directions are any
-/// finite number of degrees, wrapped to [0, 360).
+/// The limits are the scenario file's ranges (environment/limits.hpp,
+/// world/validate.hpp; docs/scenarios.md). Directions are any finite number
+/// of degrees, wrapped to [0, 360).
 
 #include <optional>
 #include <string>
 
+#include "asvsim/environment/limits.hpp"
 #include "asvsim/sim/simulation.hpp"
 #include "asvsim/world/validate.hpp"
 
 namespace asvsim {
-
-inline constexpr double kMaxCurrentSpeedKn = 4.0;   ///< current speed limit [kn]
-inline constexpr double kMaxWindSpeedKn = 30.0;     ///< wind speed limit [kn] (the thesis's integrator limit, 3.2.2)
-inline constexpr double kMaxWaveAmplitudeM = 20.0;  ///< wave amplitude limit [m]
-inline constexpr double kMaxWavePeriodS = 60.0;     ///< wave period limit [s]
-inline constexpr double kMaxWaveLengthM = 5000.0;   ///< wave length limit [m]
 
 // boats and shallows: their limits and validator are the world module's (world/validate.hpp)
 inline constexpr std::size_t kMaxBoats = 10000;       ///< boats a run-time edit may bring the world to

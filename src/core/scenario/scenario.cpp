@@ -19,7 +19,8 @@
 
 #include "asvsim/core/data_dir.hpp"
 #include "asvsim/core/units.hpp"
-#include "asvsim/sim/world_edit.hpp"
+#include "asvsim/environment/limits.hpp"
+#include "asvsim/world/validate.hpp"
 #include "scenario/yaml_reader.hpp"
 
 // The scenario schema (docs/scenarios.md documents every key). Units are in
@@ -62,7 +63,7 @@ using scenario_detail::Range;
 
 constexpr double kMaxDurationS = 1e7;
 constexpr double kMaxControlPeriodS = 10.0;
-// shared with the run-time world edits (sim/world_edit.hpp)
+// shared with the run-time world edits (environment/limits.hpp, world/validate.hpp)
 constexpr double kMaxCurrentKn = kMaxCurrentSpeedKn;
 constexpr double kMaxWindKn = kMaxWindSpeedKn;
 constexpr double kMaxAutopilotSpeedMps = 10.0;
@@ -760,12 +761,12 @@ EnvironmentParams readEnvironment(const MapView& m) {
 }
 
 // ---------------------------------------------------------------------------
-// faults: injected hardware failures (sim/faults.hpp)
+// faults: injected hardware failures (faults/faults.hpp)
 
 FaultDef readFault(const MapView& m, const std::vector<VesselConfig>& vessels, const SensorSuiteParams* suites,
                    double duration_s) {
   FaultDef f;
-  // the words of the fault-name table (sim/faults.hpp)
+  // the words of the fault-name table (faults/faults.hpp)
   static const std::vector<std::pair<std::string_view, FaultKind>> kinds = [] {
     std::vector<std::pair<std::string_view, FaultKind>> v;
     for (const FaultKindInfo& k : kFaultKinds) v.emplace_back(k.name, k.kind);

@@ -33,10 +33,7 @@ ASVSIM_HASHED_SIZE(LaserScan, 56);
 ASVSIM_HASHED_SIZE(SonarState, 32);
 ASVSIM_HASHED_SIZE(SonarPing, 56);
 ASVSIM_HASHED_SIZE(GpsFix, 32);
-// the three pending queues (3 vectors, 72 bytes) are outputs, not hashed, and
-// on their way out of the state: counted only while they are there
-constexpr bool kSuiteHasPendingQueues = requires(SensorSuiteState s) { s.laser_pending; };
-ASVSIM_HASHED_SIZE(SensorSuiteState, 10360 + (kSuiteHasPendingQueues ? 72 : 0));
+ASVSIM_HASHED_SIZE(SensorSuiteState, 10360);
 #undef ASVSIM_HASHED_SIZE
 #endif
 
@@ -166,8 +163,6 @@ void hashSensors(Fnv& f, const SensorSuiteState& ss) {
   f.num(ss.depth_next_ns);
   f.num(ss.depth_readings);
   for (const Rng* r : {&ss.laser_rng, &ss.gps_rng, &ss.compass_rng, &ss.depth_rng}) f.rng(*r);
-  // the period's outputs on their way to the consumers (the pending queues,
-  // while the suite holds them) are not state the next step reads: not hashed
 }
 
 }  // namespace

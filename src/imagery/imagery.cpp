@@ -1,7 +1,7 @@
 // Georeferenced imagery through GDAL: open, read 8-bit bands into RGBA
 // (reduced when large), and the four corners of the image to WGS84.
 
-#include "asvsim/io/imagery.hpp"
+#include "asvsim/imagery/imagery.hpp"
 
 #include <algorithm>
 #include <cmath>

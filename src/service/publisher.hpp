@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "asvsim/io/protocol/codec.hpp"
-#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/service/adapter.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "sessions.hpp"
 

@@ -1,6 +1,6 @@
 // ArduPilot SITL JSON transport (Qt Network, UDP) over the codec in sim_json.cpp.
 
-#include "asvsim/io/ardupilot/ardupilot_adapter.hpp"
+#include "asvsim/adapters/ardupilot/ardupilot_adapter.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -13,7 +13,7 @@
 
 #include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
 
 namespace asvsim::ardupilot {

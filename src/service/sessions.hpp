@@ -23,7 +23,7 @@
 #include <QTimer>
 
 #include "asvsim/io/protocol/codec.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "topics.hpp"
 
 namespace asvsim::service {

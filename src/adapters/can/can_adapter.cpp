@@ -1,6 +1,6 @@
 // CAN transport (Qt SerialBus) over the codec in can_codec.cpp.
 
-#include "asvsim/io/can/can_adapter.hpp"
+#include "asvsim/adapters/can/can_adapter.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -13,9 +13,9 @@
 
 #include "asvsim/core/format.hpp"
 #include "asvsim/core/units.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
-#include "asvsim/sim/faults.hpp"
+#include "asvsim/faults/faults.hpp"
 
 namespace asvsim::can {
 namespace {

@@ -3,11 +3,11 @@
 // their messages, the arbitration decides who drives, the publisher fans the
 // outputs out, the clock driver decides when a period is stepped, the run
 // directory keeps the files, the child process is asvsim-nav and the
-// adapters are plug-ins (io/service/adapter.hpp). Everything runs in the
+// adapters are plug-ins (service/adapter.hpp). Everything runs in the
 // calling thread's event loop except the realtime pacer thread, which only
 // sleeps to deadlines and hands ticks over (pacer.hpp).
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

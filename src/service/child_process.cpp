@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "wall_clock.hpp"
 
 namespace asvsim::service {

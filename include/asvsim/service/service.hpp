@@ -20,7 +20,7 @@
 #include <string_view>
 #include <vector>
 
-#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/service/adapter.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
 namespace asvsim::service {
@@ -96,7 +96,7 @@ struct ServiceOptions {
   /// and is closed. The laser endpoints have the same limit of their own
   /// (one more is closed without a reply).
   std::size_t max_clients = kDefaultMaxClients;
-  /// NMEA, CAN, ArduPilot adapters (io/service/adapter.hpp), started after the
+  /// NMEA, CAN, ArduPilot adapters (service/adapter.hpp), started after the
   /// listeners; one that owns the clock needs ClockMode::kLockstep.
   std::vector<std::shared_ptr<Adapter>> adapters;
   /// Endpoints of the thesis's laser protocol (docs/protocol.md section 10);

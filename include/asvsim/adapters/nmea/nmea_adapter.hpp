@@ -11,7 +11,7 @@
 #include <string>
 #include <string_view>
 
-#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/service/adapter.hpp"
 
 namespace asvsim::nmea {
 

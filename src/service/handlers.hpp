@@ -12,7 +12,7 @@
 
 #include "arbitration.hpp"
 #include "asvsim/io/protocol/codec.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/sim/runner.hpp"
 #include "missions.hpp"
 #include "publisher.hpp"

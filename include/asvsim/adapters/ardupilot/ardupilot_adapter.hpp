@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "asvsim/io/ardupilot/sim_json.hpp"
-#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/service/adapter.hpp"
 #include "asvsim/scenario/scenario.hpp"
 
 namespace asvsim::ardupilot {

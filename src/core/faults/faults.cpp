@@ -1,4 +1,4 @@
-#include "asvsim/sim/faults.hpp"
+#include "asvsim/faults/faults.hpp"
 
 #include "asvsim/core/format.hpp"
 #include <cmath>

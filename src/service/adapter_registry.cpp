@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "asvsim/io/service/adapter.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/adapter.hpp"
+#include "asvsim/service/service.hpp"
 
 namespace asvsim::service {
 

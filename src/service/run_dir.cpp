@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 
 namespace asvsim::service {
 namespace fs = std::filesystem;

@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "asvsim/io/can/can_codec.hpp"
-#include "asvsim/io/service/adapter.hpp"
+#include "asvsim/service/adapter.hpp"
 
 namespace asvsim::can {
 

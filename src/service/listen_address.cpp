@@ -1,7 +1,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 
 namespace asvsim::service {
 

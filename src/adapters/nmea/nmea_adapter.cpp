@@ -1,6 +1,6 @@
 // NMEA transport (Qt Network) over the codec in nmea.cpp.
 
-#include "asvsim/io/nmea/nmea_adapter.hpp"
+#include "asvsim/adapters/nmea/nmea_adapter.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -15,7 +15,7 @@
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/io/nmea/nmea.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
 #include "asvsim/sensors/nav_sensors.hpp"
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/sim/sample.hpp"
 
 namespace asvsim::service {

@@ -20,7 +20,7 @@
 #include <QTimer>
 
 #include "asvsim/core/time.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 
 namespace asvsim::service {
 

@@ -12,7 +12,7 @@
 #include <QObject>
 
 #include "asvsim/io/protocol/laser_codec.hpp"
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 #include "asvsim/sim/runner.hpp"
 
 namespace asvsim::service {

@@ -13,7 +13,7 @@
 #include <QObject>
 #include <QTcpServer>
 
-#include "asvsim/io/service/service.hpp"
+#include "asvsim/service/service.hpp"
 
 namespace asvsim::service {
 
