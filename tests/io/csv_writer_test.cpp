@@ -258,16 +258,15 @@ TEST(CsvTimeseriesWriter, SigkillMidRunLosesNoCompleteRow) {
       EXPECT_EQ(kept.substr(0, at_least.size()), at_least);
       const std::string extra = kept.substr(at_least.size());
       EXPECT_TRUE(extra.empty() || extra == rowAt(counted)) << extra;
-      // past the complete rows: a prefix of the next row, then only zero bytes
+      // past the complete rows: pieces of the next row at their places (memcpy may
+      // store a row's end before its start), zero bytes everywhere else
       const std::string tail = raw.substr(kept.size());
-      const std::size_t zeros = tail.find('\0');
-      const std::string cut = tail.substr(0, zeros == std::string::npos ? tail.size() : zeros);
-      const std::uint64_t next = counted + (extra.empty() ? 0 : 1);
-      EXPECT_EQ(rowAt(next).substr(0, cut.size()), cut);
-      if (zeros != std::string::npos) {
-        EXPECT_EQ(tail.find_first_not_of('\0', zeros), std::string::npos);
+      const std::string next_row = rowAt(counted + (extra.empty() ? 0 : 1));
+      for (std::size_t k = 0; k < tail.size(); ++k) {
+        if (tail[k] == '\0') continue;
+        ASSERT_LT(k, next_row.size()) << "a byte past the next row's text";
+        ASSERT_EQ(tail[k], next_row[k]) << "byte " << k << " of the next row";
       }
-
       // the repair cuts the file to the complete rows
       EXPECT_EQ(asvsim::repairLinesFile(p.string()), kept.size());
       EXPECT_EQ(slurp(p), kept);
