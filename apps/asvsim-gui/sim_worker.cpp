@@ -38,7 +38,6 @@ void SimWorker::rebuild() {
   builder_.reset();
   for (std::size_t v = 0; v < model.vessels.size(); ++v)
     builder_.setVessel(v, model.vessels[v].name, model.vessels[v].hull.length_m, model.vessels[v].hull.beam_m);
-  events_seen_ = 0;
   moves_.clear();
   moves_received_ = 0;
   // the scenario's own mission (vessel 0) is drawn from the start
@@ -249,13 +248,18 @@ void SimWorker::applyCommands() { commands_->drain(); }
 void SimWorker::stepOne() {
   ScenarioRun& run = *run_;
   run.stepControlPeriod();
+  onOutputs(run, run.outputs());
+}
+
+void SimWorker::onOutputs(const ScenarioRun& run, const StepOutputs& out) {
+  // the period's outputs: positions for the tracks, its events, the first vessel's sample
   dirty_ = true;
   const SimState& state = run.state();
   for (std::size_t v = 0; v < state.vessels.size(); ++v) builder_.addPosition(v, state.vessels[v].x_m, state.vessels[v].y_m);
-  for (; events_seen_ < state.events.size(); ++events_seen_) builder_.addEvent(state.events[events_seen_]);
-  if (!run.model().vessels.empty()) {
-    if (recorder_) recorder_->write(run.sample(0));
-    if (builder_.historyDue(run.timeSeconds())) builder_.addHistory(run.sample(0));
+  for (const SimEvent& e : out.events) builder_.addEvent(e);
+  if (!out.samples.empty()) {
+    if (recorder_) recorder_->write(out.samples.front());
+    if (builder_.historyDue(run.timeSeconds())) builder_.addHistory(out.samples.front());
   }
 }
 

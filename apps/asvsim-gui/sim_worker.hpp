@@ -30,7 +30,7 @@ class QTimer;
 
 namespace asvsim::gui {
 
-class SimWorker : public QObject {
+class SimWorker : public QObject, public OutputObserver {
   Q_OBJECT
 
  public:
@@ -87,6 +87,8 @@ class SimWorker : public QObject {
   void tick();
   void applyCommands();
   void stepOne();
+  /// The period's outputs into the snapshot builder and the recording (the worker is an observer of the run).
+  void onOutputs(const ScenarioRun& run, const StepOutputs& outputs) override;
   void publish();
   void rebuild();
   void reanchor();
@@ -100,7 +102,6 @@ class SimWorker : public QObject {
   };
   std::vector<MoveRecord> moves_;      ///< vessel 0's moveTos still drawn
   std::size_t moves_received_ = 0;
-  std::size_t events_seen_ = 0;        ///< run events already given to the builder
   SnapshotBuilder builder_;            ///< tracks, history, events
   std::unique_ptr<CsvTimeseriesWriter> recorder_;
   std::string recording_path_;

@@ -69,16 +69,18 @@ class AdapterHost {
   virtual void log(const std::string& line) = 0;
 };
 
-class Adapter {
+/// An adapter is one of the run's output observers (sim/outputs.hpp) with a
+/// transport, commands and a status besides.
+class Adapter : public OutputObserver {
  public:
-  virtual ~Adapter() = default;
+  ~Adapter() override = default;
   /// Opens the transport; throws ServiceError (printed, exit code 2) when it
   /// cannot (port in use, no such CAN plugin).
   virtual void start(AdapterHost& host) = 0;
   /// Called after every control period (not for the initial state) with the
   /// run after it and the period's outputs (sim/outputs.hpp: its events,
   /// sensor readings and one Sample per vessel, computed once for every reader).
-  virtual void onOutputs(const ScenarioRun& run, const StepOutputs& outputs) {
+  void onOutputs(const ScenarioRun& run, const StepOutputs& outputs) override {
     (void)run;
     (void)outputs;
   }
