@@ -11,29 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "codec_detail.hpp"
+
 namespace asvsim::protocol {
 namespace {
 
 using nlohmann::json;
 
-// what a JSON value is, for "expected X, found Y" messages
-const char* kindOf(const json& v) {
-  switch (v.type()) {
-    case json::value_t::null: return "null";
-    case json::value_t::boolean: return "a boolean";
-    case json::value_t::number_integer:
-    case json::value_t::number_unsigned: return "an integer";
-    case json::value_t::number_float: return "a number";
-    case json::value_t::string: return "a string";
-    case json::value_t::array: return "an array";
-    case json::value_t::object: return "an object";
-    default: return "something else";
-  }
-}
-
-struct Bad {
-  DecodeError err;
-};
+// the codec's own readers' pieces: what a JSON value is ("expected X, found Y") and the error carrier
+using detail::Bad;
+using detail::kindOf;
 
 /// The fields of one message object; every reader throws Bad naming the field.
 class Reader {
