@@ -5,7 +5,6 @@
 #include "../world/test_maps.hpp"
 #include "asvsim/core/units.hpp"
 #include "asvsim/sensors/laser.hpp"
-#include "asvsim/sensors/scheduler.hpp"
 #include "asvsim/sensors/sonar.hpp"
 
 using namespace asvsim;
@@ -64,18 +63,4 @@ TEST(DepthSounder, BathymetryAndShallows) {
   VesselPose away;
   away.x_m = 100;
   EXPECT_NEAR(readDepth(p, w, away), 19.7, 1e-12);
-}
-
-// laser at 40 Hz, GPS at 1 Hz, sonar pings at 2 * 25 / 1500 s, over 1 s of 10 ms ticks
-TEST(RateScheduler, RunsEachTaskAtItsRate) {
-  RateScheduler sched;
-  const auto laser = sched.add("laser", laserPeriodNs(hokuyoUtm30lx()));
-  const auto gps = sched.add("gps", kNsPerSecond);
-  const auto sonar = sched.add("sonar", sonarPingNs(SonarParams{}, 25.0));
-  int counts[3] = {0, 0, 0};
-  for (SimTimeNs t = 0; t < kNsPerSecond; t += 10'000'000) sched.runDue(t, [&](std::size_t i) { ++counts[i]; });
-  EXPECT_EQ(counts[laser], 40);
-  EXPECT_EQ(counts[gps], 1);
-  EXPECT_EQ(counts[sonar], 30);  // 33.3 ms pings checked every 10 ms: due at 0, 33.3, ..., 966.7 ms
-  EXPECT_THROW(sched.add("bad", 0), std::invalid_argument);
 }

@@ -2,7 +2,7 @@
 /// \file
 /// GPS, compass and depth sounder (docs/sensors.md): plain functions over
 /// the vessel's pose and velocity, each with an optional seeded Gaussian noise.
-/// Their rates are scheduled by asvsim::RateScheduler.
+/// Their rates are kept by the vessel's sensor suite (sensors/suite.hpp).
 
 #include "asvsim/core/random.hpp"
 #include "asvsim/geo/georef.hpp"
