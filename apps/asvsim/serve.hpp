@@ -1,5 +1,5 @@
 #pragma once
-// `asvsim serve`: the simulator as a service (io/service).
+// `asvsim serve`: the simulator as a service (src/service).
 
 #include <CLI/CLI.hpp>
 

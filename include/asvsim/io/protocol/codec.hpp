@@ -3,7 +3,7 @@
 /// The native protocol's codec (docs/protocol.md): newline-delimited JSON,
 /// one message per line, text <-> message structs. Pure functions, no Qt and
 /// no sockets, so the codec can be unit-tested and fuzzed on its own; the
-/// transport (io/service) only splits lines and moves bytes.
+/// transport (src/service) only splits lines and moves bytes.
 ///
 /// Units on the wire are the scenario's: degrees, knots, rpm, metres, seconds.
 
