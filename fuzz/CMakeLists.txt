@@ -18,3 +18,5 @@ while(ASVSIM_FUZZ_STANDALONE)
   target_link_libraries(fuzz_${name} PRIVATE Eigen3::Eigen)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
 endwhile()
+# the NMEA codec writes its numbers with the one formatter
+target_sources(fuzz_nmea_codec PRIVATE "${PROJECT_SOURCE_DIR}/src/core/core/format.cpp")
