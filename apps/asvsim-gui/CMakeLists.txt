@@ -6,7 +6,7 @@ add_library(asvsim_gui_lib STATIC
   sim_worker.cpp sim_worker.hpp snapshot.hpp snapshot_builder.cpp snapshot_builder.hpp
   sim_source.cpp sim_source.hpp
   call_queue.cpp call_queue.hpp
-  remote_source.cpp remote_source.hpp
+  remote_source.cpp remote_source.hpp remote_client.hpp
   connection_panel.cpp connection_panel.hpp
   map_view.cpp map_view.hpp
   command_panel.cpp command_panel.hpp
