@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -23,7 +24,7 @@
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/version.hpp"
 #include "batch.hpp"
-#include "serve.hpp"
+#include "companion.hpp"
 
 namespace {
 
@@ -124,6 +125,9 @@ int runCommand(const RunArgs& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `serve` is its own program (Qt, the adapters, DDS): this one stays light for run and batch
+  if (argc > 1 && std::string_view(argv[1]) == "serve") return asvsim::cli::execServeProgram(argc, argv);
+
   CLI::App app{"asvsim: a simulator for small autonomous surface vehicles"};
   app.set_version_flag("--version", std::string("asvsim ") + asvsim::versionString());
   app.require_subcommand(1);
@@ -140,7 +144,8 @@ int main(int argc, char** argv) {
       ->type_name("laser,sonar");
   run->add_flag("--quiet,-q", run_args.quiet, "No progress or closing line on stderr");
 
-  CLI::App* serve = asvsim::cli::addServeCommand(app);
+  // listed for --help; the arguments are parsed by asvsim-serve (`asvsim serve --help`)
+  app.add_subcommand("serve", "Serve a scenario over sockets (native protocol, docs/protocol.md)")->allow_extras();
   CLI::App* batch = asvsim::cli::addBatchCommand(app);
   CLI::App* merge = asvsim::cli::addMergeCommand(app);
 
@@ -151,7 +156,6 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitBadInput;
   }
   if (run->parsed()) return runCommand(run_args);
-  if (serve->parsed()) return asvsim::cli::runServeCommand(argc, argv);
   if (batch->parsed()) return asvsim::cli::runBatchCommand();
   if (merge->parsed()) return asvsim::cli::runMergeCommand();
   return kExitBadInput;

@@ -20,6 +20,7 @@
 #include "asvsim/service/adapter.hpp"
 #include "asvsim/service/service.hpp"
 #include "asvsim/scenario/scenario.hpp"
+#include "companion.hpp"
 
 namespace asvsim::cli {
 namespace {
@@ -78,27 +79,9 @@ struct ServeArgs {
   std::size_t nav_vessel = 0;
 };
 
-// asvsim-nav: $ASVSIM_NAV, else beside this executable, else on PATH
+// asvsim-nav: --nav-program, else $ASVSIM_NAV, beside this executable or on PATH
 std::string findNavProgram(const std::string& given) {
-  if (!given.empty()) return given;
-  if (const char* env = std::getenv("ASVSIM_NAV"); env && *env) return env;
-  std::error_code ec;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const std::filesystem::path beside = self.parent_path() / "asvsim-nav";
-    if (std::filesystem::exists(beside, ec)) return beside.string();
-  }
-  if (const char* path = std::getenv("PATH")) {
-    std::string p = path;
-    std::size_t start = 0;
-    while (start <= p.size()) {
-      const std::size_t end = std::min(p.find(':', start), p.size());
-      const std::filesystem::path cand = std::filesystem::path(p.substr(start, end - start)) / "asvsim-nav";
-      if (::access(cand.c_str(), X_OK) == 0) return cand.string();
-      start = end + 1;
-    }
-  }
-  return "";
+  return given.empty() ? findCompanionProgram("asvsim-nav", "ASVSIM_NAV") : given;
 }
 
 ServeArgs g_args;
