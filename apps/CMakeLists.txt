@@ -1,5 +1,5 @@
 # asvsim: run, batch, merge; `asvsim serve` execs asvsim-serve, so that the
-# headless runs start without Qt, the adapters and DDS (docs/cli.md, Programs)
+# headless runs start without Qt, the adapters and DDS (docs/architecture.md, Programs)
 add_executable(asvsim asvsim/main.cpp asvsim/batch.cpp asvsim/companion.cpp)
 target_link_libraries(asvsim PRIVATE asvsim::core asvsim::io CLI11::CLI11 asvsim_warnings)
 

@@ -1,6 +1,6 @@
 #pragma once
 // The programs asvsim starts: asvsim-serve (for `asvsim serve`) and asvsim-nav
-// (for `serve --nav`). One search order for both (docs/cli.md, *Programs*).
+// (for `serve --nav`). One search order for both (docs/architecture.md, *Programs*).
 
 #include <string>
 
