@@ -10,8 +10,8 @@ if(ASVSIM_BUILD_ROS2)
   target_link_libraries(asvsim-serve PRIVATE asvsim::adapter_ros2)
   target_compile_definitions(asvsim-serve PRIVATE ASVSIM_HAVE_ROS2=1)
 endif()
-# whatever builds asvsim (the tests that start `asvsim serve`) builds its service program
-add_dependencies(asvsim asvsim-serve)
+# not a dependency of asvsim: tools/run-default.sh builds asvsim alone (no Qt); the
+# tests that start `asvsim serve` depend on asvsim-serve themselves
 
 # the reference navigation as its own process, a client of `asvsim serve`
 add_executable(asvsim-nav asvsim-nav/main.cpp)

@@ -35,7 +35,7 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   # only the tests that run a program wait for the programs to link
   if(runs_programs)
     target_compile_definitions(${name} PRIVATE ASVSIM_CLI="$<TARGET_FILE:asvsim>" ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
-    add_dependencies(${name} asvsim asvsim-nav)
+    add_dependencies(${name} asvsim asvsim-serve asvsim-nav)
   endif()
   # tests/service/* talk to the service (Qt transport) as a client would
   if(needs_service)
@@ -97,7 +97,7 @@ foreach(src IN LISTS ASVSIM_GUI_TEST_SOURCES)
   # ASVSIM_NAV: attach tests serve with `--nav` (asvsim-nav drives the vessel)
   target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ASVSIM_CLI="$<TARGET_FILE:asvsim>"
                                              ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
-  add_dependencies(${name} asvsim asvsim-nav)
+  add_dependencies(${name} asvsim asvsim-serve asvsim-nav)
   # the imagery tests write their GeoTIFFs with GDAL
   if(name MATCHES "imagery")
     target_link_libraries(${name} PRIVATE GDAL::GDAL)

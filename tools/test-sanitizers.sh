@@ -43,7 +43,7 @@ run_asan() {
   cmake --preset asan >/dev/null
   local targets
   mapfile -t targets < <(test_targets "${asan_domains[@]}")
-  cmake --build build/asan -j "$jobs" --target asvsim asvsim-nav "${targets[@]}"
+  cmake --build build/asan -j "$jobs" --target asvsim asvsim-serve asvsim-nav "${targets[@]}"
   local labels
   labels="$(IFS='|'; echo "${asan_domains[*]}")"
   ctest --preset asan -j "$jobs" -L "^($labels)\$" "$@"
@@ -55,7 +55,7 @@ run_asan_service() {
   cmake --preset asan >/dev/null
   local targets
   mapfile -t targets < <(test_targets service reliability)
-  cmake --build build/asan -j "$jobs" --target asvsim asvsim-nav "${targets[@]}"
+  cmake --build build/asan -j "$jobs" --target asvsim asvsim-serve asvsim-nav "${targets[@]}"
   ctest --preset asan -j "$jobs" -L "service|reliability" "$@"
   echo "test-sanitizers: asan-service build + tests took $((SECONDS - t0)) s"
 }
@@ -66,7 +66,7 @@ run_tsan() {
   # only the threaded tests' programs (and the CLI they start)
   local targets
   mapfile -t targets < <(test_targets batch service gui)
-  cmake --build build/tsan -j "$jobs" --target asvsim "${targets[@]}"
+  cmake --build build/tsan -j "$jobs" --target asvsim asvsim-serve "${targets[@]}"
   # ThreadSanitizer needs a fixed address-space layout (kernels >= 6.6 randomise more than it allows)
   local setarch=()
   if command -v setarch >/dev/null && setarch "$(uname -m)" -R true 2>/dev/null; then setarch=(setarch "$(uname -m)" -R); fi

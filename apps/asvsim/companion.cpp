@@ -36,7 +36,7 @@ int execServeProgram(int argc, char** argv) {
   const std::string program = findCompanionProgram("asvsim-serve", "ASVSIM_SERVE");
   if (program.empty()) {
     std::fprintf(stderr, "asvsim: error: serve: cannot find asvsim-serve (beside asvsim, on PATH or in $ASVSIM_SERVE); "
-                         "the installation is incomplete\n");
+                         "build it (cmake --build --preset release --target asvsim-serve) or install it\n");
     return 1;
   }
   // argv[0] stays the user's: usage and messages read "asvsim serve"
