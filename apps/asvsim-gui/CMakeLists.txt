@@ -12,10 +12,12 @@ add_library(asvsim_gui_lib STATIC
   command_panel.cpp command_panel.hpp
   dialogs.cpp dialogs.hpp
   panels.cpp panels.hpp
-  main_window.cpp main_window.hpp)
+  main_window.cpp main_window.hpp main_menus.cpp)
 set_target_properties(asvsim_gui_lib PROPERTIES AUTOMOC ON)
 target_include_directories(asvsim_gui_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(asvsim_gui_lib PUBLIC asvsim::core asvsim::io Qt6::Widgets PRIVATE asvsim::imagery Qt6::Network asvsim_warnings)
+# Help > Documentation opens docs/gui.md of the source tree (else an installed copy)
+target_compile_definitions(asvsim_gui_lib PRIVATE ASVSIM_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 
 add_executable(asvsim-gui main.cpp)
 set_target_properties(asvsim-gui PROPERTIES AUTOMOC ON)

@@ -20,6 +20,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QPushButton>
+#include <QScreen>
+#include <QSettings>
 #include <QThread>
 #include <QTimer>
 
@@ -58,7 +60,7 @@ int main(int argc, char** argv) {
   cli.addPositionalArgument("scenario", "scenario file (default: scenarios/default.yaml, off Livorno)", "[SCENARIO.yaml]");
   const QCommandLineOption shot(QStringLiteral("screenshot"), "save the window as PNG after --after simulated seconds, then exit", "out.png");
   const QCommandLineOption after(QStringLiteral("after"), "simulated seconds before the screenshot (default 30)", "seconds", "30");
-  const QCommandLineOption size(QStringLiteral("size"), "window size (default 1600x1000)", "WxH", "1600x1000");
+  const QCommandLineOption size(QStringLiteral("size"), "window size (default: 1600x1000, or what fits the screen)", "WxH");
   const QCommandLineOption zoom(QStringLiteral("zoom"), "initial zoom level (1.25 per step)", "level", "0");
   const QCommandLineOption imagery(QStringLiteral("imagery"), "georeferenced PNG (+ world file) shown as imagery", "png");
   const QCommandLineOption start(QStringLiteral("start"), "start running at once");
@@ -112,8 +114,17 @@ int main(int argc, char** argv) {
   }
   const bool attached = !source->inProcess();
   asvsim::gui::MainWindow w(scenario, text, path, std::move(source));
+  const QSize fit = asvsim::gui::defaultWindowSize(QGuiApplication::primaryScreen() != nullptr
+                                                      ? QGuiApplication::primaryScreen()->availableSize()
+                                                      : QSize(1600, 1000));
   const QStringList wh = cli.value(size).split('x');
-  w.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1600, wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 1000);
+  w.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : fit.width(), wh.value(1).toInt() > 0 ? wh.value(1).toInt() : fit.height());
+  // the last session's window and panels (QSettings "asvsim/asvsim-gui"); not for
+  // screenshots and benchmarks, which must not depend on who ran the GUI before
+  QSettings settings(QStringLiteral("asvsim"), QStringLiteral("asvsim-gui"));
+  const bool interactive = !cli.isSet(shot) && !cli.isSet(bench);
+  if (interactive && !cli.isSet(size)) w.restoreGeometry(settings.value("window/geometry").toByteArray());
+  if (interactive) w.restoreState(settings.value("window/state").toByteArray());
   w.mapView()->setZoomLevel(cli.value(zoom).toInt());
   if (cli.isSet(imagery)) {
     QString err;
@@ -193,5 +204,8 @@ int main(int argc, char** argv) {
   }
 
   if (cli.isSet(start) && !attached) w.startRun();
-  return QApplication::exec();
+  const int rc = QApplication::exec();
+  settings.setValue("window/geometry", w.saveGeometry());
+  settings.setValue("window/state", w.saveState());
+  return rc;
 }

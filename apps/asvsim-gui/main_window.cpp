@@ -52,6 +52,7 @@ MainWindow::MainWindow(Scenario scenario, std::string yaml_text, std::string pat
     events_->scrollToBottom();
   });
   buildUi();
+  buildMenus();
   connectPanel();
   initPanelFrom(scenario_);
   applyCapabilities();
@@ -215,6 +216,11 @@ void MainWindow::showConnection() {
   if (applied_caps_ != std::array<bool, 3>{caps.move_to, caps.boats, caps.shallows}) applyCapabilities();  // learnt from `welcome`
   const ConnectionInfo c = source_->connection();
   conn_->setInfo(c);
+  // in-process it would only say "this process": folded away once (View brings it back)
+  if (!connection_dock_placed_) {
+    connection_dock_placed_ = true;
+    if (auto* d = findChild<QDockWidget*>("connectionDock")) d->setVisible(c.state != ConnectionInfo::State::kInProcess);
+  }
   conn_status_->setText(c.state == ConnectionInfo::State::kInProcess ? QString("in-process")
                                                                       : QString("%1 %2").arg(c.address, stateText(c)));
 }

@@ -17,6 +17,8 @@
 
 class QAction;
 class QComboBox;
+class QSize;
+class QString;
 class QLabel;
 class QListWidget;
 class QTimer;
@@ -33,6 +35,14 @@ class SimSource;
 class SimWorker;
 class SonarView;
 class WaveView;
+
+/// The window's size when none is asked for: 1600 x 1000 where the screen's
+/// available area holds it, else 95 % x 92 % of that area (at least 800 x 500).
+QSize defaultWindowSize(const QSize& available);
+/// Help > About: the version, the toolkit, the thesis and the data's attribution (HTML).
+QString aboutText();
+/// docs/gui.md (the source tree's, else an installed copy); empty when neither exists.
+QString documentationPath();
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -81,9 +91,13 @@ class MainWindow : public QMainWindow {
   /// Runs simulated seconds as fast as possible in the worker, blocking, then refreshes.
   void runFor(double seconds);
   void setRecording(bool on, const QString& csv_path = {});
+  /// Space: pauses a running simulation, starts a paused one.
+  void toggleRun();
 
  private:
   void buildUi();
+  /// The menu bar over the tool bar's actions, with the shortcuts (main_menus.cpp).
+  void buildMenus();
   void connectPanel();
   void initPanelFrom(const Scenario& s);
   void onMoveToPlaced(double x_m, double y_m);
@@ -113,6 +127,7 @@ class MainWindow : public QMainWindow {
   PlotsView* plots_ = nullptr;
   ConnectionPanel* conn_ = nullptr;
   QLabel* conn_status_ = nullptr;
+  bool connection_dock_placed_ = false;  ///< the Connection dock's visibility was chosen once, from the source
   std::array<bool, 3> applied_caps_{};  ///< move_to, boats, shallows as last applied
   QListWidget* events_ = nullptr;
   QLabel* status_ = nullptr;
