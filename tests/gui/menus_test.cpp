@@ -6,6 +6,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QTest>
+#include <QToolBar>
 
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/version.hpp"
