@@ -219,7 +219,11 @@ void MainWindow::showConnection() {
   // in-process it would only say "this process": folded away once (View brings it back)
   if (!connection_dock_placed_) {
     connection_dock_placed_ = true;
-    if (auto* d = findChild<QDockWidget*>("connectionDock")) d->setVisible(c.state != ConnectionInfo::State::kInProcess);
+    if (auto* d = findChild<QDockWidget*>("connectionDock")) {
+      const bool shown = c.state != ConnectionInfo::State::kInProcess;
+      d->setVisible(shown);
+      d->toggleViewAction()->setChecked(shown);  // hidden before the window is shown: the action does not see it
+    }
   }
   conn_status_->setText(c.state == ConnectionInfo::State::kInProcess ? QString("in-process")
                                                                       : QString("%1 %2").arg(c.address, stateText(c)));

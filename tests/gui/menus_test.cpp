@@ -108,7 +108,8 @@ class MenusTest : public QObject {
   }
 
   void theDefaultSizeFitsTheScreen() {
-    QCOMPARE(defaultWindowSize(QSize(1920, 1080)), QSize(1600, 1000));
+    QCOMPARE(defaultWindowSize(QSize(2560, 1440)), QSize(1600, 1000));
+    QCOMPARE(defaultWindowSize(QSize(1920, 1080)), QSize(1600, 993));
     for (const QSize screen : {QSize(1280, 720), QSize(1024, 600), QSize(1366, 768)}) {
       const QSize s = defaultWindowSize(screen);
       QVERIFY2(s.width() <= screen.width() && s.height() <= screen.height(), qPrintable(QString("%1x%2 on %3x%4")
