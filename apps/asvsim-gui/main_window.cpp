@@ -81,12 +81,12 @@ void MainWindow::buildUi() {
   map_ = new MapView(this);
   map_->setObjectName("mapView");
   setCentralWidget(map_);
-  // the panels around the map: docks that can be moved and floated, not closed
+  // the panels around the map: docks that can be moved, floated and closed (View shows them again)
   const auto dock = [this](const char* title, const char* name, QWidget* content, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, this);
     d->setObjectName(name);
     d->setWidget(content);
-    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
     addDockWidget(area, d);
   };
 
