@@ -15,18 +15,26 @@ file(MAKE_DIRECTORY "${ASVSIM_ROS2_GEN_DIR}")
 
 file(GLOB ASVSIM_ROS2_IDL_FILES CONFIGURE_DEPENDS "${ASVSIM_ROS2_IDL_DIR}/*.idl")
 set(ASVSIM_ROS2_GEN_SOURCES "")
+set(ASVSIM_ROS2_IDL_INPUTS "")
 foreach(pkg IN LISTS ASVSIM_ROS2_IDL_PACKAGES)
-  set(outputs "${ASVSIM_ROS2_GEN_DIR}/${pkg}.h" "${ASVSIM_ROS2_GEN_DIR}/${pkg}.cxx"
+  list(APPEND ASVSIM_ROS2_GEN_SOURCES "${ASVSIM_ROS2_GEN_DIR}/${pkg}.h" "${ASVSIM_ROS2_GEN_DIR}/${pkg}.cxx"
               "${ASVSIM_ROS2_GEN_DIR}/${pkg}PubSubTypes.h" "${ASVSIM_ROS2_GEN_DIR}/${pkg}PubSubTypes.cxx")
-  # an IDL includes the others, so each output depends on every IDL file
-  add_custom_command(OUTPUT ${outputs}
-                     COMMAND "${ASVSIM_FASTDDSGEN}" -replace -d "${ASVSIM_ROS2_GEN_DIR}" -I "${ASVSIM_ROS2_IDL_DIR}"
-                             "${ASVSIM_ROS2_IDL_DIR}/${pkg}.idl" > "${ASVSIM_ROS2_GEN_DIR}/${pkg}.log"
-                     DEPENDS ${ASVSIM_ROS2_IDL_FILES}
-                     COMMENT "fastddsgen ${pkg}.idl"
-                     VERBATIM)
-  list(APPEND ASVSIM_ROS2_GEN_SOURCES ${outputs})
+  list(APPEND ASVSIM_ROS2_IDL_INPUTS "${ASVSIM_ROS2_IDL_DIR}/${pkg}.idl")
 endforeach()
+# One fastddsgen for every package, with a temporary directory of its own:
+# fastddsgen preprocesses each IDL to <tmp>/<name>.idl.cc (the system's /tmp
+# by default, shared by every build on the machine) and writes the code of
+# each file an IDL includes again, so two fastddsgen at once (a parallel
+# build, another build tree) overwrote each other's files and left a package
+# without its PubSubTypes.cxx.
+set(ASVSIM_ROS2_GEN_TMP "${ASVSIM_ROS2_GEN_DIR}/tmp")
+add_custom_command(OUTPUT ${ASVSIM_ROS2_GEN_SOURCES}
+                   COMMAND "${CMAKE_COMMAND}" -E make_directory "${ASVSIM_ROS2_GEN_TMP}"
+                   COMMAND "${ASVSIM_FASTDDSGEN}" -replace -d "${ASVSIM_ROS2_GEN_DIR}" -t "${ASVSIM_ROS2_GEN_TMP}"
+                           -I "${ASVSIM_ROS2_IDL_DIR}" ${ASVSIM_ROS2_IDL_INPUTS} > "${ASVSIM_ROS2_GEN_DIR}/fastddsgen.log"
+                   DEPENDS ${ASVSIM_ROS2_IDL_FILES}
+                   COMMENT "fastddsgen idl/ros2"
+                   VERBATIM)
 
 add_library(asvsim_ros2_types STATIC ${ASVSIM_ROS2_GEN_SOURCES})
 add_library(asvsim::ros2_types ALIAS asvsim_ros2_types)
