@@ -35,9 +35,12 @@ void Inbox::wake() {
   const std::uint64_t one = 1;
   // a full counter (2^64 - 2 wake-ups unread) cannot happen; EAGAIN would only mean "already awake"
   [[maybe_unused]] const ssize_t n = ::write(fd_, &one, sizeof one);
+  woken_.store(true, std::memory_order_release);
 }
 
 std::vector<Inbound> Inbox::drain() {
+  // cleared before the read: a write after it sets the flag again
+  if (!woken_.exchange(false, std::memory_order_acq_rel)) return {};
   std::uint64_t count = 0;
   [[maybe_unused]] const ssize_t n = ::read(fd_, &count, sizeof count);
   std::lock_guard lock(mutex_);

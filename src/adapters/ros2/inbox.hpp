@@ -3,6 +3,7 @@
 // mutex-protected, bounded queue and an eventfd the service's event loop watches
 // (a QSocketNotifier), so nothing crosses threads through Qt.
 
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -41,7 +42,8 @@ class Inbox {
 
   /// From any thread: queues `m` and wakes the event loop.
   void push(Inbound m);
-  /// From the service's thread: everything queued, oldest first (and clears the wake-up).
+  /// From the service's thread: everything queued, oldest first (and clears the wake-up);
+  /// without a wake-up since the last call, nothing and no system call (every control period).
   std::vector<Inbound> drain();
   /// Makes fd() readable again (something drained still needs the event loop).
   void wake();
@@ -53,6 +55,7 @@ class Inbox {
   mutable std::mutex mutex_;
   std::deque<Inbound> queue_;
   std::uint64_t dropped_ = 0;
+  std::atomic<bool> woken_{false};  // set after each write to fd_, so a set fd_ is never missed
   int fd_ = -1;
 };
 

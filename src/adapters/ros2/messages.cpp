@@ -26,9 +26,13 @@ builtin_interfaces::msg::dds_::Time_ rosTime(SimTimeNs t_ns) {
 
 stdm::Header_ header(SimTimeNs t_ns, const std::string& frame) {
   stdm::Header_ h;
-  h.stamp(rosTime(t_ns));
-  h.frame_id(frame);
+  setHeader(h, t_ns, frame);
   return h;
+}
+
+void setHeader(stdm::Header_& h, SimTimeNs t_ns, const std::string& frame) {
+  h.stamp(rosTime(t_ns));
+  if (h.frame_id() != frame) h.frame_id() = frame;
 }
 
 gm::Quaternion_ toMsg(const Quat& q) {
@@ -58,29 +62,29 @@ gm::TransformStamped_ transform(SimTimeNs t_ns, const std::string& parent, const
   return t;
 }
 
-sm::LaserScan_ scanMessage(const LaserParams& p, const LaserScan& scan, const std::string& frame) {
-  std::vector<bool> none(scan.hits.size());
-  for (std::size_t i = 0; i < scan.hits.size(); ++i) none[i] = scan.hits[i] == LaserHit::kNone;
-  const LaserRanges r = laserRanges(scan.ranges_mm, none, p.fov_rad, kLaserRangeMinM);
-  sm::LaserScan_ msg;
-  msg.header(header(scan.stamp_ns, frame));
-  msg.angle_min(r.angle_min_rad);
-  msg.angle_max(r.angle_max_rad);
-  msg.angle_increment(r.angle_increment_rad);
+void fillScan(const LaserParams& p, const LaserScan& scan, const std::string& frame, sm::LaserScan_& msg) {
+  const std::size_t n = scan.ranges_mm.size();
+  setHeader(msg.header(), scan.stamp_ns, frame);
+  msg.angle_min(static_cast<float>(-p.fov_rad / 2.0));
+  msg.angle_max(static_cast<float>(p.fov_rad / 2.0));
+  msg.angle_increment(n > 1 ? static_cast<float>(p.fov_rad / static_cast<double>(n - 1)) : 0.0f);
   msg.time_increment(0.0f);  // every beam of a scan is taken at one instant
   msg.scan_time(static_cast<float>(p.rate_hz > 0.0 ? 1.0 / p.rate_hz : 0.0));
   msg.range_min(static_cast<float>(kLaserRangeMinM));
   msg.range_max(static_cast<float>(p.max_range_m));
-  msg.ranges(r.ranges_m);
-  std::vector<float> intensities(scan.hits.size());
-  for (std::size_t i = 0; i < scan.hits.size(); ++i) intensities[i] = static_cast<float>(scan.hits[i]);
-  msg.intensities(std::move(intensities));
-  return msg;
+  std::vector<float>& ranges = msg.ranges();
+  std::vector<float>& intensities = msg.intensities();
+  ranges.resize(n);
+  intensities.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool none = i < scan.hits.size() && scan.hits[i] == LaserHit::kNone;
+    ranges[i] = rep117Range(scan.ranges_mm[i], none, kLaserRangeMinM);
+    intensities[i] = i < scan.hits.size() ? static_cast<float>(scan.hits[i]) : 0.0f;
+  }
 }
 
-sm::LaserScan_ sonarMessage(const SonarPing& ping, SimTimeNs now, const std::string& frame) {
-  sm::LaserScan_ msg;
-  msg.header(header(now, frame));
+void fillSonar(const SonarPing& ping, SimTimeNs now, const std::string& frame, sm::LaserScan_& msg) {
+  setHeader(msg.header(), now, frame);
   const float a = static_cast<float>(-ping.bearing_rad);
   msg.angle_min(a);
   msg.angle_max(a);
@@ -94,22 +98,20 @@ sm::LaserScan_ sonarMessage(const SonarPing& ping, SimTimeNs now, const std::str
       range = static_cast<float>(ping.range_m * (static_cast<double>(i) + 0.5) / static_cast<double>(n));
       break;
     }
-  msg.ranges({range});
-  std::vector<float> bins(n);
+  msg.ranges().assign(1, range);
+  std::vector<float>& bins = msg.intensities();
+  bins.resize(n);
   for (std::size_t i = 0; i < n; ++i) bins[i] = static_cast<float>(ping.bins[i]);
-  msg.intensities(std::move(bins));
-  return msg;
 }
 
-sm::Imu_ ImuFromState::next(const VesselState& st, const Quat& q, const Vec3& rates_flu, SimTimeNs now, double t_s,
-                            const std::string& frame) {
-  double an = 0.0, ae = 0.0, ad = 0.0, heave_rate = 0.0;
+void ImuFromState::fill(const VesselState& st, const Quat& q, const Vec3& rates_flu, SimTimeNs now, double t_s,
+                        const std::string& frame, sm::Imu_& imu) {
+  double an = 0.0, ae = 0.0, ad = 0.0;
   if (have_prev_ && t_s > prev_t_s_) {
     const double dt = t_s - prev_t_s_;
     an = (st.vn_mps - prev_vn_) / dt;
     ae = (st.ve_mps - prev_ve_) / dt;
-    heave_rate = (st.heave_m - prev_heave_) / dt;
-    ad = -(heave_rate - prev_heave_rate_) / dt;
+    ad = -(heaveRate(st, t_s) - prev_heave_rate_) / dt;
   }
   // specific force in NED, then into the body (FRD: R^T with R = Rz(psi) Ry(theta) Rx(phi)), then FLU
   const double fn = an, fe = ae, fd = ad - kGravity;
@@ -119,20 +121,23 @@ sm::Imu_ ImuFromState::next(const VesselState& st, const Quat& q, const Vec3& ra
   const double x1 = cps * fn + sps * fe, y1 = -sps * fn + cps * fe, z1 = fd;  // Rz^T
   const double x2 = cth * x1 - sth * z1, z2 = sth * x1 + cth * z1;           // Ry^T
   const double y3 = cph * y1 + sph * z2, z3 = -sph * y1 + cph * z2;          // Rx^T
-  sm::Imu_ imu;
-  imu.header(header(now, frame));
+  setHeader(imu.header(), now, frame);
   imu.orientation(toMsg(q));
   imu.angular_velocity(toMsg(rates_flu));
   imu.linear_acceleration(toMsg(frdToFlu({x2, y3, z3})));
+  advance(st, t_s);
+}
+
+void ImuFromState::advance(const VesselState& st, double t_s) {
+  // heave rate as fill() used it: 0 for the first sample
+  prev_heave_rate_ = heaveRate(st, t_s);
   have_prev_ = true;
   prev_t_s_ = t_s;
   prev_roll_ = st.roll_rad;
   prev_pitch_ = st.pitch_rad;
   prev_heave_ = st.heave_m;
-  prev_heave_rate_ = heave_rate;
   prev_vn_ = st.vn_mps;
   prev_ve_ = st.ve_mps;
-  return imu;
 }
 
 }  // namespace asvsim::ros2

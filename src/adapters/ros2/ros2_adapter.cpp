@@ -4,6 +4,7 @@
 
 #include "asvsim/adapters/ros2/ros2_adapter.hpp"
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -15,6 +16,7 @@
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
@@ -58,6 +60,10 @@ constexpr double kVrxMaxAngleRad = kPi / 2.0;
 constexpr double kMaxCmdSpeedMps = 20.0;
 constexpr double kMaxCmdYawRateRadps = kPi;
 constexpr std::uint32_t kMaxStepPeriods = 100000;
+// a cmd_vel older than this (simulated time) no longer drives: the speed set-point
+// becomes 0 and the heading is held, as VRX's thrust plugin (cmdTimeout) and Nav2's
+// velocity smoother (velocity_timeout) do after 1 s without a command (docs/ros2.md)
+constexpr double kCmdVelTimeoutS = 1.0;
 constexpr std::size_t kMaxPathPoses = 1000;
 
 // a stream due every 1/rate simulated seconds, on the grid of its period
@@ -90,6 +96,21 @@ class Listener final : public DataReaderListener {
   Decode decode_;
 };
 
+// a writer and how many readers it has matched (on_publication_matched, in Fast DDS's
+// thread): a sample nobody reads is neither built nor written (volatile topics only:
+// a reader that joins later would not get it anyway)
+class Out final : public DataWriterListener {
+ public:
+  void on_publication_matched(DataWriter* /*writer*/, const PublicationMatchedStatus& info) override {
+    readers_.store(info.current_count, std::memory_order_relaxed);
+  }
+  bool wanted() const { return writer != nullptr && readers_.load(std::memory_order_relaxed) > 0; }
+  DataWriter* writer = nullptr;
+
+ private:
+  std::atomic<int> readers_{0};
+};
+
 // what a vessel is told to do by ROS 2
 struct VesselCommand {
   enum class Mode { kNone, kDirect, kAutopilot, kNavigation } mode = Mode::kNone;
@@ -98,6 +119,8 @@ struct VesselCommand {
   double vrx_angle_left_rad = 0.0, vrx_angle_right_rad = 0.0;
   AutopilotSetpoint setpoint;        // kAutopilot
   double yaw_rate_radps = 0.0;       // cmd_vel's angular.z, counter-clockwise
+  double cmd_vel_t_s = 0.0;          // when the latest cmd_vel arrived (simulated time)
+  bool cmd_vel_timed_out = false;    // it is older than kCmdVelTimeoutS: held at zero speed
   AutopilotState autopilot;
   std::unique_ptr<NavigationController> navigation;  // kNavigation
 };
@@ -105,16 +128,22 @@ struct VesselCommand {
 struct VesselTopics {
   std::string ns;      // "/vessel0" or the given namespace
   std::string prefix;  // tf frame prefix: "" or "vessel0/"
-  DataWriter* odom = nullptr;
-  DataWriter* imu = nullptr;
-  DataWriter* gps = nullptr;
-  DataWriter* heading = nullptr;
-  DataWriter* scan = nullptr;
-  DataWriter* depth = nullptr;
-  DataWriter* sonar = nullptr;
-  DataWriter* wind = nullptr;
-  DataWriter* current = nullptr;
-  DataWriter* events = nullptr;
+  // the frame names, built once
+  std::string odom_frame, base_frame, imu_frame, gps_frame, laser_frame, sonar_frame, depth_frame;
+  Out* odom = nullptr;
+  Out* imu = nullptr;
+  Out* gps = nullptr;
+  Out* heading = nullptr;
+  Out* scan = nullptr;
+  Out* depth = nullptr;
+  Out* sonar = nullptr;
+  Out* wind = nullptr;
+  Out* current = nullptr;
+  Out* events = nullptr;
+  // messages reused from sample to sample (their strings and arrays keep their memory)
+  nav_msgs::msg::dds_::Odometry_ odom_msg;
+  sensor_msgs::msg::dds_::Imu_ imu_msg;
+  sensor_msgs::msg::dds_::LaserScan_ scan_msg, sonar_msg;
   SimTimeNs last_scan_ns = -1, last_gps_ns = -1;
   SimTimeNs last_sonar_ns = -1;
   double last_compass_rad = std::numeric_limits<double>::quiet_NaN();
@@ -161,6 +190,13 @@ class Ros2Adapter final : public service::Adapter {
       t.ns = vesselNamespace(v, n);
       t.prefix = t.ns.empty() || n == 1 ? "" : t.ns.substr(1) + "/";
       if (n == 1 && !opt_.ros_namespace.empty()) t.prefix = opt_.ros_namespace.substr(1) + "/";
+      t.odom_frame = t.prefix + "odom";
+      t.base_frame = t.prefix + "base_link";
+      t.imu_frame = t.prefix + "imu";
+      t.gps_frame = t.prefix + "gps";
+      t.laser_frame = t.prefix + "laser";
+      t.sonar_frame = t.prefix + "sonar";
+      t.depth_frame = t.prefix + "depth";
       t.odom_due.period_s = odom_period;
       t.heading_due.period_s = 0.1;
       t.depth_due.period_s = 0.2;
@@ -197,12 +233,14 @@ class Ros2Adapter final : public service::Adapter {
     const double t_s = run.timeSeconds();
     if (t_s + 1e-9 < last_t_s_) afterReset();
     last_t_s_ = t_s;
-    rosgraph_msgs::msg::dds_::Clock_ clock;
-    clock.clock(rosTime(out.t_ns));
-    write(clock_, clock);
-    tf2_msgs::msg::dds_::TFMessage_ tf;
-    for (std::size_t v = 0; v < vessels_.size(); ++v) publishVessel(run, out, v, tf);
-    if (!tf.transforms().empty()) write(tf_, tf);
+    if (clock_->wanted()) {
+      rosgraph_msgs::msg::dds_::Clock_ clock;
+      clock.clock(rosTime(out.t_ns));
+      write(clock_, clock);
+    }
+    tf_msg_.transforms().clear();
+    for (std::size_t v = 0; v < vessels_.size(); ++v) publishVessel(run, out, v, tf_msg_);
+    if (!tf_msg_.transforms().empty()) write(tf_, tf_msg_);
     for (const SimEvent& e : out.events) publishEvent(e.vessel, eventJson(e));
   }
 
@@ -226,6 +264,7 @@ class Ros2Adapter final : public service::Adapter {
           c.direct_changed = false;
           break;
         case VesselCommand::Mode::kAutopilot:
+          if (!c.cmd_vel_timed_out && in.t_s - c.cmd_vel_t_s > kCmdVelTimeoutS + 1e-9) cmdVelTimedOut(v, c, in.t_s);
           // cmd_vel's yaw rate moves the heading set-point; the heading loop follows it
           c.setpoint.heading_rad = wrapTwoPi(c.setpoint.heading_rad - c.yaw_rate_radps * dt_s);
           out.push_back({v, "ros2", autopilotStep(AutopilotParams{}, c.setpoint, in, c.autopilot)});
@@ -237,6 +276,7 @@ class Ros2Adapter final : public service::Adapter {
   }
 
   void afterReset() override {
+    for (VesselCommand& c : commands_) c.cmd_vel_t_s = 0.0;
     for (VesselTopics& t : vessels_) {
       t.odom_due.next_s = t.heading_due.next_s = t.depth_due.next_s = t.wind_due.next_s = 0.0;
       t.last_scan_ns = t.last_gps_ns = t.last_sonar_ns = -1;
@@ -283,10 +323,12 @@ class Ros2Adapter final : public service::Adapter {
   }
 
   template <typename PubSub>
-  DataWriter* writer(const std::string& ros_name, QosKind kind) {
-    DataWriter* w = publisher_->create_datawriter(topic<PubSub>(ros_name), writerQos(kind));
-    if (w == nullptr) throw ServiceError("--ros2: cannot create a writer on " + ros_name);
-    return w;
+  Out* writer(const std::string& ros_name, QosKind kind) {
+    auto out = std::make_unique<Out>();
+    out->writer = publisher_->create_datawriter(topic<PubSub>(ros_name), writerQos(kind), out.get());
+    if (out->writer == nullptr) throw ServiceError("--ros2: cannot create a writer on " + ros_name);
+    outs_.push_back(std::move(out));
+    return outs_.back().get();
   }
 
   template <typename PubSub, typename Msg>
@@ -297,10 +339,11 @@ class Ros2Adapter final : public service::Adapter {
     listeners_.push_back(std::move(listener));
   }
 
+  // writes `msg` if `out` has a reader (`always`: the transient-local tf_static, for late readers)
   template <typename Msg>
-  void write(DataWriter* w, Msg& msg) {
-    if (w == nullptr) return;
-    if (w->write(&msg)) ++tx_;
+  void write(Out* out, Msg& msg, bool always = false) {
+    if (out == nullptr || out->writer == nullptr || !(always || out->wanted())) return;
+    if (out->writer->write(&msg)) ++tx_;
     else ++drops_;
   }
 
@@ -352,6 +395,16 @@ class Ros2Adapter final : public service::Adapter {
     last_error_ = detail;
     host_->event("bad_command", v, "ros2: " + detail + " (not applied)");
     publishEvent(v, nlohmann::json{{"t_s", host_->run().timeSeconds()}, {"kind", "bad_command"}, {"detail", detail}}.dump());
+  }
+
+  // no cmd_vel for kCmdVelTimeoutS: zero speed, the heading where it is, an event
+  void cmdVelTimedOut(std::size_t v, VesselCommand& c, double t_s) {
+    c.cmd_vel_timed_out = true;
+    c.setpoint.speed_mps = 0.0;
+    c.yaw_rate_radps = 0.0;
+    const std::string detail = "no cmd_vel for " + service::specNumber(t_s - c.cmd_vel_t_s) + " s: speed set-point 0, heading held";
+    host_->event("cmd_vel_timeout", v, "ros2: " + detail);
+    publishEvent(v, nlohmann::json{{"t_s", t_s}, {"kind", "cmd_vel_timeout"}, {"detail", detail}}.dump());
   }
 
   bool acceptsFrame(std::size_t v, const std::string& frame) const {
@@ -482,6 +535,8 @@ class Ros2Adapter final : public service::Adapter {
         }
         c.setpoint.speed_mps = u;
         c.yaw_rate_radps = w;
+        c.cmd_vel_t_s = host_->run().timeSeconds();
+        c.cmd_vel_timed_out = false;
         break;
       }
       case K::kGoal:
@@ -534,7 +589,7 @@ class Ros2Adapter final : public service::Adapter {
   }
 
   void publishEvent(std::size_t v, const std::string& text) {
-    if (v >= vessels_.size()) return;
+    if (v >= vessels_.size() || !vessels_[v].events->wanted()) return;
     stdm::String_ s;
     s.data(text);
     write(vessels_[v].events, s);
@@ -560,7 +615,7 @@ class Ros2Adapter final : public service::Adapter {
       msg.transforms().push_back(transform(t0, base, t.prefix + "depth", {0.0, 0.0, -draft}, quaternionFromRpy(0.0, kPi / 2.0, 0.0)));
       if (s.sonar) msg.transforms().push_back(transform(t0, base, t.prefix + "sonar", {0.0, 0.0, -draft}, {}));
     }
-    write(tf_static_, msg);
+    write(tf_static_, msg, true);
   }
 
   void publishVessel(const ScenarioRun& run, const StepOutputs& out, std::size_t v, tf2_msgs::msg::dds_::TFMessage_& tf) {
@@ -570,63 +625,48 @@ class Ros2Adapter final : public service::Adapter {
     const SensorSuiteState& ss = run.state().sensors[v];
     const double t_s = run.timeSeconds();
     const SimTimeNs now = out.t_ns;
-    const std::string base = t.prefix + "base_link";
-    const Quat q = orientationEnuFlu(st.psi_rad, st.roll_rad, st.pitch_rad);
-    if (t.odom_due.due(t_s)) {
-      const Vec3 p = nedToEnu({st.x_m, st.y_m, -st.heave_m});
-      // velocity over ground in the body frame (FRD), then FLU
-      const double c = std::cos(st.psi_rad), s = std::sin(st.psi_rad);
-      const Vec3 v_body = frdToFlu({st.vn_mps * c + st.ve_mps * s, -st.vn_mps * s + st.ve_mps * c, 0.0});
-      nav_msgs::msg::dds_::Odometry_ odom;
-      odom.header(header(now, t.prefix + "odom"));
-      odom.child_frame_id(base);
-      odom.pose().pose().position().x(p.x);
-      odom.pose().pose().position().y(p.y);
-      odom.pose().pose().position().z(p.z);
-      odom.pose().pose().orientation(toMsg(q));
-      odom.twist().twist().linear(toMsg(v_body));
-      const Vec3 rates = frdToFlu({t.imu_state.rollRate(st, t_s), t.imu_state.pitchRate(st, t_s), st.nu_r.r});
-      odom.twist().twist().angular(toMsg(rates));
-      write(t.odom, odom);
-      tf.transforms().push_back(transform(now, t.prefix + "odom", base, p, q));
-      sm::Imu_ imu = t.imu_state.next(st, q, rates, now, t_s, t.prefix + "imu");
-      write(t.imu, imu);
-    }
+    if (t.odom_due.due(t_s)) publishMotion(t, st, now, t_s, tf);
     // GPS: the sensor's fixes; without a GPS, the true position at 1 Hz
     if (sp.gps ? ss.gps_stamp_ns != t.last_gps_ns : (t.last_gps_ns < 0 || now - t.last_gps_ns >= 1'000'000'000)) {
-      sm::NavSatFix_ fix;
       const bool sensor = sp.gps.has_value();
       t.last_gps_ns = sensor ? ss.gps_stamp_ns : now;
-      fix.header(header(t.last_gps_ns, t.prefix + "gps"));
-      fix.status().status(0);   // STATUS_FIX
-      fix.status().service(1);  // SERVICE_GPS
-      const LatLon ll = sensor ? ss.gps.position : run.model().georef.toLatLon({st.x_m, st.y_m});
-      fix.latitude(ll.lat_deg);
-      fix.longitude(ll.lon_deg);
-      fix.altitude(0.0);
-      const double var = sensor ? sp.gps->position_std_m * sp.gps->position_std_m : 0.0;
-      fix.position_covariance({var, 0, 0, 0, var, 0, 0, 0, 0});
-      fix.position_covariance_type(2);  // COVARIANCE_TYPE_DIAGONAL_KNOWN
-      write(t.gps, fix);
+      if (t.gps->wanted()) {
+        sm::NavSatFix_ fix;
+        fix.header(header(t.last_gps_ns, t.gps_frame));
+        fix.status().status(0);   // STATUS_FIX
+        fix.status().service(1);  // SERVICE_GPS
+        const LatLon ll = sensor ? ss.gps.position : run.model().georef.toLatLon({st.x_m, st.y_m});
+        fix.latitude(ll.lat_deg);
+        fix.longitude(ll.lon_deg);
+        fix.altitude(0.0);
+        const double var = sensor ? sp.gps->position_std_m * sp.gps->position_std_m : 0.0;
+        fix.position_covariance({var, 0, 0, 0, var, 0, 0, 0, 0});
+        fix.position_covariance_type(2);  // COVARIANCE_TYPE_DIAGONAL_KNOWN
+        write(t.gps, fix);
+      }
     }
-    if (t.heading_due.due(t_s)) {
+    if (t.heading_due.due(t_s) && t.heading->wanted()) {
       stdm::Float64_ h;
       h.data(radToDeg(sp.compass ? ss.compass_rad : st.psi_rad));
       write(t.heading, h);
     }
     if (sp.laser && ss.laser.stamp_ns != t.last_scan_ns && !ss.laser.ranges_mm.empty()) {
       t.last_scan_ns = ss.laser.stamp_ns;
-      sm::LaserScan_ scan = scanMessage(*sp.laser, ss.laser, t.prefix + "laser");
-      write(t.scan, scan);
+      if (t.scan->wanted()) {
+        fillScan(*sp.laser, ss.laser, t.laser_frame, t.scan_msg);
+        write(t.scan, t.scan_msg);
+      }
     }
     if (sp.sonar && ss.sonar_next_ns != t.last_sonar_ns && !ss.sonar_ping.bins.empty()) {
       t.last_sonar_ns = ss.sonar_next_ns;
-      sm::LaserScan_ sonar = sonarMessage(ss.sonar_ping, now, t.prefix + "sonar");
-      write(t.sonar, sonar);
+      if (t.sonar->wanted()) {
+        fillSonar(ss.sonar_ping, now, t.sonar_frame, t.sonar_msg);
+        write(t.sonar, t.sonar_msg);
+      }
     }
-    if (t.depth_due.due(t_s)) {
+    if (t.depth_due.due(t_s) && t.depth->wanted()) {
       sm::Range_ r;
-      r.header(header(now, t.prefix + "depth"));
+      r.header(header(now, t.depth_frame));
       r.radiation_type(0);  // ULTRASOUND
       r.field_of_view(static_cast<float>(degToRad(10.0)));
       const DepthSounderParams dp = sp.depth ? *sp.depth : DepthSounderParams{};
@@ -635,7 +675,7 @@ class Ros2Adapter final : public service::Adapter {
       r.range(static_cast<float>(sp.depth ? ss.depth_m : readDepth(dp, run.state().world, vesselPose(st))));
       write(t.depth, r);
     }
-    if (t.wind_due.due(t_s) && v < out.samples.size()) {
+    if (t.wind_due.due(t_s) && v < out.samples.size() && (t.wind->wanted() || t.current->wanted())) {
       const Sample& s = out.samples[v];
       // the air's and the water's velocity (toward), ENU, in the map frame
       const double wf = degToRad(s.wind_from_deg), ct = degToRad(s.current_toward_deg);
@@ -650,6 +690,40 @@ class Ros2Adapter final : public service::Adapter {
     }
   }
 
+  // odom, the odom -> base_link transform and the IMU, at the odom rate
+  void publishMotion(VesselTopics& t, const VesselState& st, SimTimeNs now, double t_s, tf2_msgs::msg::dds_::TFMessage_& tf) {
+    const bool odom = t.odom->wanted(), imu = t.imu->wanted(), tf_wanted = tf_->wanted();
+    if (!odom && !imu && !tf_wanted) {
+      t.imu_state.advance(st, t_s);  // the finite differences stay current for when a reader comes
+      return;
+    }
+    const Quat q = orientationEnuFlu(st.psi_rad, st.roll_rad, st.pitch_rad);
+    const Vec3 p = nedToEnu({st.x_m, st.y_m, -st.heave_m});
+    const Vec3 rates = frdToFlu({t.imu_state.rollRate(st, t_s), t.imu_state.pitchRate(st, t_s), st.nu_r.r});
+    if (odom) {
+      // velocity over ground in the body frame (FRD), then FLU
+      const double c = std::cos(st.psi_rad), s = std::sin(st.psi_rad);
+      const Vec3 v_body = frdToFlu({st.vn_mps * c + st.ve_mps * s, -st.vn_mps * s + st.ve_mps * c, 0.0});
+      nav_msgs::msg::dds_::Odometry_& m = t.odom_msg;
+      setHeader(m.header(), now, t.odom_frame);
+      if (m.child_frame_id() != t.base_frame) m.child_frame_id(t.base_frame);
+      m.pose().pose().position().x(p.x);
+      m.pose().pose().position().y(p.y);
+      m.pose().pose().position().z(p.z);
+      m.pose().pose().orientation(toMsg(q));
+      m.twist().twist().linear(toMsg(v_body));
+      m.twist().twist().angular(toMsg(rates));
+      write(t.odom, m);
+    }
+    if (tf_wanted) tf.transforms().push_back(transform(now, t.odom_frame, t.base_frame, p, q));
+    if (imu) {
+      t.imu_state.fill(st, q, rates, now, t_s, t.imu_frame, t.imu_msg);
+      write(t.imu, t.imu_msg);
+    } else {
+      t.imu_state.advance(st, t_s);
+    }
+  }
+
   void teardown() {
     up_ = false;
     notifier_.reset();
@@ -659,6 +733,7 @@ class Ros2Adapter final : public service::Adapter {
       participant_ = nullptr;
     }
     listeners_.clear();
+    outs_.clear();
   }
 
   Ros2Options opt_;
@@ -668,9 +743,11 @@ class Ros2Adapter final : public service::Adapter {
   Subscriber* subscriber_ = nullptr;
   std::map<std::string, Topic*> topics_;
   std::vector<std::unique_ptr<DataReaderListener>> listeners_;
-  DataWriter* clock_ = nullptr;
-  DataWriter* tf_ = nullptr;
-  DataWriter* tf_static_ = nullptr;
+  std::vector<std::unique_ptr<Out>> outs_;  // cleared only after the participant: its writers call them
+  Out* clock_ = nullptr;
+  Out* tf_ = nullptr;
+  Out* tf_static_ = nullptr;
+  tf2_msgs::msg::dds_::TFMessage_ tf_msg_;  // reused: its list keeps its memory
   std::vector<VesselTopics> vessels_;
   std::vector<VesselCommand> commands_;
   Inbox inbox_;

@@ -33,6 +33,14 @@ Quat orientationEnuFlu(double heading_rad, double roll_rad, double pitch_rad) {
   return quaternionFromRpy(roll_rad, -pitch_rad, yawFromHeading(heading_rad));
 }
 
+float rep117Range(std::uint32_t range_mm, bool no_return, double range_min_m) {
+  const double r_m = static_cast<double>(range_mm) / 1000.0;
+  if (no_return) return std::numeric_limits<float>::infinity();
+  if (!std::isfinite(r_m)) return std::numeric_limits<float>::quiet_NaN();
+  if (r_m < range_min_m) return -std::numeric_limits<float>::infinity();
+  return static_cast<float>(r_m);
+}
+
 LaserRanges laserRanges(const std::vector<std::uint32_t>& ranges_mm, const std::vector<bool>& no_return, double fov_rad,
                         double range_min_m) {
   LaserRanges out;
@@ -41,13 +49,7 @@ LaserRanges laserRanges(const std::vector<std::uint32_t>& ranges_mm, const std::
   out.angle_max_rad = static_cast<float>(fov_rad / 2.0);
   out.angle_increment_rad = n > 1 ? static_cast<float>(fov_rad / static_cast<double>(n - 1)) : 0.0f;
   out.ranges_m.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double r_m = static_cast<double>(ranges_mm[i]) / 1000.0;
-    if (i < no_return.size() && no_return[i]) out.ranges_m[i] = std::numeric_limits<float>::infinity();
-    else if (!std::isfinite(r_m)) out.ranges_m[i] = std::numeric_limits<float>::quiet_NaN();
-    else if (r_m < range_min_m) out.ranges_m[i] = -std::numeric_limits<float>::infinity();
-    else out.ranges_m[i] = static_cast<float>(r_m);
-  }
+  for (std::size_t i = 0; i < n; ++i) out.ranges_m[i] = rep117Range(ranges_mm[i], i < no_return.size() && no_return[i], range_min_m);
   return out;
 }
 

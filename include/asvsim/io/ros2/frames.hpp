@@ -62,6 +62,9 @@ struct LaserRanges {
   float angle_min_rad = 0.0f, angle_max_rad = 0.0f, angle_increment_rad = 0.0f;
   std::vector<float> ranges_m;
 };
+/// One beam's range under REP-117 (as LaserRanges): +Inf for no return, -Inf
+/// below range_min_m, NaN for a non-finite reading, else the range [m].
+float rep117Range(std::uint32_t range_mm, bool no_return, double range_min_m);
 /// Converts a scan of n beams over fov_rad (beam 0 on the right, asvsim's
 /// a_0 = -fov/2): ranges_mm[i] and no_return[i] (true: nothing hit) per beam.
 LaserRanges laserRanges(const std::vector<std::uint32_t>& ranges_mm, const std::vector<bool>& no_return, double fov_rad,
