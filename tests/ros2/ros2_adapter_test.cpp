@@ -30,6 +30,8 @@
 
 #include "asvsim/adapters/ros2/participant.hpp"
 #include "asvsim/core/units.hpp"
+#include <nlohmann/json.hpp>
+
 #include "support/process_support.hpp"
 
 namespace asvsim::ros2 {
@@ -250,6 +252,32 @@ double speedAfterSteps(DataWriter* step, DataReader* odom, int seconds, std::int
   return o.twist().twist().linear().x();
 }
 
+// the latest odom sample until one stamped t_ns arrives (within timeout_s)
+bool odomAt(DataReader* odom, nav_msgs::msg::dds_::Odometry_& o, std::int64_t t_ns, double timeout_s) {
+  const auto until = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (Clock::now() < until)
+    if (latest(odom, o, 0.1) && o.header().stamp().sec() * 1'000'000'000LL + o.header().stamp().nanosec() == t_ns) return true;
+  return false;
+}
+
+// `seconds` simulated seconds in steps of 10 periods (0.5 s), each after a cmd_vel
+// `tw`, as a ROS 2 node repeats it (the adapter stops a vessel whose cmd_vel is
+// older than 1 s): the forward speed at the end; `t_s` the run's time before and after
+double speedUnderCmdVel(DataWriter* step, DataWriter* cmd_vel, geometry_msgs::msg::dds_::Twist_ tw, DataReader* odom,
+                        int seconds, std::int32_t& t_s) {
+  nav_msgs::msg::dds_::Odometry_ o;
+  for (int i = 1; i <= 2 * seconds; ++i) {
+    cmd_vel->write(&tw);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the cmd_vel before the step
+    std_msgs::msg::dds_::UInt32_ n;
+    n.data(10);
+    step->write(&n);
+    if (!odomAt(odom, o, t_s * 1'000'000'000LL + i * 500'000'000LL, 10.0)) return std::numeric_limits<double>::quiet_NaN();
+  }
+  t_s += seconds;
+  return o.twist().twist().linear().x();
+}
+
 TEST(Ros2Adapter, CmdVelAndThrustMoveTheVesselAndABadCommandIsAnEvent) {
   const int domain = testDomain();
   auto served = serve(scenarioYaml(0.0, "{mode: direct}"), domain, {"--ros-step"});
@@ -289,13 +317,55 @@ TEST(Ros2Adapter, CmdVelAndThrustMoveTheVesselAndABadCommandIsAnEvent) {
   const double u_thrust = speedAfterSteps(step, odom, 10, t_s);
   EXPECT_GT(u_thrust, 0.3);
 
-  // cmd_vel 0.5 m/s straight on: the speed autopilot slows it towards 0.5 m/s
+  // cmd_vel 0.5 m/s straight on, repeated: the speed autopilot slows it towards 0.5 m/s
   geometry_msgs::msg::dds_::Twist_ tw;
   tw.linear().x(0.5);
-  ASSERT_TRUE(cmd_vel->write(&tw));
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  const double u_cmd = speedAfterSteps(step, odom, 30, t_s);
+  const double u_cmd = speedUnderCmdVel(step, cmd_vel, tw, odom, 30, t_s);
   EXPECT_NEAR(u_cmd, 0.5, 0.1) << "after thrust " << u_thrust;
+}
+
+TEST(Ros2Adapter, ACmdVelThatStopsArrivingStopsTheVesselAfterOneSecond) {
+  const int domain = testDomain();
+  auto served = serve(scenarioYaml(0.0, "{mode: direct}"), domain, {"--ros-step"});
+  Node node(domain);
+  ASSERT_TRUE(node.ok());
+  DataReader* odom = node.reader<nav_msgs::msg::dds_::Odometry_PubSubType>("/odom", QosKind::kSensorData);
+  DataReader* events = node.reader<std_msgs::msg::dds_::String_PubSubType>("/events", QosKind::kDefault);
+  DataWriter* step = node.writer<std_msgs::msg::dds_::UInt32_PubSubType>("/asvsim/step", QosKind::kDefault);
+  DataWriter* cmd_vel = node.writer<geometry_msgs::msg::dds_::Twist_PubSubType>("/cmd_vel", QosKind::kDefault);
+  ASSERT_TRUE(odom && events && step && cmd_vel);
+  for (DataWriter* w : {step, cmd_vel}) ASSERT_TRUE(matched(w, 30.0)) << test::slurp(served->log);
+  for (DataReader* r : {odom, events}) ASSERT_TRUE(matched(r, 30.0));
+
+  // 1 m/s, repeated every 0.5 s for 20 s: under way, no timeout
+  geometry_msgs::msg::dds_::Twist_ tw;
+  tw.linear().x(1.0);
+  std::int32_t t_s = 0;
+  const double u_driven = speedUnderCmdVel(step, cmd_vel, tw, odom, 20, t_s);
+  EXPECT_GT(u_driven, 0.7);
+  std_msgs::msg::dds_::String_ e;
+  EXPECT_FALSE(latest(events, e, 0.3)) << "no event while cmd_vel comes: " << e.data();
+
+  // then none: 1 s later the set-point is 0 and an event says so
+  std_msgs::msg::dds_::UInt32_ n;
+  n.data(30);  // 1.5 s
+  ASSERT_TRUE(step->write(&n));
+  ASSERT_TRUE(latest(events, e, 10.0)) << test::slurp(served->log);
+  EXPECT_NE(e.data().find("cmd_vel_timeout"), std::string::npos) << e.data();
+  const nlohmann::json j = nlohmann::json::parse(e.data());
+  // the last cmd_vel came at 19.5 s; the timeout is the first period more than 1 s later
+  EXPECT_NEAR(j["t_s"].get<double>(), 19.5 + 1.05, 1e-6) << e.data();
+  // the motors stop: it slows down and keeps slowing (nothing drives it any more)
+  nav_msgs::msg::dds_::Odometry_ o;
+  ASSERT_TRUE(odomAt(odom, o, 21'500'000'000LL, 10.0));
+  const double u_1 = o.twist().twist().linear().x();
+  n.data(200);  // 10 s more
+  ASSERT_TRUE(step->write(&n));
+  ASSERT_TRUE(odomAt(odom, o, 31'500'000'000LL, 20.0));
+  const double u_2 = o.twist().twist().linear().x();
+  EXPECT_LT(u_1, u_driven);
+  EXPECT_LT(u_2, u_1 - 0.1) << "coasting down from " << u_driven;
+  EXPECT_GE(u_2, -1e-3) << "zero speed: it does not go astern";
 }
 
 TEST(Ros2Adapter, AGoalPoseIsAMoveToMissionAndAGoalInAnUnknownFrameIsRefused) {

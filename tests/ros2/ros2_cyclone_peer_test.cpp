@@ -238,6 +238,126 @@ TEST(Ros2CyclonePeer, CmdVelFromThePeerDrivesTheAutopilot) {
   EXPECT_EQ(r.peer.summary("writer", kCmdVelTopic)["matched"], 1);
 }
 
+TEST(Ros2CyclonePeer, TwoVesselsHaveANamespaceEachAndACommandMovesOnlyItsVessel) {
+  // vessel 0 at rest heading north 0.001 deg north and east of the origin
+  // (ENU 80.7 m, 111.1 m; yaw +90 deg), vessel 1 at rest heading east 50 m
+  // south and 20 m east of the origin (ENU 20 m, -50 m; yaw 0); rpm commands
+  // to /asv/vessel0 only
+  const fs::path dir = freshTestDir("ros2_peer", "two_vessels");
+  const int domain = ownDomainId();
+  const fs::path scenario = dir / "scenario.yaml";
+  std::ofstream(scenario) << "name: ros2-two\nduration_s: 600\nphysics_step_s: 0.01\ncontrol_period_s: 0.05\n"
+                             "origin: {lat_deg: 43.55, lon_deg: 10.28}\nworld: {map: none}\n"
+                             "vessels:\n"
+                             "  - name: a\n"
+                             "    initial: {lat_deg: 43.551, lon_deg: 10.281, heading_deg: 0, speed_mps: 0}\n"
+                             "    control: {mode: direct, nL_rpm: 0, nR_rpm: 0, rudder_deg: 0}\n"
+                             "  - name: b\n"
+                             "    initial: {x_m: -50, y_m: 20, heading_deg: 90, speed_mps: 0}\n"
+                             "    control: {mode: direct, nL_rpm: 0, nR_rpm: 0, rudder_deg: 0}\n"
+                             "environment:\n"
+                             "  current: {mode: manual, speed_kn: 0, toward_deg: 0}\n"
+                             "  wind: {mode: manual, speed_kn: 0, from_deg: 0}\n"
+                             "  waves: {mode: from_wind}\n";
+  const std::string odom0 = "rt/asv/vessel0/odom", odom1 = "rt/asv/vessel1/odom";
+  TracedProgram serve(dir, "serve",
+                      serveRos2Argv(scenario, dir, domain,
+                                    {"--ros-namespace", kNs, "--clock", "realtime", "--duration", "8", "--quiet"}),
+                      false);
+  TracedProgram peer(dir, "peer",
+                     peerArgv(domain, 9.0,
+                              {"--reliable", "--rate", "20", "--pub", "rt/asv/vessel0/thrusters/left/rpm", ros2type::kFloat64,
+                               "800", "--pub", "rt/asv/vessel0/thrusters/right/rpm", ros2type::kFloat64, "800",
+                               "--best-effort", "--sub", odom0, ros2type::kOdometry, "--sub", odom1, ros2type::kOdometry}),
+                     false);
+  ASSERT_TRUE(peer.process().waitExit(20.0));
+  ASSERT_TRUE(serve.process().waitExit(30.0));
+  EXPECT_EQ(serve.process().exitCode(), 0) << serve.err();
+  const PeerOutput out = parsePeerOutput(peer.out());
+  EXPECT_EQ(out.summary("writer", "rt/asv/vessel0/thrusters/left/rpm")["matched"], 1) << serve.err() << peer.err();
+
+  // each namespace's odom has its vessel's frames and values
+  const auto a = out.on(odom0), b = out.on(odom1);
+  ASSERT_GE(a.size(), 10u) << serve.err() << peer.err();
+  ASSERT_GE(b.size(), 10u);
+  EXPECT_EQ(a.front()["data"]["header"]["frame_id"], "asv/vessel0/odom");
+  EXPECT_EQ(a.front()["data"]["child_frame_id"], "asv/vessel0/base_link");
+  EXPECT_EQ(b.front()["data"]["header"]["frame_id"], "asv/vessel1/odom");
+  EXPECT_EQ(b.front()["data"]["child_frame_id"], "asv/vessel1/base_link");
+  const auto& a0 = a.front()["data"]["pose"]["pose"];
+  EXPECT_NEAR(jsonNumber(a0["position"]["x"]), 80.7, 1.0);
+  EXPECT_NEAR(jsonNumber(a0["position"]["y"]), 111.1, 1.0);
+  EXPECT_NEAR(yawOf(a0["orientation"]) * 180.0 / kPi, 90.0, 0.5);
+  // vessel 1 is not commanded: it stays where it is, at rest, heading east (yaw 0)
+  for (const auto& o : b) {
+    const auto& d = o["data"];
+    EXPECT_NEAR(jsonNumber(d["pose"]["pose"]["position"]["x"]), 20.0, 0.05);
+    EXPECT_NEAR(jsonNumber(d["pose"]["pose"]["position"]["y"]), -50.0, 0.05);
+    EXPECT_NEAR(yawOf(d["pose"]["pose"]["orientation"]) * 180.0 / kPi, 0.0, 0.5);
+    EXPECT_NEAR(jsonNumber(d["twist"]["twist"]["linear"]["x"]), 0.0, 0.01);
+  }
+  // vessel 0 is: ahead, north (ENU +y)
+  expectMovedAhead(out, odom0);
+  EXPECT_GT(jsonNumber(a.back()["data"]["pose"]["pose"]["position"]["y"]), jsonNumber(a0["position"]["y"]) + 0.5);
+}
+
+TEST(Ros2CyclonePeer, ACmdVelThatStopsArrivingStopsTheMotorsAfterOneSecond) {
+  // the peer sends 60 cmd_vel of 1 m/s at 20 Hz (3 s) and then none; the run goes on to 10 s
+  const std::string vessel =
+      "  initial: {x_m: 0, y_m: 0, heading_deg: 0, speed_mps: 0}\n"
+      "  control: {mode: direct, nL_rpm: 0, nR_rpm: 0, rudder_deg: 0}\n";
+  const fs::path dir = freshTestDir("ros2_peer", "cmd_vel_timeout");
+  const int domain = ownDomainId();
+  const fs::path scenario = writeScenario(dir, vessel);
+  TracedProgram serve(dir, "serve",
+                      serveRos2Argv(scenario, dir, domain,
+                                    {"--ros-namespace", kNs, "--clock", "realtime", "--duration", "10", "--quiet"}),
+                      false);
+  TracedProgram peer(dir, "peer",
+                     peerArgv(domain, 11.0,
+                              {"--reliable", "--rate", "20", "--count", "60", "--pub", kCmdVelTopic, ros2type::kTwist,
+                               "1,0,0,0,0,0", "--sub", "rt/asv/events", "std_msgs::msg::dds_::String_", "--best-effort",
+                               "--sub", kOdomTopic, ros2type::kOdometry}),
+                     false);
+  ASSERT_TRUE(peer.process().waitExit(25.0));
+  ASSERT_TRUE(serve.process().waitExit(30.0));
+  EXPECT_EQ(serve.process().exitCode(), 0) << serve.err();
+  const PeerOutput out = parsePeerOutput(peer.out());
+  EXPECT_EQ(out.summary("writer", kCmdVelTopic)["written"], 60) << serve.err() << peer.err();
+
+  // one cmd_vel_timeout event, about 1 s after the peer's last cmd_vel
+  double t_timeout = -1.0;
+  for (const auto& e : out.on("rt/asv/events")) {
+    const nlohmann::json j = nlohmann::json::parse(e["data"]["data"].get<std::string>());
+    if (j["kind"] == "cmd_vel_timeout") {
+      EXPECT_LT(t_timeout, 0.0) << "a second timeout: " << j.dump();
+      t_timeout = j["t_s"].get<double>();
+    }
+  }
+  ASSERT_GT(t_timeout, 3.0) << "no cmd_vel_timeout event\n" << serve.err() << peer.err();
+  ASSERT_LT(t_timeout, 9.0);
+
+  // the time series: the autopilot drove the propellers while cmd_vel came, they
+  // are stopped from the timeout on (zero speed set-point), and the vessel coasts
+  const auto rows = readTimeseriesByMs(dir / "run" / "timeseries.csv");
+  ASSERT_FALSE(rows.empty());
+  double rpm_driven = 0.0, u_at_timeout = -1.0, u_end = -1.0;
+  for (const auto& [ms, row] : rows) {
+    const double t = static_cast<double>(ms) / 1000.0;
+    if (t < t_timeout - 1.2) rpm_driven = std::max(rpm_driven, row.at("nl_rpm"));
+    if (t > t_timeout + 0.2) {
+      EXPECT_EQ(row.at("nl_rpm"), 0.0) << "t " << t;
+      EXPECT_EQ(row.at("nr_rpm"), 0.0) << "t " << t;
+    }
+    if (u_at_timeout < 0.0 && t >= t_timeout) u_at_timeout = row.at("u_mps");
+    u_end = row.at("u_mps");
+  }
+  EXPECT_GT(rpm_driven, 100.0) << "cmd_vel drove the propellers";
+  EXPECT_GT(u_at_timeout, 0.3);
+  EXPECT_LT(u_end, u_at_timeout) << "coasting down";
+  EXPECT_GE(u_end, 0.0);
+}
+
 TEST(Ros2CyclonePeer, AReliableReaderGetsNothingFromTheBestEffortLaser) {
   const std::string vessel = "  initial: {x_m: 0, y_m: 0, heading_deg: 0, speed_mps: 0}\n";
   const PeerRun r = runBoth("qos_reader", vessel,

@@ -402,7 +402,8 @@ class Ros2Adapter final : public service::Adapter {
     c.cmd_vel_timed_out = true;
     c.setpoint.speed_mps = 0.0;
     c.yaw_rate_radps = 0.0;
-    const std::string detail = "no cmd_vel for " + service::specNumber(t_s - c.cmd_vel_t_s) + " s: speed set-point 0, heading held";
+    const std::string detail = "no cmd_vel since t = " + service::specNumber(c.cmd_vel_t_s) +
+                               " s (timeout 1 s): speed set-point 0, heading held";
     host_->event("cmd_vel_timeout", v, "ros2: " + detail);
     publishEvent(v, nlohmann::json{{"t_s", t_s}, {"kind", "cmd_vel_timeout"}, {"detail", detail}}.dump());
   }
