@@ -358,6 +358,76 @@ TEST(Ros2CyclonePeer, ACmdVelThatStopsArrivingStopsTheMotorsAfterOneSecond) {
   EXPECT_GE(u_end, 0.0);
 }
 
+TEST(Ros2CyclonePeer, TheMissionIsLatchedAndAGoalFromThePeerReplacesIt) {
+  // the scenario's navigation: 100 m north, then 50 m east of that (a minute's
+  // run away: no leg ends during the test)
+  const std::string vessel =
+      "  initial: {x_m: 0, y_m: 0, heading_deg: 0, speed_mps: 0}\n"
+      "  control:\n"
+      "    mode: navigation\n"
+      "    mission:\n"
+      "      - {mode: waypoint, flag: new_wp, wp2: {x_m: 100, y_m: 0}}\n"
+      "      - {mode: waypoint, flag: add_wp, wp2: {x_m: 100, y_m: 50}}\n";
+  const fs::path dir = freshTestDir("ros2_peer", "mission");
+  const int domain = ownDomainId();
+  const fs::path scenario = writeScenario(dir, vessel);
+  TracedProgram serve(dir, "serve",
+                      serveRos2Argv(scenario, dir, domain,
+                                    {"--ros-namespace", kNs, "--clock", "realtime", "--duration", "14", "--quiet"}),
+                      false);
+  const std::vector<std::string> latched = {"--reliable", "--transient-local", "--depth", "1", "--sub", "rt/asv/mission",
+                                            ros2type::kPath, "--sub", "rt/asv/mission/status", ros2type::kString};
+  // a reader that joins after the start gets the scenario's mission (transient local)
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  std::vector<std::string> first_args = latched;
+  first_args.insert(first_args.end(), {"--until-each", "1"});
+  TracedProgram first(dir, "peer_first", peerArgv(domain, 8.0, first_args), false);
+  ASSERT_TRUE(first.process().waitExit(15.0));
+  const PeerOutput a = parsePeerOutput(first.out());
+  const auto paths = a.on("rt/asv/mission");
+  ASSERT_EQ(paths.size(), 1u) << serve.err() << first.err();
+  const auto& poses = paths[0]["data"]["poses"];
+  EXPECT_EQ(paths[0]["data"]["header"]["frame_id"], "map");
+  ASSERT_EQ(poses.size(), 2u) << paths[0].dump();
+  // NED (north, east) to ENU (east, north)
+  EXPECT_NEAR(jsonNumber(poses[0]["pose"]["position"]["x"]), 0.0, 1e-9);
+  EXPECT_NEAR(jsonNumber(poses[0]["pose"]["position"]["y"]), 100.0, 1e-9);
+  EXPECT_NEAR(jsonNumber(poses[1]["pose"]["position"]["x"]), 50.0, 1e-9);
+  EXPECT_NEAR(jsonNumber(poses[1]["pose"]["position"]["y"]), 100.0, 1e-9);
+  const auto statuses = a.on("rt/asv/mission/status");
+  ASSERT_EQ(statuses.size(), 1u);
+  const nlohmann::json st = nlohmann::json::parse(statuses[0]["data"]["data"].get<std::string>());
+  EXPECT_EQ(st["type"], "mission");
+  EXPECT_EQ(st["source"], "navigation");
+  ASSERT_EQ(st["legs"].size(), 2u) << st.dump();
+  EXPECT_EQ(st["legs"][0]["status"], "active");
+  EXPECT_EQ(st["legs"][1]["status"], "pending");
+
+  // a goal 40 m north and 30 m east (ENU 30, 40) from a ROS 2 node: the adapter's
+  // navigation takes the vessel, and the mission is that goal
+  std::vector<std::string> second_args = {"--reliable", "--count", "1", "--pub", "rt/asv/goal_pose", ros2type::kPoseStamped,
+                                          "30,40"};
+  second_args.insert(second_args.end(), latched.begin(), latched.end());
+  TracedProgram second(dir, "peer_goal", peerArgv(domain, 6.0, second_args), false);
+  ASSERT_TRUE(second.process().waitExit(15.0));
+  ASSERT_TRUE(serve.process().waitExit(30.0));
+  EXPECT_EQ(serve.process().exitCode(), 0) << serve.err();
+  const PeerOutput b = parsePeerOutput(second.out());
+  EXPECT_EQ(b.summary("writer", "rt/asv/goal_pose")["written"], 1) << serve.err() << second.err();
+  const auto goal_paths = b.on("rt/asv/mission");
+  ASSERT_FALSE(goal_paths.empty()) << serve.err() << second.err();
+  const auto& goal = goal_paths.back()["data"]["poses"];
+  ASSERT_EQ(goal.size(), 1u) << goal_paths.back().dump();
+  EXPECT_NEAR(jsonNumber(goal[0]["pose"]["position"]["x"]), 30.0, 1e-9);
+  EXPECT_NEAR(jsonNumber(goal[0]["pose"]["position"]["y"]), 40.0, 1e-9);
+  const auto goal_status = b.on("rt/asv/mission/status");
+  ASSERT_FALSE(goal_status.empty());
+  const nlohmann::json gs = nlohmann::json::parse(goal_status.back()["data"]["data"].get<std::string>());
+  ASSERT_EQ(gs["legs"].size(), 1u) << gs.dump();
+  EXPECT_NEAR(gs["legs"][0]["wp2"]["x_m"].get<double>(), 40.0, 1e-9) << "north";
+  EXPECT_NEAR(gs["legs"][0]["wp2"]["y_m"].get<double>(), 30.0, 1e-9) << "east";
+}
+
 TEST(Ros2CyclonePeer, AReliableReaderGetsNothingFromTheBestEffortLaser) {
   const std::string vessel = "  initial: {x_m: 0, y_m: 0, heading_deg: 0, speed_mps: 0}\n";
   const PeerRun r = runBoth("qos_reader", vessel,

@@ -55,6 +55,9 @@ inline const char* kFloat64 = "std_msgs::msg::dds_::Float64_";
 inline const char* kUInt32 = "std_msgs::msg::dds_::UInt32_";
 inline const char* kTwist = "geometry_msgs::msg::dds_::Twist_";
 inline const char* kTf = "tf2_msgs::msg::dds_::TFMessage_";
+inline const char* kPath = "nav_msgs::msg::dds_::Path_";
+inline const char* kPoseStamped = "geometry_msgs::msg::dds_::PoseStamped_";
+inline const char* kString = "std_msgs::msg::dds_::String_";
 }  // namespace ros2type
 
 /// A program run with its stdout and stderr in files of `dir` (NAME.out,

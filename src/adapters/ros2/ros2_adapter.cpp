@@ -35,6 +35,7 @@
 
 #include "asvsim/adapters/ros2/participant.hpp"
 #include "asvsim/core/units.hpp"
+#include "asvsim/io/protocol/codec.hpp"
 #include "asvsim/io/ros2/frames.hpp"
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/sensors/nav_sensors.hpp"
@@ -123,6 +124,7 @@ struct VesselCommand {
   bool cmd_vel_timed_out = false;    // it is older than kCmdVelTimeoutS: held at zero speed
   AutopilotState autopilot;
   std::unique_ptr<NavigationController> navigation;  // kNavigation
+  std::uint64_t navigations = 0;     // goals and paths accepted (each a new navigation)
 };
 
 struct VesselTopics {
@@ -140,6 +142,12 @@ struct VesselTopics {
   Out* wind = nullptr;
   Out* current = nullptr;
   Out* events = nullptr;
+  Out* mission = nullptr;         // nav_msgs/Path of the mission's goals
+  Out* mission_status = nullptr;  // the native protocol's mission message
+  // the mission last published: whose (navigation, its epoch) and its revision
+  bool mission_sent = false;
+  const NavigationController* mission_nav = nullptr;
+  std::uint64_t mission_epoch = 0, mission_rev = 0;
   // messages reused from sample to sample (their strings and arrays keep their memory)
   nav_msgs::msg::dds_::Odometry_ odom_msg;
   sensor_msgs::msg::dds_::Imu_ imu_msg;
@@ -213,9 +221,13 @@ class Ros2Adapter final : public service::Adapter {
       t.wind = writer<gm::Vector3Stamped_PubSubType>(rosName(t.ns, "wind"), QosKind::kDefault);
       t.current = writer<gm::Vector3Stamped_PubSubType>(rosName(t.ns, "current"), QosKind::kDefault);
       t.events = writer<stdm::String_PubSubType>(rosName(t.ns, "events"), QosKind::kDefault);
+      // latched (transient local, keep last 1), as tf_static: a reader that joins later gets the mission
+      t.mission = writer<nav_msgs::msg::dds_::Path_PubSubType>(rosName(t.ns, "mission"), QosKind::kTfStatic);
+      t.mission_status = writer<stdm::String_PubSubType>(rosName(t.ns, "mission/status"), QosKind::kTfStatic);
       subscribeCommands(v, t.ns, vrx);
     }
     publishStatic(run);
+    for (std::size_t v = 0; v < n; ++v) publishMission(run, v, run.state().t_ns);
     notifier_ = std::make_unique<QSocketNotifier>(inbox_.fd(), QSocketNotifier::Read);
     QObject::connect(notifier_.get(), &QSocketNotifier::activated, notifier_.get(), [this] {
       handleInbox();
@@ -242,6 +254,7 @@ class Ros2Adapter final : public service::Adapter {
     for (std::size_t v = 0; v < vessels_.size(); ++v) publishVessel(run, out, v, tf_msg_);
     if (!tf_msg_.transforms().empty()) write(tf_, tf_msg_);
     for (const SimEvent& e : out.events) publishEvent(e.vessel, eventJson(e));
+    for (std::size_t v = 0; v < vessels_.size(); ++v) publishMission(run, v, out.t_ns);
   }
 
   std::vector<service::AdapterCommand> pollCommands() override {
@@ -278,6 +291,7 @@ class Ros2Adapter final : public service::Adapter {
   void afterReset() override {
     for (VesselCommand& c : commands_) c.cmd_vel_t_s = 0.0;
     for (VesselTopics& t : vessels_) {
+      t.mission_sent = false;  // the scenario's navigation starts over
       t.odom_due.next_s = t.heading_due.next_s = t.depth_due.next_s = t.wind_due.next_s = 0.0;
       t.last_scan_ns = t.last_gps_ns = t.last_sonar_ns = -1;
       t.imu_state.restart();
@@ -574,6 +588,7 @@ class Ros2Adapter final : public service::Adapter {
           for (const MoveTo& m : moves) nav->send(m);
           c.navigation = std::move(nav);
           c.mode = VesselCommand::Mode::kNavigation;
+          ++c.navigations;
         } catch (const std::invalid_argument& e) {
           refuse(v, std::string(in.kind == K::kGoal ? "goal_pose: " : "plan: ") + e.what());
         }
@@ -594,6 +609,51 @@ class Ros2Adapter final : public service::Adapter {
     stdm::String_ s;
     s.data(text);
     write(vessels_[v].events, s);
+  }
+
+  // the navigation that executes vessel v's mission: the adapter's own (goal_pose,
+  // plan), or the scenario's while ROS 2 does not command the vessel; none while
+  // ROS 2 commands it directly or by cmd_vel
+  const NavigationController* navigationOf(const ScenarioRun& run, std::size_t v) const {
+    const VesselCommand& c = commands_[v];
+    if (c.mode == VesselCommand::Mode::kNavigation) return c.navigation.get();
+    if (c.mode != VesselCommand::Mode::kNone) return nullptr;
+    return dynamic_cast<const NavigationController*>(run.controller(v));
+  }
+
+  // `mission` (its goals as a Path in the map frame) and `mission/status` (the native
+  // protocol's mission message), whenever the mission changes; latched, so always written
+  void publishMission(const ScenarioRun& run, std::size_t v, SimTimeNs now) {
+    VesselTopics& t = vessels_[v];
+    const NavigationController* nav = navigationOf(run, v);
+    const std::uint64_t epoch = commands_[v].navigations, rev = nav ? nav->missionRevision() : 0;
+    if (t.mission_sent && t.mission_nav == nav && t.mission_epoch == epoch && t.mission_rev == rev) return;
+    t.mission_sent = true;
+    t.mission_nav = nav;
+    t.mission_epoch = epoch;
+    t.mission_rev = rev;
+    protocol::MissionReport report;
+    report.vessel = v;
+    report.t_s = run.timeSeconds();
+    if (nav) report = protocol::missionReport(v, run.timeSeconds(), *nav);
+    nav_msgs::msg::dds_::Path_ path;
+    path.header(header(now, "map"));
+    const auto pose = [&](const PointNed& p) {
+      gm::PoseStamped_ ps;
+      ps.header(header(now, "map"));
+      ps.pose().position().x(p.y_m);  // NED to ENU: east
+      ps.pose().position().y(p.x_m);  // north
+      ps.pose().orientation().w(1.0);
+      path.poses().push_back(ps);
+    };
+    for (const MissionLeg& leg : report.legs) {
+      if (leg.mode == MoveToMode::kFollowLine) pose(leg.wp1);
+      pose(leg.wp2);
+    }
+    write(t.mission, path, true);
+    stdm::String_ status;
+    status.data(protocol::encodeMission(report));
+    write(t.mission_status, status, true);
   }
 
   void publishStatic(const ScenarioRun& run) {

@@ -74,6 +74,15 @@ json poseStampedJson(const void* p) {
   const auto* m = static_cast<const geometry_msgs_msg_dds__PoseStamped_*>(p);
   return {{"header", header(m->header)}, {"pose", pose(m->pose)}};
 }
+json pathJson(const void* p) {
+  const auto* m = static_cast<const nav_msgs_msg_dds__Path_*>(p);
+  json poses = json::array();
+  for (std::uint32_t i = 0; i < m->poses._length; ++i) {
+    const auto& ps = m->poses._buffer[i];
+    poses.push_back({{"header", header(ps.header)}, {"pose", pose(ps.pose)}});
+  }
+  return {{"header", header(m->header)}, {"poses", poses}};
+}
 json odometryJson(const void* p) {
   const auto* m = static_cast<const nav_msgs_msg_dds__Odometry_*>(p);
   return {{"header", header(m->header)},
@@ -181,6 +190,7 @@ const PeerType kTypes[] = {
     {"geometry_msgs::msg::dds_::PoseStamped_", &geometry_msgs_msg_dds__PoseStamped__desc, poseStampedJson,
      poseStampedFrom, "X,Y (map frame, ENU metres)"},
     {"nav_msgs::msg::dds_::Odometry_", &nav_msgs_msg_dds__Odometry__desc, odometryJson, nullptr, ""},
+    {"nav_msgs::msg::dds_::Path_", &nav_msgs_msg_dds__Path__desc, pathJson, nullptr, ""},
     {"sensor_msgs::msg::dds_::NavSatFix_", &sensor_msgs_msg_dds__NavSatFix__desc, navSatFixJson, nullptr, ""},
     {"sensor_msgs::msg::dds_::Imu_", &sensor_msgs_msg_dds__Imu__desc, imuJson, nullptr, ""},
     {"sensor_msgs::msg::dds_::LaserScan_", &sensor_msgs_msg_dds__LaserScan__desc, laserScanJson, nullptr, ""},
