@@ -76,6 +76,10 @@ class Node {
     return subscriber_->create_datareader(topic<PubSub>(ros_name), readerQos(kind));
   }
   template <typename PubSub>
+  DataReader* reader(const std::string& ros_name, const DataReaderQos& qos) {
+    return subscriber_->create_datareader(topic<PubSub>(ros_name), qos);
+  }
+  template <typename PubSub>
   DataWriter* writer(const std::string& ros_name, QosKind kind) {
     return publisher_->create_datawriter(topic<PubSub>(ros_name), writerQos(kind));
   }
@@ -425,6 +429,101 @@ TEST(Ros2Adapter, TheScenarioKeyStartsItWithItsNamespaceAndStepMode) {
   EXPECT_EQ(o.child_frame_id(), "fleet/one/base_link");
 }
 
+// the IMU's samples of `periods` control periods of a run at rest (step mode, the
+// ros2 keys `imu_keys`), read by a reader that keeps them all
+std::vector<sensor_msgs::msg::dds_::Imu_> imuSamplesAtRest(const std::string& imu_keys, std::uint32_t periods) {
+  const int domain = testDomain();
+  const std::string yaml = scenarioYaml(0.0, "{mode: direct}") + "ros2: {enabled: true, domain_id: " +
+                           std::to_string(domain) + ", step: true, " + imu_keys + "}\n";
+  auto served = serve(yaml, -1, {});
+  Node node(domain);
+  std::vector<sensor_msgs::msg::dds_::Imu_> out;
+  if (!node.ok()) return out;
+  DataReaderQos qos = readerQos(QosKind::kSensorData);
+  qos.history().kind = KEEP_ALL_HISTORY_QOS;
+  qos.resource_limits().max_samples = 100000;
+  DataReader* imu = node.reader<sensor_msgs::msg::dds_::Imu_PubSubType>("/imu/data", qos);
+  DataWriter* step = node.writer<std_msgs::msg::dds_::UInt32_PubSubType>("/asvsim/step", QosKind::kDefault);
+  if (!imu || !step || !matched(step, 30.0) || !matched(imu, 30.0)) return out;
+  // in chunks, each read before the next: best effort on the loopback keeps up with 20 samples
+  for (std::uint32_t done = 0; done < periods; done += 20) {
+    std_msgs::msg::dds_::UInt32_ n;
+    n.data(20);
+    step->write(&n);
+    const auto until = Clock::now() + std::chrono::seconds(10);
+    std::int32_t last_sec = -1;
+    while (Clock::now() < until && last_sec < static_cast<std::int32_t>((done + 20) / 20)) {
+      sensor_msgs::msg::dds_::Imu_ m;
+      SampleInfo info;
+      while (imu->take_next_sample(&m, &info) == ReturnCode_t::RETCODE_OK)
+        if (info.valid_data) {
+          out.push_back(m);
+          if (m.header().stamp().nanosec() == 0) last_sec = m.header().stamp().sec();
+        }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  return out;
+}
+
+struct Moments {
+  double mean = 0.0, std = 0.0;
+};
+Moments moments(const std::vector<double>& x) {
+  Moments m;
+  for (double v : x) m.mean += v;
+  m.mean /= static_cast<double>(x.size());
+  for (double v : x) m.std += (v - m.mean) * (v - m.mean);
+  m.std = std::sqrt(m.std / static_cast<double>(x.size() - 1));
+  return m;
+}
+
+TEST(Ros2Adapter, TheImusNoiseHasTheScenariosStandardDeviationsAndCovariances) {
+  // at rest on calm water: the true rates are 0 and the specific force is +9.81 m/s^2 up
+  const std::vector<sensor_msgs::msg::dds_::Imu_> s =
+      imuSamplesAtRest("imu_gyro_std_dps: 0.5, imu_accel_std_mps2: 0.2, imu_orientation_std_deg: 1.0", 400);
+  ASSERT_GE(s.size(), 300u) << "of 400";
+  std::vector<double> wz, wx, az, ax, yaw;
+  for (const auto& m : s) {
+    wx.push_back(m.angular_velocity().x());
+    wz.push_back(m.angular_velocity().z());
+    ax.push_back(m.linear_acceleration().x());
+    az.push_back(m.linear_acceleration().z());
+    const auto& q = m.orientation();
+    yaw.push_back(std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z())));
+  }
+  const double n = static_cast<double>(s.size());
+  // sample standard deviations within 15 % (their own spread is 1/sqrt(2n): 4 % at n = 300),
+  // means within 4 standard errors of the truth
+  const auto expect = [n](const std::vector<double>& x, double truth, double std, const char* what) {
+    const Moments m = moments(x);
+    EXPECT_NEAR(m.std, std, 0.15 * std) << what;
+    EXPECT_NEAR(m.mean, truth, 4.0 * std / std::sqrt(n)) << what;
+  };
+  expect(wx, 0.0, degToRad(0.5), "roll rate");
+  expect(wz, 0.0, degToRad(0.5), "yaw rate");
+  expect(ax, 0.0, 0.2, "forward acceleration");
+  expect(az, 9.81, 0.2, "up: the specific force at rest");
+  expect(yaw, degToRad(90.0), degToRad(1.0), "yaw: heading north");
+  // the covariances: the variances on the diagonal
+  const auto& m = s.front();
+  EXPECT_NEAR(m.angular_velocity_covariance()[0], std::pow(degToRad(0.5), 2), 1e-15);
+  EXPECT_NEAR(m.angular_velocity_covariance()[8], std::pow(degToRad(0.5), 2), 1e-15);
+  EXPECT_EQ(m.angular_velocity_covariance()[1], 0.0);
+  EXPECT_NEAR(m.linear_acceleration_covariance()[4], 0.04, 1e-15);
+  EXPECT_NEAR(m.orientation_covariance()[0], std::pow(degToRad(1.0), 2), 1e-15);
+}
+
+TEST(Ros2Adapter, WithoutNoiseKeysTheImuIsTheTrueState) {
+  const std::vector<sensor_msgs::msg::dds_::Imu_> s = imuSamplesAtRest("odom_hz: 50", 40);
+  ASSERT_GE(s.size(), 20u);
+  for (const auto& m : s) {
+    EXPECT_NEAR(m.angular_velocity().z(), 0.0, 1e-9);
+    EXPECT_NEAR(m.linear_acceleration().z(), 9.81, 0.01);
+    EXPECT_EQ(m.angular_velocity_covariance()[0], 0.0) << "unknown covariance";
+  }
+}
+
 TEST(Ros2Adapter, BadScenarioKeysAreLocated) {
   test::TempDir dir{"ros2_key"};
   const fs::path scenario = dir.path / "s.yaml";
@@ -437,6 +536,9 @@ TEST(Ros2Adapter, BadScenarioKeysAreLocated) {
   std::ofstream(scenario) << scenarioYaml(0.0, "{mode: direct}") << "ros2: {enabled: true, domain_id: 233}\n";
   EXPECT_EQ(test::cliExitCode("serve " + scenario.string(), dir.path / "e3"), 2);
   EXPECT_NE(test::slurp(dir.path / "e3").find("ros2.domain_id"), std::string::npos) << test::slurp(dir.path / "e3");
+  std::ofstream(scenario) << scenarioYaml(0.0, "{mode: direct}") << "ros2: {enabled: true, imu_gyro_std_dps: -1}\n";
+  EXPECT_EQ(test::cliExitCode("serve " + scenario.string(), dir.path / "e5"), 2);
+  EXPECT_NE(test::slurp(dir.path / "e5").find("ros2.imu_gyro_std_dps"), std::string::npos) << test::slurp(dir.path / "e5");
   // the flags without the adapter
   std::ofstream(scenario) << scenarioYaml(0.0, "{mode: direct}");
   EXPECT_EQ(test::cliExitCode("serve " + scenario.string() + " --ros-step", dir.path / "e4"), 2);

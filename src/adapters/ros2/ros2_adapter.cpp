@@ -4,11 +4,13 @@
 
 #include "asvsim/adapters/ros2/ros2_adapter.hpp"
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include <QSocketNotifier>
@@ -157,6 +159,7 @@ struct VesselTopics {
   double last_compass_rad = std::numeric_limits<double>::quiet_NaN();
   double last_depth_m = std::numeric_limits<double>::quiet_NaN();
   ImuFromState imu_state;  // the previous imu sample, for its finite differences
+  std::mt19937_64 imu_rng;  // the IMU's noise, seeded from the scenario's seed and the vessel
   Schedule odom_due, heading_due, depth_due, wind_due;
 };
 
@@ -206,6 +209,7 @@ class Ros2Adapter final : public service::Adapter {
       t.sonar_frame = t.prefix + "sonar";
       t.depth_frame = t.prefix + "depth";
       t.odom_due.period_s = odom_period;
+      t.imu_rng.seed(imuSeed(v));
       t.heading_due.period_s = 0.1;
       t.depth_due.period_s = 0.2;
       t.wind_due.period_s = opt_.wind_hz > 0.0 ? 1.0 / opt_.wind_hz : 0.0;
@@ -290,6 +294,7 @@ class Ros2Adapter final : public service::Adapter {
 
   void afterReset() override {
     for (VesselCommand& c : commands_) c.cmd_vel_t_s = 0.0;
+    for (std::size_t v = 0; v < vessels_.size(); ++v) vessels_[v].imu_rng.seed(imuSeed(v));
     for (VesselTopics& t : vessels_) {
       t.mission_sent = false;  // the scenario's navigation starts over
       t.odom_due.next_s = t.heading_due.next_s = t.depth_due.next_s = t.wind_due.next_s = 0.0;
@@ -751,8 +756,47 @@ class Ros2Adapter final : public service::Adapter {
     }
   }
 
+  std::uint64_t imuSeed(std::size_t v) const { return opt_.seed * 0x9E3779B97F4A7C15ull + v + 1; }
+
+  bool imuNoisy() const {
+    return opt_.imu_gyro_std_dps > 0.0 || opt_.imu_accel_std_mps2 > 0.0 || opt_.imu_orientation_std_deg > 0.0;
+  }
+
+  // the IMU's noise of one sample: roll, pitch, yaw [rad], rates [rad/s] (FLU), specific force [m/s^2] (FLU)
+  struct ImuNoise {
+    Vec3 rpy{}, rates{}, accel{};
+  };
+  ImuNoise drawImuNoise(std::mt19937_64& rng) const {
+    std::normal_distribution<double> unit(0.0, 1.0);
+    const auto vec = [&](double std) { return Vec3{std * unit(rng), std * unit(rng), std * unit(rng)}; };
+    ImuNoise n;
+    n.rpy = vec(degToRad(opt_.imu_orientation_std_deg));
+    n.rates = vec(degToRad(opt_.imu_gyro_std_dps));
+    n.accel = vec(opt_.imu_accel_std_mps2);
+    return n;
+  }
+
+  // the IMU message with noise added and its covariances (the variances on the diagonals)
+  void addImuNoise(const VesselState& st, const ImuNoise& n, sm::Imu_& imu) const {
+    imu.orientation(toMsg(quaternionFromRpy(st.roll_rad + n.rpy.x, -st.pitch_rad + n.rpy.y, yawFromHeading(st.psi_rad) + n.rpy.z)));
+    const auto& w = imu.angular_velocity();
+    imu.angular_velocity(toMsg(Vec3{w.x() + n.rates.x, w.y() + n.rates.y, w.z() + n.rates.z}));
+    const auto& a = imu.linear_acceleration();
+    imu.linear_acceleration(toMsg(Vec3{a.x() + n.accel.x, a.y() + n.accel.y, a.z() + n.accel.z}));
+    const auto diagonal = [](double std) {
+      const double var = std * std;
+      return std::array<double, 9>{var, 0, 0, 0, var, 0, 0, 0, var};
+    };
+    imu.orientation_covariance(diagonal(degToRad(opt_.imu_orientation_std_deg)));
+    imu.angular_velocity_covariance(diagonal(degToRad(opt_.imu_gyro_std_dps)));
+    imu.linear_acceleration_covariance(diagonal(opt_.imu_accel_std_mps2));
+  }
+
   // odom, the odom -> base_link transform and the IMU, at the odom rate
   void publishMotion(VesselTopics& t, const VesselState& st, SimTimeNs now, double t_s, tf2_msgs::msg::dds_::TFMessage_& tf) {
+    // drawn for every sample, read or not: the noise of a sample depends on the seed only
+    const bool noisy = imuNoisy();
+    const ImuNoise noise = noisy ? drawImuNoise(t.imu_rng) : ImuNoise{};
     const bool odom = t.odom->wanted(), imu = t.imu->wanted(), tf_wanted = tf_->wanted();
     if (!odom && !imu && !tf_wanted) {
       t.imu_state.advance(st, t_s);  // the finite differences stay current for when a reader comes
@@ -779,6 +823,7 @@ class Ros2Adapter final : public service::Adapter {
     if (tf_wanted) tf.transforms().push_back(transform(now, t.odom_frame, t.base_frame, p, q));
     if (imu) {
       t.imu_state.fill(st, q, rates, now, t_s, t.imu_frame, t.imu_msg);
+      if (noisy) addImuNoise(st, noise, t.imu_msg);
       write(t.imu, t.imu_msg);
     } else {
       t.imu_state.advance(st, t_s);

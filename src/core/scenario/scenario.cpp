@@ -132,7 +132,8 @@ EncounterParams readEncounters(const MapView& e) {
 
 // the `ros2:` key: the ROS 2 adapter's settings (docs/ros2.md)
 Ros2Config readRos2(const MapView& r) {
-  r.allow({"enabled", "domain_id", "namespace", "profile", "step", "odom_hz"});
+  r.allow({"enabled", "domain_id", "namespace", "profile", "step", "odom_hz", "imu_gyro_std_dps", "imu_accel_std_mps2",
+           "imu_orientation_std_deg"});
   Ros2Config c;
   c.enabled = r.boolean("enabled", c.enabled);
   c.domain_id = r.integer("domain_id", c.domain_id, 0, 232);
@@ -153,6 +154,9 @@ Ros2Config readRos2(const MapView& r) {
     r.fail("profile", "expected asvsim or vrx, found \"" + c.profile + "\"");
   c.step = r.boolean("step", c.step);
   c.odom_hz = r.number("odom_hz", c.odom_hz, Range::closed(0.0, 1000.0), "Hz");
+  c.imu_gyro_std_dps = r.number("imu_gyro_std_dps", c.imu_gyro_std_dps, Range::closed(0.0, 100.0), "deg/s");
+  c.imu_accel_std_mps2 = r.number("imu_accel_std_mps2", c.imu_accel_std_mps2, Range::closed(0.0, 100.0), "m/s^2");
+  c.imu_orientation_std_deg = r.number("imu_orientation_std_deg", c.imu_orientation_std_deg, Range::closed(0.0, 90.0), "deg");
   return c;
 }
 
