@@ -13,13 +13,17 @@
 
 namespace asvsim {
 
+struct SensorView;  // sensors/sensor_view.hpp
+
 /// What a controller sees each control period: the vessel's state estimate
-/// (plain data, so a controller in another process receives the same thing).
+/// and, optionally, its own sensors' latest readings (plain data, so a
+/// controller in another process receives the same thing).
 struct ControllerInput {
   double t_s = 0.0;              ///< simulated time [s]
   double dt_s = 0.05;            ///< control period [s]
   const VesselParams* params = nullptr;  ///< the vessel's limits and model (never null when called)
   const VesselState* state = nullptr;    ///< the vessel's state (never null when called)
+  const SensorView* sensors = nullptr;   ///< laser scan and AIS targets; null: none given
 };
 
 /// A controller turns the vessel state into actuator commands once per control period.

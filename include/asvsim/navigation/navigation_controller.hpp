@@ -28,6 +28,7 @@
 #include <utility>
 
 #include "asvsim/control/autopilot.hpp"
+#include "asvsim/navigation/avoidance.hpp"
 #include "asvsim/navigation/guidance.hpp"
 #include "asvsim/navigation/mission.hpp"
 
@@ -49,6 +50,7 @@ struct NavigationParams {
   double slowdown_distance_m = 15.0;       ///< before the last waypoint the speed falls linearly to min speed over this distance [m]
   double approach_distance_m = 15.0;       ///< with an arrival heading, the last stretch of the leg runs along that heading [m]
   MoveToParams defaults;                   ///< parameters of a moveTo that carries none
+  AvoidanceParams avoidance;               ///< collision avoidance from the vessel's sensors (off by default)
 };
 
 /// Results of one leg (one moveTo).
@@ -82,6 +84,10 @@ struct GuidanceStatus {
   double cross_track_m = 0.0;   ///< current cross-track error [m]
   double distance_m = 0.0;      ///< distance to WP2 [m]
   CurrentEstimate current;      ///< filtered current estimate [m/s]
+  // the avoidance's latest decision (0, 1, 0 when it is off or no leg runs)
+  double avoidance_offset_rad = 0.0;  ///< added to the guidance's course and heading [rad], > 0 to starboard
+  double avoidance_speed_factor = 1.0;///< the speed set-point's factor
+  std::size_t avoidance_threats = 0;  ///< hazards the guidance's own course would pass inside their radius
 };
 
 /// One moveTo of the mission as the navigation holds it, for displays and
@@ -176,6 +182,7 @@ class NavigationController final : public Controller {
   std::size_t received_ = 0;
   AutopilotState autopilot_state_;
   double ilos_integral_m_ = 0.0;
+  double avoid_offset_rad_ = 0.0;  ///< the avoidance's previous course offset
   bool current_valid_ = false;
   GuidanceStatus status_;
   double last_t_s_ = 0.0;

@@ -12,6 +12,7 @@
 
 #include "asvsim/core/random.hpp"
 #include "asvsim/core/time.hpp"
+#include "asvsim/sensors/ais.hpp"
 #include "asvsim/sensors/laser.hpp"
 #include "asvsim/sensors/nav_sensors.hpp"
 #include "asvsim/sensors/sonar.hpp"
@@ -25,6 +26,7 @@ struct SensorSuiteParams {
   std::optional<GpsParams> gps;
   std::optional<CompassParams> compass;
   std::optional<DepthSounderParams> depth;
+  std::optional<AisParams> ais;
 };
 
 /// Latest readings and the schedule of one vessel's sensors.
@@ -46,6 +48,7 @@ struct SensorSuiteState {
   double depth_m = 0.0;             ///< the latest depth under the transducer [m]
   SimTimeNs depth_next_ns = 0;
   std::uint64_t depth_readings = 0;    ///< depths read
+  AisReceiverState ais;             ///< the AIS targets heard, updated every step when fitted
   Rng laser_rng, gps_rng, compass_rng, depth_rng;  ///< noise streams, one per sensor
 };
 
@@ -72,6 +75,11 @@ struct GpsFixRecord {
   GpsFix fix;
 };
 
+struct AisReportRecord {
+  std::size_t vessel = 0;
+  AisTarget report;  ///< report.stamp_ns is when it was received
+};
+
 /// The sensor part of a period's outputs. Laser scans and sonar pings are
 /// large: they are kept only when asked for (`laser`, `sonar`); every GPS fix
 /// is kept.
@@ -82,12 +90,14 @@ struct SensorRecords {
   std::vector<SonarPingRecord> sonar_pings;
   std::vector<SonarSweepRecord> sonar_sweeps;
   std::vector<GpsFixRecord> gps_fixes;
+  std::vector<AisReportRecord> ais_reports;  ///< every AIS report received
   /// Empties the lists (keeping their memory); the choices stay.
   void clear() {
     laser_scans.clear();
     sonar_pings.clear();
     sonar_sweeps.clear();
     gps_fixes.clear();
+    ais_reports.clear();
   }
 };
 

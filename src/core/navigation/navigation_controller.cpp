@@ -248,11 +248,24 @@ ActuatorCommand NavigationController::update(const ControllerInput& in) {
       }
     }
   }
+  // collision avoidance (docs/navigation.md): a course offset and a speed factor from the vessel's own sensors
+  AvoidanceDecision avoid;
+  if (params_.avoidance.enabled && in.sensors != nullptr && !leg.aligning) {
+    AvoidanceSituation sit{s.x_m, s.y_m, s.psi_rad, course_d, speed,
+                           hazardsFromSensors(params_.avoidance, *in.sensors, in.t_s, s.x_m, s.y_m, s.psi_rad)};
+    avoid = chooseManoeuvre(params_.avoidance, sit, avoid_offset_rad_);
+    course_d = wrapTwoPi(course_d + avoid.course_offset_rad);
+    heading_d = wrapTwoPi(heading_d + avoid.course_offset_rad);
+  }
+  avoid_offset_rad_ = avoid.course_offset_rad;
+
   // slow down in sharp turns, never below min speed (nor to a standstill, where the rudder is useless)
   const double heading_error = wrapPi(heading_d - s.psi_rad);
   speed *= std::max(0.3, std::cos(heading_error));
   if (leg.aligning) speed = mp.min_speed_mps;
   speed = std::max({speed, mp.min_speed_mps, std::min(kProfileFloorMps, mp.cruise_speed_mps)});
+  // the avoidance may slow below the minimum speed, not below the floor
+  if (avoid.speed_factor != 1.0) speed = std::max(speed * avoid.speed_factor, std::min(kProfileFloorMps, speed));
 
   AutopilotParams gains = autopilot_;
   if (mp.max_yaw_rate_radps > 0.0) gains.max_yaw_rate_radps = mp.max_yaw_rate_radps;
@@ -271,6 +284,9 @@ ActuatorCommand NavigationController::update(const ControllerInput& in) {
   status_.speed_d_mps = speed;
   status_.cross_track_m = xte;
   status_.distance_m = d;
+  status_.avoidance_offset_rad = avoid.course_offset_rad;
+  status_.avoidance_speed_factor = avoid.speed_factor;
+  status_.avoidance_threats = avoid.threats;
   return cmd;
 }
 

@@ -83,7 +83,7 @@ void readCoefficients(const MapView& m, const std::array<CoefficientRow<P>, N>& 
 // sensors
 
 SensorSuiteParams readSensors(const MapView& m) {
-  m.allow({"laser", "sonar", "gps", "compass", "depth"});
+  m.allow({"laser", "sonar", "gps", "compass", "depth", "ais"});
   SensorSuiteParams s;
   if (m.has("laser")) {
     const MapView l = m.map("laser");
@@ -139,6 +139,15 @@ SensorSuiteParams readSensors(const MapView& m) {
     p.std_m = d.number("std_m", p.std_m, Range::closed(0.0, 100.0));
     p.max_depth_m = d.number("max_depth_m", p.max_depth_m, Range::openClosed(0.0, 11000.0));
     s.depth = p;
+  }
+  if (m.has("ais")) {
+    const MapView a = m.map("ais");
+    a.allow({"interval_s", "range_m", "lost_after_s"});
+    AisParams p;
+    p.interval_s = a.number("interval_s", p.interval_s, Range::closed(0.01, 3600.0));
+    p.range_m = a.number("range_m", p.range_m, Range::openClosed(0.0, 1e6));
+    p.lost_after_s = a.number("lost_after_s", p.lost_after_s, Range::openClosed(0.0, 86400.0));
+    s.ais = p;
   }
   return s;
 }
@@ -336,9 +345,32 @@ MoveToParams readMoveToParams(const MapView& m, MoveToParams p) {
   return p;
 }
 
+AvoidanceParams readAvoidance(const MapView& m) {
+  m.allow({"enabled", "safety_radius_m", "static_radius_m", "horizon_s", "urgency_time_s", "max_course_change_deg",
+           "course_step_deg", "rule17_range_m", "head_on_deg", "laser_beam_step_deg", "w_collision", "w_course",
+           "w_speed", "w_rule", "w_change"});
+  AvoidanceParams a;
+  a.enabled = m.boolean("enabled", a.enabled);
+  a.safety_radius_m = m.number("safety_radius_m", a.safety_radius_m, Range::closed(0.0, 1e4));
+  a.static_radius_m = m.number("static_radius_m", a.static_radius_m, Range::closed(0.0, 1e4));
+  a.horizon_s = m.number("horizon_s", a.horizon_s, Range::openClosed(0.0, 3600.0));
+  a.urgency_time_s = m.number("urgency_time_s", a.urgency_time_s, Range::openClosed(0.0, 3600.0));
+  if (const auto d = m.optionalNumber("max_course_change_deg", Range::closed(0.0, 180.0))) a.max_course_change_rad = degToRad(*d);
+  if (const auto d = m.optionalNumber("course_step_deg", Range::closed(0.5, 90.0))) a.course_step_rad = degToRad(*d);
+  a.rule17_range_m = m.number("rule17_range_m", a.rule17_range_m, Range::closed(0.0, 1e5));
+  a.head_on_deg = m.number("head_on_deg", a.head_on_deg, Range::closed(0.0, 90.0));
+  a.laser_beam_step_deg = m.number("laser_beam_step_deg", a.laser_beam_step_deg, Range::closed(0.1, 90.0));
+  a.w_collision = m.number("w_collision", a.w_collision, Range::closed(0.0, 1e6));
+  a.w_course = m.number("w_course", a.w_course, Range::closed(0.0, 1e6));
+  a.w_speed = m.number("w_speed", a.w_speed, Range::closed(0.0, 1e6));
+  a.w_rule = m.number("w_rule", a.w_rule, Range::closed(0.0, 1e6));
+  a.w_change = m.number("w_change", a.w_change, Range::closed(0.0, 1e6));
+  return a;
+}
+
 NavigationParams readNavigation(const MapView& m) {
   m.allow({"lookahead_m", "compensation", "ilos_sigma", "current_filter_time_s", "slowdown_distance_m",
-           "approach_distance_m", "defaults"});
+           "approach_distance_m", "defaults", "avoidance"});
   NavigationParams n;
   n.lookahead_m = m.number("lookahead_m", n.lookahead_m, Range::openClosed(0.0, 1e4));
   n.compensation = m.choice("compensation", n.compensation,
@@ -352,6 +384,7 @@ NavigationParams readNavigation(const MapView& m) {
   const MapView d = m.map("defaults");
   d.allow(kMoveToParamKeys);
   n.defaults = readMoveToParams(d, n.defaults);
+  n.avoidance = readAvoidance(m.map("avoidance"));
   return n;
 }
 

@@ -81,6 +81,11 @@ void stepSensors(const SensorSuiteParams& p, SensorSuiteState& s, const World& w
     ++s.depth_readings;
     s.depth_next_ns = now_ns + periodNs(p.depth->rate_hz);
   }
+  if (p.ais) {
+    std::vector<AisTarget> received;
+    stepAis(*p.ais, s.ais, world, pose, now_ns, records != nullptr ? &received : nullptr);
+    for (const AisTarget& r : received) records->ais_reports.push_back({vessel, r});
+  }
 }
 
 }  // namespace asvsim

@@ -9,6 +9,7 @@
 #include "asvsim/sim/controller_factory.hpp"
 #include "asvsim/sim/encounter_observer.hpp"
 #include "asvsim/sim/period_loop.hpp"
+#include "asvsim/sensors/sensor_view.hpp"
 
 namespace asvsim {
 
@@ -61,7 +62,12 @@ void ScenarioRun::stepControlPeriod() {
       state_.command_sources[i] = "override";
       continue;
     }
-    ControllerInput in{nsToSeconds(state_.t_ns), dt, &model_.vessels[i], &state_.vessels[i]};
+    // the vessel's own sensors, never the world's ground truth (docs/navigation.md)
+    const SensorSuiteParams& sp = model_.sensors[i];
+    const SensorSuiteState& ss = state_.sensors[i];
+    const SensorView view{sp.laser ? &*sp.laser : nullptr, sp.laser && ss.laser_scans > 0 ? &ss.laser : nullptr,
+                          sp.ais ? &ss.ais.targets : nullptr};
+    ControllerInput in{nsToSeconds(state_.t_ns), dt, &model_.vessels[i], &state_.vessels[i], &view};
     state_.commands[i] = controllers_[i]->update(in);
     state_.command_sources[i] = "controller";
   }

@@ -33,7 +33,9 @@ ASVSIM_HASHED_SIZE(LaserScan, 56);
 ASVSIM_HASHED_SIZE(SonarState, 32);
 ASVSIM_HASHED_SIZE(SonarPing, 56);
 ASVSIM_HASHED_SIZE(GpsFix, 32);
-ASVSIM_HASHED_SIZE(SensorSuiteState, 10360);
+ASVSIM_HASHED_SIZE(SensorSuiteState, 10400);
+ASVSIM_HASHED_SIZE(AisReceiverState, 40);
+ASVSIM_HASHED_SIZE(AisTarget, 64);
 #undef ASVSIM_HASHED_SIZE
 #endif
 
@@ -171,6 +173,17 @@ void hashSensors(Fnv& f, const SensorSuiteState& ss) {
   f.num(ss.depth_next_ns);
   f.num(ss.depth_readings);
   for (const Rng* r : {&ss.laser_rng, &ss.gps_rng, &ss.compass_rng, &ss.depth_rng}) f.rng(*r);
+  // the AIS receiver only once it has run (a vessel without one keeps the hashes it had)
+  if (ss.ais.last_ns >= 0) {
+    f.num(ss.ais.last_ns);
+    f.num(ss.ais.reports);
+    f.num(static_cast<std::uint64_t>(ss.ais.targets.size()));
+    for (const AisTarget& t : ss.ais.targets) {
+      f.num(t.mmsi);
+      f.num(t.stamp_ns);
+      for (const double v : {t.x_m, t.y_m, t.cog_rad, t.sog_mps, t.length_m, t.width_m}) f.num(v);
+    }
+  }
 }
 
 }  // namespace
