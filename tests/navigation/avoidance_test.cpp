@@ -185,7 +185,7 @@ TEST(Avoidance, TheChoiceIsDeterministicAndPrefersTheSmallerChange) {
   EXPECT_EQ(a.speed_factor, b.speed_factor);
   EXPECT_EQ(a.cost, b.cost);
   // keeping the previous offset costs less than a fresh change: a held manoeuvre does not chatter
-  const AvoidanceDecision held = chooseManoeuvre(p, s, a.course_offset_rad);
+  const AvoidanceDecision held = chooseManoeuvre(p, s, s.course_d_rad + a.course_offset_rad);
   EXPECT_EQ(held.course_offset_rad, a.course_offset_rad);
 }
 

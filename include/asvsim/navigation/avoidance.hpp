@@ -16,6 +16,7 @@
 /// simulator's ground truth is never read.
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "asvsim/core/units.hpp"
@@ -29,7 +30,7 @@ struct AvoidanceParams {
   double safety_radius_m = 15.0;                 ///< least CPA to a moving target, plus half its length [m]
   double static_radius_m = 6.0;                  ///< least distance to a laser return [m]
   double horizon_s = 60.0;                       ///< prediction horizon [s]
-  double urgency_time_s = 10.0;                  ///< a violation t_cpa ahead weighs T_u / (t_cpa + T_u) [s]
+  double urgency_time_s = 10.0;                  ///< a violation that begins t ahead weighs T_u / (t + T_u) [s]
   double max_course_change_rad = degToRad(90.0); ///< candidates chi_d +- this [rad]
   double course_step_rad = degToRad(5.0);        ///< between candidates [rad]
   double rule17_range_m = 50.0;                  ///< a stand-on vessel holds course and speed beyond this range [m]
@@ -40,7 +41,7 @@ struct AvoidanceParams {
   double w_course = 1.0;      ///< (delta / max_course_change)^2
   double w_speed = 0.6;       ///< 1 - speed factor
   double w_rule = 5.0;        ///< a port turn when rule 14/15/17(c) wants starboard; crossing ahead of a stand-on vessel; a stand-on vessel that manoeuvres early
-  double w_change = 0.2;      ///< |delta - previous delta| / max_course_change (against chattering)
+  double w_change = 0.2;      ///< |course - previous course| / max_course_change while avoiding (against chattering)
 };
 
 /// A hazard in the world frame, now.
@@ -73,9 +74,13 @@ struct AvoidanceDecision {
 inline constexpr double kAvoidanceSpeedFactors[] = {1.0, 0.5, 0.25};
 
 /// Picks the candidate of least cost (ties: the first in the order delta =
-/// 0, +step, -step, +2 step, ..., speed factors in their order).
-/// `previous_offset_rad` is the offset chosen in the previous period.
-AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSituation& s, double previous_offset_rad = 0.0);
+/// 0, +step, -step, +2 step, ..., speed factors in their order). When the
+/// desired course and speed pass every hazard outside its radius (no
+/// threat), that is the choice and nothing else is scored.
+/// `previous_course_rad` is the course chosen in the previous period while
+/// avoiding (NaN: none), against which w_change counts.
+AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSituation& s,
+                                  double previous_course_rad = std::numeric_limits<double>::quiet_NaN());
 
 /// The hazards the vessel's sensors show at t_s: each AIS target
 /// dead-reckoned from its report to t_s (radius safety_radius_m + length/2),

@@ -182,7 +182,7 @@ class NavigationController final : public Controller {
   std::size_t received_ = 0;
   AutopilotState autopilot_state_;
   double ilos_integral_m_ = 0.0;
-  double avoid_offset_rad_ = 0.0;  ///< the avoidance's previous course offset
+  double avoid_course_rad_ = std::numeric_limits<double>::quiet_NaN();  ///< the course the avoidance chose last period (NaN: it was not avoiding)
   bool current_valid_ = false;
   GuidanceStatus status_;
   double last_t_s_ = 0.0;

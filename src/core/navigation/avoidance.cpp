@@ -28,6 +28,7 @@ Role roleOf(const AvoidanceParams& p, const AvoidanceSituation& s, const Avoidan
 
 struct Cpa {
   double d_m, t_s;
+  double t_in_s;   // when the distance first falls below the radius (0: already inside) [s]
   double along_m;  // our position along the target's course at the CPA, relative to it (> 0: ahead of its bow)
 };
 
@@ -35,21 +36,27 @@ Cpa cpaOf(const AvoidanceSituation& s, const AvoidanceHazard& h, double vn, doub
   const double rn = h.x_m - s.x_m, re = h.y_m - s.y_m;
   const double wn = h.vn_mps - vn, we = h.ve_mps - ve;
   const double w2 = wn * wn + we * we;
-  const double t = w2 > 1e-12 ? std::clamp(-(rn * wn + re * we) / w2, 0.0, horizon_s) : 0.0;
+  const double rw = rn * wn + re * we;
+  const double t = w2 > 1e-12 ? std::clamp(-rw / w2, 0.0, horizon_s) : 0.0;
   const double dn = rn + t * wn, de = re + t * we;
   const double speed = std::hypot(h.vn_mps, h.ve_mps);
   const double along = speed > 1e-9 ? -(dn * h.vn_mps + de * h.ve_mps) / speed : 0.0;
-  return {std::hypot(dn, de), t, along};
+  // the first root of |r + t w|^2 = R^2 (only needed when the CPA is inside)
+  const double c = rn * rn + re * re - h.radius_m * h.radius_m;
+  double t_in = 0.0;
+  if (c > 0.0 && w2 > 1e-12) t_in = std::max(0.0, (-rw - std::sqrt(std::max(0.0, rw * rw - w2 * c))) / w2);
+  return {std::hypot(dn, de), t, t_in, along};
 }
 
+// a violation weighs by its depth, and by how soon it begins: T_u / (t_in + T_u)
 double collisionCost(const AvoidanceParams& p, const Cpa& c, double radius_m) {
   if (c.d_m >= radius_m) return 0.0;
-  return p.w_collision * (1.0 + (radius_m - c.d_m) / radius_m) * p.urgency_time_s / (c.t_s + p.urgency_time_s);
+  return p.w_collision * (1.0 + (radius_m - c.d_m) / radius_m) * p.urgency_time_s / (c.t_in_s + p.urgency_time_s);
 }
 
 }  // namespace
 
-AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSituation& s, double previous_offset_rad) {
+AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSituation& s, double previous_course_rad) {
   // the situation as the nominal candidate (desired course and speed) meets it: roles and threats
   const double u = std::max(s.speed_d_mps, 0.0);
   const double vn0 = u * std::cos(s.course_d_rad), ve0 = u * std::sin(s.course_d_rad);
@@ -60,10 +67,14 @@ AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSitua
     risk[i] = cpaOf(s, h, vn0, ve0, p.horizon_s).d_m < h.radius_m;
     if (h.moving) roles[i] = roleOf(p, s, h);
   }
+  AvoidanceDecision best;
+  best.threats = static_cast<std::size_t>(std::count(risk.begin(), risk.end(), 1));
+  // nothing the desired course would pass too close to: keep it (and its cost, zero)
+  if (best.threats == 0) return best;
 
   const int steps = p.course_step_rad > 0.0 ? static_cast<int>(std::floor(p.max_course_change_rad / p.course_step_rad + 1e-9)) : 0;
-  AvoidanceDecision best;
   best.cost = std::numeric_limits<double>::infinity();
+  const bool held = std::isfinite(previous_course_rad);
   for (int k = 0; k <= 2 * steps; ++k) {
     // 0, +1, -1, +2, -2, ...: ties go to the smaller change, starboard first
     const int j = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);
@@ -97,7 +108,9 @@ AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSitua
         }
       }
       const double x = p.max_course_change_rad > 0.0 ? delta / p.max_course_change_rad : 0.0;
-      const double change = p.max_course_change_rad > 0.0 ? std::abs(delta - previous_offset_rad) / p.max_course_change_rad : 0.0;
+      const double change = held && p.max_course_change_rad > 0.0
+                                ? std::abs(wrapPi(chi - previous_course_rad)) / p.max_course_change_rad
+                                : 0.0;
       const double cost = hazard_cost + rule_cost + p.w_course * x * x + p.w_speed * (1.0 - f) + p.w_change * change;
       if (k == 0 && f == 1.0) best.nominal_cost = cost;
       if (cost < best.cost) {
@@ -107,7 +120,6 @@ AvoidanceDecision chooseManoeuvre(const AvoidanceParams& p, const AvoidanceSitua
       }
     }
   }
-  best.threats = static_cast<std::size_t>(std::count(risk.begin(), risk.end(), 1));
   return best;
 }
 

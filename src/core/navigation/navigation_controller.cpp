@@ -253,11 +253,11 @@ ActuatorCommand NavigationController::update(const ControllerInput& in) {
   if (params_.avoidance.enabled && in.sensors != nullptr && !leg.aligning) {
     AvoidanceSituation sit{s.x_m, s.y_m, s.psi_rad, course_d, speed,
                            hazardsFromSensors(params_.avoidance, *in.sensors, in.t_s, s.x_m, s.y_m, s.psi_rad)};
-    avoid = chooseManoeuvre(params_.avoidance, sit, avoid_offset_rad_);
+    avoid = chooseManoeuvre(params_.avoidance, sit, avoid_course_rad_);
     course_d = wrapTwoPi(course_d + avoid.course_offset_rad);
     heading_d = wrapTwoPi(heading_d + avoid.course_offset_rad);
   }
-  avoid_offset_rad_ = avoid.course_offset_rad;
+  avoid_course_rad_ = avoid.threats > 0 ? course_d : std::numeric_limits<double>::quiet_NaN();
 
   // slow down in sharp turns, never below min speed (nor to a standstill, where the rudder is useless)
   const double heading_error = wrapPi(heading_d - s.psi_rad);
