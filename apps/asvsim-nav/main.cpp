@@ -1,7 +1,8 @@
 // asvsim-nav: the reference navigation as its own process (the thesis's
 // Manager/Navigation role, docs/architecture.md "Process view"). A thin client
 // of the native protocol (docs/protocol.md): it connects to `asvsim serve`,
-// says hello as a controller, subscribes to `state` and `move_to`, runs the
+// says hello as a controller, subscribes to `state` and `move_to` (and
+// `laser` when the scenario turns the avoidance on), runs the
 // core NavigationController on every state of its vessel and answers with
 // `actuators`. In lockstep those answers step the simulation.
 //
@@ -42,6 +43,7 @@
 #include "asvsim/navigation/navigation_controller.hpp"
 #include "asvsim/scenario/scenario.hpp"
 #include "asvsim/scenario/vessel_index.hpp"
+#include "asvsim/sensors/sensor_view.hpp"
 #include "asvsim/sim/controller_factory.hpp"
 #include "asvsim/sim/simulation.hpp"
 
@@ -279,8 +281,14 @@ int main(int argc, char** argv) {
       if (!e || e->fatal) return kExitRuntime;
     }
   }
+  // the avoidance needs the vessel's own laser (docs/navigation.md); without it the seed's two topics
+  const bool avoidance = cc.navigation.avoidance.enabled;
+  const asvsim::LaserParams* laser_params =
+      model.sensors[a.vessel].laser ? &*model.sensors[a.vessel].laser : nullptr;
   proto::Subscribe subscribe;
   subscribe.topics = {"state", "move_to"};
+  if (avoidance && laser_params) subscribe.topics.push_back("laser");
+  std::optional<asvsim::LaserScan> latest_scan;
   conn.send(proto::encodeClientMessage(subscribe));
   // the mission it holds goes to the server whenever it changes, so displays can draw it (docs/protocol.md, mission)
   std::uint64_t reported_revision = 0;
@@ -302,7 +310,8 @@ int main(int argc, char** argv) {
     if (type == "state") {
       const auto view = proto::decodeStateView(*line);
       if (!view || view->vessel != a.vessel) continue;
-      const asvsim::ControllerInput in{view->t_s, dt_s, &params, &view->state};
+      const asvsim::SensorView sensors{laser_params, latest_scan ? &*latest_scan : nullptr, nullptr};
+      const asvsim::ControllerInput in{view->t_s, dt_s, &params, &view->state, avoidance ? &sensors : nullptr};
       t0_s = view->t_s;  // the latest state's time: a report after a moveTo carries it
       const asvsim::ActuatorCommand cmd = nav->update(in);
       // before the command: in lockstep the command steps, and the report is of this time
@@ -316,6 +325,9 @@ int main(int argc, char** argv) {
       act.priority = a.priority;
       if (!conn.send(proto::encodeClientMessage(act))) break;
       ++commands;
+    } else if (type == "laser") {
+      auto d = proto::decodeLaser(*line);
+      if (auto* m = std::get_if<proto::LaserMsg>(&d); m && m->vessel == a.vessel) latest_scan = std::move(m->scan);
     } else if (type == "move_to") {
       auto d = proto::decodeClientMessage(*line);
       const auto* msg = std::get_if<proto::ClientMessage>(&d);
