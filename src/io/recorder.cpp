@@ -62,8 +62,9 @@ nlohmann::json navigationJson(const NavigationSummary& n) {
 
 }  // namespace
 
-CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path, std::size_t chunk_bytes) : file_(path, chunk_bytes) {
-  const auto& names = sampleColumns();
+CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path, std::size_t chunk_bytes, unsigned groups)
+    : file_(path, chunk_bytes), groups_(groups) {
+  const auto& names = sampleColumns(groups_);
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i) row_ += ',';
     row_ += names[i];
@@ -73,7 +74,7 @@ CsvTimeseriesWriter::CsvTimeseriesWriter(const std::string& path, std::size_t ch
 }
 
 void CsvTimeseriesWriter::write(const Sample& s) {
-  const std::vector<double> values = sampleValues(s);
+  const std::vector<double> values = sampleValues(s, groups_);
   // the row is made in row_ (sized once for the longest row) and copied into the file whole
   const std::size_t longest = values.size() * (kMaxNumberChars + 1) + 1;
   if (row_.size() < longest) row_.resize(longest);

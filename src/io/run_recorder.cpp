@@ -23,8 +23,12 @@ std::string timeseriesFileName(std::size_t vessel, const std::string& vessel_nam
 RunRecorder::RunRecorder(const Scenario& scenario, const std::string& dir)
     : scenario_(scenario), dir_(dir), tracks_(scenario.vessels.size()) {
   if (scenario.outputs.timeseries) {
+    std::vector<VesselParams> vessels;
+    for (const VesselConfig& v : scenario.vessels) vessels.push_back(v.params);
+    const unsigned groups = sampleGroupsOf(vessels);
     for (std::size_t i = 0; i < scenario.vessels.size(); ++i) {
-      csv_.push_back(std::make_unique<CsvTimeseriesWriter>(inDir(dir, timeseriesFileName(i, scenario.vessels[i].params.name))));
+      csv_.push_back(std::make_unique<CsvTimeseriesWriter>(
+          inDir(dir, timeseriesFileName(i, scenario.vessels[i].params.name)), MappedAppendFile::kDefaultChunkBytes, groups));
     }
   }
   if (scenario.outputs.record_laser) laser_ = std::make_unique<JsonLinesWriter>(inDir(dir, "laser.jsonl"));

@@ -55,7 +55,8 @@ void Publisher::publishStates() {
     if (!c->subscribed("state")) continue;
     if (lines.empty())
       for (std::size_t v = 0; v < samples().size(); ++v)
-        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v]));
+        lines.push_back(proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v],
+                                           sampleGroupsOf(run_.model().vessels)));
     for (std::size_t v = 0; v < lines.size(); ++v)
       if (sessions_.sendLimited(*c, kRateState, v, run_.timeSeconds(), lines[v])) ++report_.states_sent;
   }
@@ -64,7 +65,8 @@ void Publisher::publishStates() {
 void Publisher::sendState(Client& c) {
   for (std::size_t v = 0; v < samples().size(); ++v) {
     if (sessions_.sendLimited(c, kRateState, v, run_.timeSeconds(),
-                              proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v]),
+                              proto::encodeState(v, run_.model().vessels[v].name, samples()[v], run_.state().vessels[v],
+                                                 sampleGroupsOf(run_.model().vessels)),
                               true))
       ++report_.states_sent;
   }

@@ -76,10 +76,13 @@ std::string RunDirectory::csvName(std::size_t v) const {
   return v == 0 ? "timeseries.csv" : "timeseries_" + std::to_string(v) + "_" + vessel_names_[v] + ".csv";
 }
 
-void RunDirectory::openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first) {
+void RunDirectory::openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first,
+                                  unsigned sample_groups) {
   vessel_names_ = vessel_names;
+  sample_groups_ = sample_groups;
   for (std::size_t v = 0; v < vessel_names_.size(); ++v) {
-    csv_.push_back(std::make_unique<CsvTimeseriesWriter>(file(csvName(v))));
+    csv_.push_back(std::make_unique<CsvTimeseriesWriter>(file(csvName(v)), MappedAppendFile::kDefaultChunkBytes,
+                                                         sample_groups_));
     csv_.back()->write(first[v]);
   }
 }
@@ -97,7 +100,7 @@ void RunDirectory::rotateForReset(std::uint64_t reset, const std::vector<Sample>
     kept.replace_extension(".reset-" + std::to_string(reset) + ".csv");
     std::error_code ec;
     fs::rename(now, kept, ec);
-    csv_[v] = std::make_unique<CsvTimeseriesWriter>(now.string());
+    csv_[v] = std::make_unique<CsvTimeseriesWriter>(now.string(), MappedAppendFile::kDefaultChunkBytes, sample_groups_);
     csv_[v]->write(first[v]);
   }
 }

@@ -30,7 +30,9 @@ class RunDirectory {
   std::string file(const std::string& name) const;
 
   /// One timeseries CSV per vessel (timeseries.csv, timeseries_V_NAME.csv), each starting with `first`.
-  void openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first);
+  /// `sample_groups`: the SampleGroup bits of the columns (sampleGroupsOf the run's vessels).
+  void openTimeseries(const std::vector<std::string>& vessel_names, const std::vector<Sample>& first,
+                      unsigned sample_groups = kCoreFields);
   bool recording() const { return !csv_.empty(); }
   /// One row per vessel.
   void writeRows(const std::vector<Sample>& samples);
@@ -52,6 +54,7 @@ class RunDirectory {
   bool created_ = false;  ///< made by this object (mkdtemp or mkdir), not found
   std::vector<std::string> vessel_names_;
   std::vector<std::unique_ptr<CsvTimeseriesWriter>> csv_;
+  unsigned sample_groups_ = kCoreFields;
   std::vector<std::string> private_files_;  ///< written by writePrivateFile (removed by discard)
 };
 

@@ -347,7 +347,7 @@ void Server::startTimeseries() {
   if (!scenario_.outputs.timeseries) return;
   std::vector<std::string> names;
   for (const auto& v : run_.model().vessels) names.push_back(v.name);
-  run_dir_->openTimeseries(names, run_.outputs().samples);
+  run_dir_->openTimeseries(names, run_.outputs().samples, sampleGroupsOf(run_.model().vessels));
 }
 
 void Server::listen() {

@@ -33,10 +33,10 @@ TEST(SampleFields, NamesAreUniqueAndCarryTheirUnit) {
 }
 
 TEST(SampleFields, TheCsvHeaderAndRowFollowTheTable) {
-  const auto& columns = sampleColumns();
+  const auto& columns = sampleColumns(kAllFields);
   ASSERT_EQ(columns.size(), kSampleFieldCount);
   const Sample s = distinctSample(0.0);
-  const std::vector<double> values = sampleValues(s);
+  const std::vector<double> values = sampleValues(s, kAllFields);
   ASSERT_EQ(values.size(), kSampleFieldCount);
   for (std::size_t i = 0; i < kSampleFieldCount; ++i) {
     EXPECT_EQ(columns[i], kSampleFields[i].name);
@@ -55,6 +55,30 @@ TEST(SampleFields, TheCsvColumnsKeepTheirOrder) {
       "current_speed_mps", "current_toward_deg", "wind_speed_mps", "wind_from_deg", "wave_amplitude_m",
       "wave_period_s", "wave_length_m"};
   EXPECT_EQ(sampleColumns(), expected);
+  EXPECT_EQ(sampleColumns(kCoreFields), expected);
+}
+
+TEST(SampleFields, TheLoadColumnsComeAfterTheCoreOnlyInRunsWithLoads) {
+  const std::vector<std::string> loads = {"wind_x_n",  "wind_y_n",  "wind_n_nm",
+                                          "drift_x_n", "drift_y_n", "wave_elevation_m"};
+  std::vector<std::string> both = sampleColumns(kCoreFields);
+  both.insert(both.end(), loads.begin(), loads.end());
+  EXPECT_EQ(sampleColumns(kAllFields), both);
+  EXPECT_EQ(sampleColumns(kLoadFields), loads);
+  const Sample s = distinctSample(0.0);
+  const std::vector<double> core = sampleValues(s), all = sampleValues(s, kAllFields);
+  ASSERT_EQ(all.size(), both.size());
+  for (std::size_t i = 0; i < all.size(); ++i)
+    EXPECT_EQ(all[i], s.*findSampleField(both[i])->value) << both[i];
+  EXPECT_EQ(std::vector<double>(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(core.size())), core);
+
+  std::vector<VesselParams> vessels(2);
+  EXPECT_EQ(sampleGroupsOf(vessels), kCoreFields);
+  vessels[1].loads.wave_drift.enabled = true;
+  EXPECT_EQ(sampleGroupsOf(vessels), kAllFields);
+  vessels[1].loads.wave_drift.enabled = false;
+  vessels[0].loads.wind.enabled = true;
+  EXPECT_EQ(sampleGroupsOf(vessels), kAllFields);
 }
 
 TEST(SampleFields, SteadyAveragesEachFieldTheTableSays) {

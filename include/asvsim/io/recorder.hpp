@@ -23,8 +23,10 @@ namespace asvsim {
 class CsvTimeseriesWriter {
  public:
   /// Creates (truncates) `path` and writes the header; throws std::runtime_error
-  /// naming the path on failure. `chunk_bytes`: how much the file grows at a time.
-  explicit CsvTimeseriesWriter(const std::string& path, std::size_t chunk_bytes = MappedAppendFile::kDefaultChunkBytes);
+  /// naming the path on failure. `chunk_bytes`: how much the file grows at a time;
+  /// `groups`: the SampleGroup bits whose columns it writes (sampleGroupsOf).
+  explicit CsvTimeseriesWriter(const std::string& path, std::size_t chunk_bytes = MappedAppendFile::kDefaultChunkBytes,
+                               unsigned groups = kCoreFields);
   /// Closes the file at its exact length (no padding).
   ~CsvTimeseriesWriter() = default;
   CsvTimeseriesWriter(const CsvTimeseriesWriter&) = delete;
@@ -50,6 +52,7 @@ class CsvTimeseriesWriter {
   };
 
   MappedAppendFile file_;
+  unsigned groups_;
   std::string row_;
   std::vector<Cell> last_;
 };

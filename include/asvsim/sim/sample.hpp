@@ -34,6 +34,10 @@ struct Sample {
   double current_speed_mps = 0.0, current_toward_deg = 0.0;
   double wind_speed_mps = 0.0, wind_from_deg = 0.0;
   double wave_amplitude_m = 0.0, wave_period_s = 0.0, wave_length_m = 0.0;
+  // the hull loads (columns of kLoadFields): body axes, N > 0 bow to starboard
+  double wind_x_n = 0.0, wind_y_n = 0.0, wind_n_nm = 0.0;  ///< wind force and moment on the hull
+  double drift_x_n = 0.0, drift_y_n = 0.0;                 ///< mean wave-drift force
+  double wave_elevation_m = 0.0;                           ///< the sea surface at the vessel, up positive
 };
 
 /// Means over a window of samples; angles are circular means in [0, 360).
@@ -54,6 +58,14 @@ enum class SteadyMean {
   kCircular,  ///< circular mean of an angle in degrees, in [0, 360)
 };
 
+/// Groups of fields, as bits: the core fields are in every time series, the
+/// others only in the runs that have their feature (sampleGroupsOf).
+enum SampleGroup : unsigned {
+  kCoreFields = 1u,  ///< the thesis's panel and the environment: every run
+  kLoadFields = 2u,  ///< the hull loads: runs with a vessel whose wind or wave-drift load is on
+  kAllFields = kCoreFields | kLoadFields,
+};
+
 /// One field of Sample: the one table every output of a sample is built
 /// from (the CSV header and rows, the protocol's `state` encode and decode,
 /// the steady statistics and summary.json's `steady`, the GUI's properties).
@@ -66,6 +78,7 @@ struct SampleField {
   double Sample::*value;
   SteadyMean steady = SteadyMean::kNone;
   double SteadyStats::*steady_value = nullptr;  ///< set when steady is not kNone
+  unsigned group = kCoreFields;                  ///< the SampleGroup the field belongs to
 };
 
 /// The fields of Sample in output order (the CSV's columns).
@@ -96,16 +109,28 @@ inline constexpr SampleField kSampleFields[] = {
      &SteadyStats::wave_amplitude_m},
     {"wave_period_s", "s", "wave period [s]", &Sample::wave_period_s, SteadyMean::kLinear, &SteadyStats::wave_period_s},
     {"wave_length_m", "m", "wave length [m]", &Sample::wave_length_m, SteadyMean::kLinear, &SteadyStats::wave_length_m},
+    // appended after the core fields, in the time series only when a vessel's loads are on
+    {"wind_x_n", "N", "wind X [N]", &Sample::wind_x_n, SteadyMean::kNone, nullptr, kLoadFields},
+    {"wind_y_n", "N", "wind Y [N]", &Sample::wind_y_n, SteadyMean::kNone, nullptr, kLoadFields},
+    {"wind_n_nm", "N m", "wind N [N m]", &Sample::wind_n_nm, SteadyMean::kNone, nullptr, kLoadFields},
+    {"drift_x_n", "N", "wave drift X [N]", &Sample::drift_x_n, SteadyMean::kNone, nullptr, kLoadFields},
+    {"drift_y_n", "N", "wave drift Y [N]", &Sample::drift_y_n, SteadyMean::kNone, nullptr, kLoadFields},
+    {"wave_elevation_m", "m", "η sea surface [m]", &Sample::wave_elevation_m, SteadyMean::kNone, nullptr,
+     kLoadFields},
 };
 inline constexpr std::size_t kSampleFieldCount = std::size(kSampleFields);
 
 /// The row of kSampleFields named `name`; nullptr when there is none.
 const SampleField* findSampleField(std::string_view name);
 
-/// Column names of Sample, in order (the CSV header): kSampleFields' names.
-const std::vector<std::string>& sampleColumns();
-/// The Sample's values in the order of sampleColumns().
-std::vector<double> sampleValues(const Sample& s);
+/// Column names of Sample, in order (the CSV header): the names of
+/// kSampleFields' rows in `groups` (a mask of SampleGroup bits).
+const std::vector<std::string>& sampleColumns(unsigned groups = kCoreFields);
+/// The Sample's values in the order of sampleColumns(groups).
+std::vector<double> sampleValues(const Sample& s, unsigned groups = kCoreFields);
+/// The groups a run's time series carries: the core fields, and the loads'
+/// when any vessel has a load on.
+unsigned sampleGroupsOf(const std::vector<VesselParams>& vessels);
 
 /// The sample of one vessel at the state's time: positions and velocities
 /// from the state, lat/lon through the model's georeference, the current and

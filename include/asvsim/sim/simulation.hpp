@@ -131,12 +131,34 @@ struct VesselDerivative {
   double dx = 0.0, dy = 0.0, dpsi = 0.0;
   BodyVelocity dnu;
 };
-VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, const VelocityNed& current);
+
+/// What a vessel's hull loads (vessel/loads.hpp) take from the environment
+/// over one physics step: evaluated at the step's start and held over its RK4
+/// stages, like the actuators (the wind field varies over hundreds of metres,
+/// the drift force with the heading only).
+struct LoadInputs {
+  VelocityNed wind;      ///< the true wind at the vessel (NED) [m/s]
+  BodyForce wave_drift;  ///< the mean wave-drift force at the step's heading
+};
+/// The loads' inputs for vessel `p` in state `s` (wind zero when its load is off,
+/// drift zero when that is off).
+LoadInputs loadInputsAt(const SimModel& model, const SimState& state, const VesselParams& p, const VesselState& s);
+/// The body velocity over ground, nu = nu_r + R(psi)^T v_c.
+BodyVelocity groundVelocityBody(const VesselState& s, const VelocityNed& current);
+/// The wind load on vessel `p` in state `s` (zero when it is off).
+BodyForce windLoadOn(const VesselParams& p, const VesselState& s, const VelocityNed& current, const VelocityNed& wind);
+
+/// `loads`: the environmental loads' inputs, for a vessel whose loads are on
+/// (ignored when they are all off).
+VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, const VelocityNed& current,
+                                  const LoadInputs* loads = nullptr);
 
 /// Integrates one vessel over dt with classic RK4, the current held at the
-/// value given by `current_at` for each stage position.
+/// value given by `current_at` for each stage position, the loads' inputs
+/// held over the step.
 template <class CurrentFn>
-void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, CurrentFn&& current_at);
+void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, CurrentFn&& current_at,
+                        const LoadInputs* loads = nullptr);
 
 /// FNV-1a hash over the bytes of every number of the state: time and steps,
 /// the environment with its random streams (each engine's whole state), every

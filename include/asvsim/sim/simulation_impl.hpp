@@ -5,7 +5,8 @@
 namespace asvsim {
 
 template <class CurrentFn>
-void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, CurrentFn&& current_at) {
+void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, CurrentFn&& current_at,
+                        const LoadInputs* loads) {
   auto shifted = [&](const VesselDerivative& d, double h) {
     VesselState t = s;
     t.x_m += h * d.dx;
@@ -16,7 +17,7 @@ void integrateVesselRk4(const VesselParams& p, VesselState& s, double dt_s, Curr
     t.nu_r.r += h * d.dnu.r;
     return t;
   };
-  auto deriv = [&](const VesselState& t) { return vesselDerivative(p, t, current_at(t.x_m, t.y_m)); };
+  auto deriv = [&](const VesselState& t) { return vesselDerivative(p, t, current_at(t.x_m, t.y_m), loads); };
 
   const VesselDerivative k1 = deriv(s);
   const VesselDerivative k2 = deriv(shifted(k1, 0.5 * dt_s));

@@ -53,6 +53,8 @@
 
 namespace asvsim {
 
+struct BodyForce;  // loads.hpp
+
 namespace detail {
 /// Square root usable in constant expressions (std::sqrt is not constexpr in C++20).
 constexpr double constexprSqrt(double x) {
@@ -191,7 +193,9 @@ double fossen3dofPropellerThrust(const Fossen3DofParams& p, double n_rpm);
 /// Control forces tau = [X, Y, N] [N, N, N m] of the propellers and rudder.
 Eigen::Vector3d fossen3dofControlForces(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act);
 
-/// d(nu_r)/dt of the model for the body velocity through the water and the actual actuators.
-BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act);
+/// d(nu_r)/dt of the model for the body velocity through the water and the actual actuators;
+/// `tau_ext` (the environmental loads, loads.hpp), when given, is added to tau.
+BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act,
+                                     const BodyForce* tau_ext = nullptr);
 
 }  // namespace asvsim

@@ -14,6 +14,8 @@
 
 namespace asvsim {
 
+struct BodyForce;  // loads.hpp
+
 /// Coefficients of the surge/yaw model. The defaults are the `hydronet`
 /// parameter set (docs/models.md): HydroNet's own coefficients are
 /// unpublished, so this is an Otter-class 2 m catamaran, 85.5 kg with added mass,
@@ -33,7 +35,10 @@ struct SurgeYawParams {
   double Kdiff = 1.2e-4 * 0.395;  ///< differential-thrust yaw moment [N m/rpm^2]
 };
 
-/// d(nu_r)/dt of the model for the body velocity through the water and the actual actuators.
-BodyVelocity surgeYawAccelerations(const SurgeYawParams& p, const BodyVelocity& nu_r, const ActuatorState& act);
+/// d(nu_r)/dt of the model for the body velocity through the water and the actual actuators;
+/// `tau_ext` (the environmental loads, loads.hpp), when given, adds its surge force
+/// and yaw moment (its sway force has nothing to act on: v = 0).
+BodyVelocity surgeYawAccelerations(const SurgeYawParams& p, const BodyVelocity& nu_r, const ActuatorState& act,
+                                   const BodyForce* tau_ext = nullptr);
 
 }  // namespace asvsim

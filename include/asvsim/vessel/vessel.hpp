@@ -13,6 +13,7 @@
 #include <variant>
 
 #include "asvsim/vessel/fossen3dof.hpp"
+#include "asvsim/vessel/loads.hpp"
 #include "asvsim/vessel/surge_yaw.hpp"
 
 namespace asvsim {
@@ -59,6 +60,7 @@ struct VesselParams {
   ActuatorParams actuators;
   FlowmeterParams flowmeter;
   HullParams hull;
+  HullLoadParams loads;  ///< wind and wave-drift loads (off unless the scenario switches them on)
 };
 
 /// Everything about one vessel that changes during a run.
@@ -80,8 +82,10 @@ struct VesselState {
 };
 
 /// Hull dynamics: d(nu_r)/dt for the body velocity through the water and the
-/// actual actuator positions. Dispatches to the model in `params`.
-BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_r, const ActuatorState& act);
+/// actual actuator positions, with the environmental loads `tau_ext` when given.
+/// Dispatches to the model in `params`.
+BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_r, const ActuatorState& act,
+                           const BodyForce* tau_ext = nullptr);
 
 /// Name of the model ("surge_yaw" or "fossen3dof").
 const char* modelName(const DynamicsParams& params);

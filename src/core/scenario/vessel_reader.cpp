@@ -210,6 +210,34 @@ HullParams readHull(const MapView& m, Model model) {
   return h;
 }
 
+// environmental loads (vessel/loads.hpp): off unless switched on; areas from the preset, the drift
+// rectangle from the hull
+HullLoadParams readLoads(const MapView& m, Model model, const HullParams& hull) {
+  m.allow({"wind", "wave_drift"});
+  HullLoadParams l;
+  const MapView w = m.map("wind");
+  w.allow({"enabled", "frontal_area_m2", "lateral_area_m2", "length_m", "cx", "cy", "cn", "air_density_kgm3"});
+  l.wind = model == Model::kFossen3Dof ? otterWindLoad() : hydronetWindLoad();
+  l.wind.enabled = m.has("wind") && w.boolean("enabled", true);  // a `wind:` block switches it on
+  l.wind.frontal_area_m2 = w.number("frontal_area_m2", l.wind.frontal_area_m2, Range::closed(0.0, 1e4));
+  l.wind.lateral_area_m2 = w.number("lateral_area_m2", l.wind.lateral_area_m2, Range::closed(0.0, 1e5));
+  l.wind.length_m = w.number("length_m", l.wind.length_m, Range::closed(0.0, 500.0));
+  l.wind.cx = w.number("cx", l.wind.cx, Range::closed(0.0, 2.0));
+  l.wind.cy = w.number("cy", l.wind.cy, Range::closed(0.0, 2.0));
+  l.wind.cn = w.number("cn", l.wind.cn, Range::closed(0.0, 1.0));
+  l.wind.air_density_kgm3 = w.number("air_density_kgm3", l.wind.air_density_kgm3, Range::openClosed(0.0, 2.0));
+  const MapView d = m.map("wave_drift");
+  d.allow({"enabled", "length_m", "beam_m", "draft_m", "water_density_kgm3"});
+  l.wave_drift = waveDriftFor(hull.length_m, hull.beam_m, hull.draft_m);
+  l.wave_drift.enabled = m.has("wave_drift") && d.boolean("enabled", true);
+  l.wave_drift.length_m = d.number("length_m", l.wave_drift.length_m, Range::closed(0.0, 500.0));
+  l.wave_drift.beam_m = d.number("beam_m", l.wave_drift.beam_m, Range::closed(0.0, 200.0));
+  l.wave_drift.draft_m = d.number("draft_m", l.wave_drift.draft_m, Range::closed(0.0, 50.0));
+  l.wave_drift.water_density_kgm3 =
+      d.number("water_density_kgm3", l.wave_drift.water_density_kgm3, Range::closed(900.0, 1100.0));
+  return l;
+}
+
 InitialPose readInitial(const MapView& m, const Georef& georef) {
   m.allow({"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps"});
   InitialPose p;
@@ -436,7 +464,8 @@ ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a
 }  // namespace
 
 VesselConfig readVessel(const MapView& m, const std::string& default_name, const Georef& georef, const LandMap& map) {
-  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "initial", "control", "sensors"});
+  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "loads", "initial", "control",
+           "sensors"});
   VesselConfig v;
   v.params.name = m.string("name", default_name);
   if (v.params.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
@@ -473,6 +502,7 @@ VesselConfig readVessel(const MapView& m, const std::string& default_name, const
   v.params.actuators = readActuators(m.map("actuators"), model);
   v.params.flowmeter = readFlowmeter(m.map("flowmeter"));
   v.params.hull = readHull(m.map("hull"), model);
+  v.params.loads = readLoads(m.map("loads"), model, v.params.hull);
   v.initial = readInitial(m.map("initial"), georef);
   {
     const MapView init = m.map("initial");

@@ -1,5 +1,6 @@
 #include "asvsim/sim/sample.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "asvsim/core/units.hpp"
@@ -20,21 +21,31 @@ const SampleField* findSampleField(std::string_view name) {
   return nullptr;
 }
 
-const std::vector<std::string>& sampleColumns() {
-  static const std::vector<std::string> columns = [] {
-    std::vector<std::string> c;
-    c.reserve(kSampleFieldCount);
-    for (const SampleField& f : kSampleFields) c.emplace_back(f.name);
-    return c;
+const std::vector<std::string>& sampleColumns(unsigned groups) {
+  // one list per mask of the groups, made once
+  static const std::array<std::vector<std::string>, kAllFields + 1> columns = [] {
+    std::array<std::vector<std::string>, kAllFields + 1> all;
+    for (unsigned g = 0; g <= kAllFields; ++g)
+      for (const SampleField& f : kSampleFields)
+        if (f.group & g) all[g].emplace_back(f.name);
+    return all;
   }();
-  return columns;
+  return columns[groups & kAllFields];
 }
 
-std::vector<double> sampleValues(const Sample& s) {
+std::vector<double> sampleValues(const Sample& s, unsigned groups) {
   std::vector<double> v;
   v.reserve(kSampleFieldCount);
-  for (const SampleField& f : kSampleFields) v.push_back(s.*f.value);
+  for (const SampleField& f : kSampleFields)
+    if (f.group & groups) v.push_back(s.*f.value);
   return v;
+}
+
+unsigned sampleGroupsOf(const std::vector<VesselParams>& vessels) {
+  unsigned g = kCoreFields;
+  for (const VesselParams& p : vessels)
+    if (p.loads.any()) g |= kLoadFields;
+  return g;
 }
 
 Sample makeSample(const SimModel& model, const SimState& state, std::size_t vessel) {
@@ -69,6 +80,19 @@ Sample makeSample(const SimModel& model, const SimState& state, std::size_t vess
   o.wave_amplitude_m = wv.amplitude_m;
   o.wave_period_s = wv.period_s;
   o.wave_length_m = wv.length_m;
+  o.wave_elevation_m = s.heave_m;
+  const VesselParams& p = model.vessels[vessel];
+  if (p.loads.wind.enabled) {
+    const BodyForce f = windLoadOn(p, s, c, w);
+    o.wind_x_n = f.X_n;
+    o.wind_y_n = f.Y_n;
+    o.wind_n_nm = f.N_nm;
+  }
+  if (p.loads.wave_drift.enabled) {
+    const BodyForce f = waveDriftLoad(p.loads.wave_drift, s.psi_rad, wv);
+    o.drift_x_n = f.X_n;
+    o.drift_y_n = f.Y_n;
+  }
   return o;
 }
 

@@ -145,14 +145,39 @@ VelocityNed windAt(const SimModel& model, const SimState& state, double x_m, dou
   return sampleField(model.environment.wind, state.environment.wind_arrows, x_m, y_m);
 }
 
-VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, const VelocityNed& current) {
+BodyVelocity groundVelocityBody(const VesselState& s, const VelocityNed& current) {
+  const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
+  return {s.nu_r.u + c * current.vn_mps + sn * current.ve_mps, s.nu_r.v - sn * current.vn_mps + c * current.ve_mps,
+          s.nu_r.r};
+}
+
+BodyForce windLoadOn(const VesselParams& p, const VesselState& s, const VelocityNed& current, const VelocityNed& wind) {
+  if (!p.loads.wind.enabled) return {};
+  return windLoad(p.loads.wind, s.psi_rad, groundVelocityBody(s, current), wind);
+}
+
+LoadInputs loadInputsAt(const SimModel& model, const SimState& state, const VesselParams& p, const VesselState& s) {
+  LoadInputs in;
+  if (p.loads.wind.enabled) in.wind = windAt(model, state, s.x_m, s.y_m);
+  if (p.loads.wave_drift.enabled) in.wave_drift = waveDriftLoad(p.loads.wave_drift, s.psi_rad, state.environment.waves);
+  return in;
+}
+
+VesselDerivative vesselDerivative(const VesselParams& p, const VesselState& s, const VelocityNed& current,
+                                  const LoadInputs* loads) {
   const double c = std::cos(s.psi_rad), sn = std::sin(s.psi_rad);
   VesselDerivative d;
   // kinematics in NED: body velocity through the water rotated to the world, plus the current
   d.dx = c * s.nu_r.u - sn * s.nu_r.v + current.vn_mps;
   d.dy = sn * s.nu_r.u + c * s.nu_r.v + current.ve_mps;
   d.dpsi = s.nu_r.r;
-  d.dnu = accelerations(p.dynamics, s.nu_r, s.actuators);
+  if (loads && p.loads.any()) {
+    // the wind sees the hull's velocity over ground: the air does not move with the current
+    const BodyForce tau = windLoadOn(p, s, current, loads->wind) + loads->wave_drift;
+    d.dnu = accelerations(p.dynamics, s.nu_r, s.actuators, &tau);
+  } else {
+    d.dnu = accelerations(p.dynamics, s.nu_r, s.actuators);
+  }
   return d;
 }
 
@@ -394,8 +419,9 @@ void step(const SimModel& model, SimState& state, SensorRecords* records) {
       const bool uniform = model.environment.current.manual;
       const VelocityNed uniform_current = uniform ? currentAt(model, state, s.x_m, s.y_m) : VelocityNed{};
       auto current_at = [&](double x, double y) { return uniform ? uniform_current : currentAt(model, state, x, y); };
-      integrateVesselRk4(p, s, dt, current_at);
-      const VesselDerivative d = vesselDerivative(p, s, current_at(s.x_m, s.y_m));
+      const LoadInputs loads = p.loads.any() ? loadInputsAt(model, state, p, s) : LoadInputs{};
+      integrateVesselRk4(p, s, dt, current_at, &loads);
+      const VesselDerivative d = vesselDerivative(p, s, current_at(s.x_m, s.y_m), &loads);
       s.nu_r_dot = d.dnu;
       s.vn_mps = d.dx;
       s.ve_mps = d.dy;

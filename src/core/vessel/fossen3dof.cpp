@@ -1,5 +1,7 @@
 #include "asvsim/vessel/fossen3dof.hpp"
 
+#include "asvsim/vessel/loads.hpp"
+
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
@@ -87,7 +89,8 @@ Eigen::Vector3d fossen3dofControlForces(const Fossen3DofParams& p, const BodyVel
   return {tL + tR, p.Yd * rudder, p.prop_y_m * (tL - tR) + p.Nd * rudder};
 }
 
-BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act) {
+BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act,
+                                     const BodyForce* tau_ext) {
   // plain arithmetic on the matrices documented in the header: this runs four times per
   // physics step, so no Eigen temporaries and no general 3x3 inverse
   const double u = nu_r.u, v = nu_r.v, r = nu_r.r;
@@ -102,9 +105,15 @@ BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVeloci
   const double c_y = (m + p.Xudot) * u * r;
   const double c_n = mxg * u * r + (p.Yvdot - p.Xudot) * u * v;
 
-  const double f_x = tau.x() - c_x - p.Xu * u;
-  const double f_y = tau.y() - c_y - p.Yv * v + cf.Y;
-  const double f_n = tau.z() - c_n - p.Nr * r - p.Nrr * std::abs(r) * r + cf.N;
+  double f_x = tau.x() - c_x - p.Xu * u;
+  double f_y = tau.y() - c_y - p.Yv * v + cf.Y;
+  double f_n = tau.z() - c_n - p.Nr * r - p.Nrr * std::abs(r) * r + cf.N;
+  // only when there are loads: adding a zero could turn a -0 into +0 and change the golden hashes
+  if (tau_ext) {
+    f_x += tau_ext->X_n;
+    f_y += tau_ext->Y_n;
+    f_n += tau_ext->N_nm;
+  }
 
   // M is block diagonal: surge alone, sway-yaw 2x2 (Cramer's rule)
   const double m11 = m + p.Xudot;

@@ -5,14 +5,16 @@
 
 namespace asvsim {
 
-BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_r, const ActuatorState& act) {
+BodyVelocity accelerations(const DynamicsParams& params, const BodyVelocity& nu_r, const ActuatorState& act,
+                           const BodyForce* tau_ext) {
   struct Visitor {
     const BodyVelocity& nu;
     const ActuatorState& a;
-    BodyVelocity operator()(const SurgeYawParams& p) const { return surgeYawAccelerations(p, nu, a); }
-    BodyVelocity operator()(const Fossen3DofParams& p) const { return fossen3dofAccelerations(p, nu, a); }
+    const BodyForce* tau;
+    BodyVelocity operator()(const SurgeYawParams& p) const { return surgeYawAccelerations(p, nu, a, tau); }
+    BodyVelocity operator()(const Fossen3DofParams& p) const { return fossen3dofAccelerations(p, nu, a, tau); }
   };
-  return std::visit(Visitor{nu_r, act}, params);
+  return std::visit(Visitor{nu_r, act, tau_ext}, params);
 }
 
 const char* modelName(const DynamicsParams& params) {

@@ -193,8 +193,13 @@ Decoded<StateMsg> decodeState(std::string_view line) {
     StateMsg m;
     m.vessel = static_cast<std::size_t>(f.count("vessel"));
     m.name = f.string("name");
-    // the fields of the sample table (sim/sample.hpp); a number that was not finite went out as null
+    // the fields of the sample table (sim/sample.hpp); a number that was not finite went out as null.
+    // The core fields are always there; the loads' come all or none (runs without loads omit them)
+    bool loads = false;
+    for (const SampleField& field : kSampleFields)
+      if (field.group == kLoadFields && f.find(field.name)) loads = true;
     for (const SampleField& field : kSampleFields) {
+      if (field.group == kLoadFields && !loads) continue;
       m.sample.*(field.value) = f.isNull(field.name) ? std::numeric_limits<double>::quiet_NaN() : f.number(field.name);
     }
     return m;

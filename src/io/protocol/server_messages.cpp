@@ -53,26 +53,28 @@ std::string encodeWelcome(const Welcome& w) {
 // ---- state: every field of the sample table -------------------------------------------
 
 namespace {
-void putSample(json& j, const Sample& s) {
-  for (const SampleField& f : kSampleFields) j[f.name] = s.*f.value;
+void putSample(json& j, const Sample& s, unsigned groups) {
+  for (const SampleField& f : kSampleFields)
+    if (f.group & groups) j[f.name] = s.*f.value;
 }
 }  // namespace
 
-std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s) {
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, unsigned groups) {
   json j;
   j["type"] = "state";
   j["vessel"] = vessel;
   j["name"] = name;
-  putSample(j, s);
+  putSample(j, s, groups);
   return line(j);
 }
 
-std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw) {
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw,
+                        unsigned groups) {
   json j;
   j["type"] = "state";
   j["vessel"] = vessel;
   j["name"] = name;
-  putSample(j, s);
+  putSample(j, s, groups);
   j["psi_rad"] = raw.psi_rad;
   j["r_radps"] = raw.nu_r.r;
   j["vn_mps"] = raw.vn_mps;

@@ -293,12 +293,14 @@ struct Welcome {
 
 std::string encodeWelcome(const Welcome& w);
 
-/// `state` of one vessel: every field of kSampleFields plus vessel and name.
-std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s);
+/// `state` of one vessel: the fields of kSampleFields in `groups` (SampleGroup
+/// bits; the server sends the run's, sampleGroupsOf) plus vessel and name.
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, unsigned groups = kAllFields);
 /// The same plus the state in the core's own units (psi_rad, r_radps,
 /// vn_mps, ve_mps), so a controller in another process sees the numbers an
 /// in-process one sees, bit for bit.
-std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw);
+std::string encodeState(std::size_t vessel, const std::string& name, const Sample& s, const VesselState& raw,
+                        unsigned groups = kAllFields);
 
 /// The `state` line is read back by decodeState (io/protocol/server_decode.hpp).
 
