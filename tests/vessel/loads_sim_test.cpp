@@ -10,7 +10,9 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <cstdio>
 #include <functional>
+#include <string>
 
 #include "asvsim/core/units.hpp"
 #include "asvsim/sim/runner.hpp"
@@ -206,6 +208,26 @@ TEST(HullLoadsSim, TheCurrentActsThroughTheRelativeVelocityAsInTheAbsoluteForm) 
   EXPECT_GT(std::hypot(a.x, a.y), 10.0);
   EXPECT_NEAR(wrapPi(s.psi_rad - a.psi), 0.0, 1e-8);
   EXPECT_NEAR(s.nu_r.r, a.r, 1e-9);
+}
+
+
+TEST(HullLoadsSim, TheValidationScenarioDriftsAtItsDocumentedSpeed) {
+  // scenarios/validation/otter-wind-drift.yaml: the figure in docs/models.md
+  const Scenario sc = loadScenario(std::string(ASVSIM_SOURCE_DIR) + "/scenarios/validation/otter-wind-drift.yaml");
+  ASSERT_TRUE(sc.vessels[0].params.loads.wind.enabled);
+  const RunSummary r = runScenario(sc);
+  const Sample& f = r.vessels[0].final;
+  const Fossen3DofParams p;
+  const WindLoadParams& w = sc.vessels[0].params.loads.wind;
+  const double V = knotsToMps(20.0);
+  const double a = 0.5 * w.air_density_kgm3 * w.cy * w.lateral_area_m2;
+  const double k = crossFlowK(p);
+  const double v = bisect([&](double x) { return a * (V - x) * (V - x) - p.Yv * x - k * x * x; }, 0.0, V);
+  std::printf("otter-wind-drift: v = %.4f m/s (force balance %.4f m/s), wind Y = %.3f N, x after 120 s = %.2f m\n",
+              f.v_mps, v, f.wind_y_n, f.x_m);
+  EXPECT_NEAR(v, 0.1382, 5e-5);  // the scenario's comment and docs/models.md
+  EXPECT_NEAR(f.v_mps, v, 1e-6);
+  EXPECT_NEAR(f.course_deg, 180.0, 1e-6);
 }
 
 }  // namespace
