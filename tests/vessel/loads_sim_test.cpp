@@ -137,7 +137,7 @@ TEST(HullLoadsSim, TheOtterHoldingItsHeadingInABeamWindCrabsAndSteersByThrust) {
     const double v_rw = v + 8.0;
     return -q * w.cy * w.lateral_area_m2 * std::hypot(u, v_rw) * v_rw - p.Yv * v - k * v * std::abs(v);
   };
-  const double v = bisect([&](double x) { return -y_sum(x); }, -8.0, 0.0);
+  const double v = bisect(y_sum, -8.0, 0.0);
   const double n_wind = -2.0 * q * w.cn * w.lateral_area_m2 * w.length_m * u * (v + 8.0);
   const double dT = ((p.Yvdot - p.Xudot) * u * v - n_wind) / p.prop_y_m;
   const double tL = fossen3dofPropellerThrust(p, f.nl_rpm), tR = fossen3dofPropellerThrust(p, f.nr_rpm);

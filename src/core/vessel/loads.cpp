@@ -16,7 +16,7 @@ constexpr double kGravity_mps2 = 9.80665;
 // hull, and the sea's components are summed every physics step. Past kT = 8,
 // 1 - R^2 < 1e-13.
 constexpr double kTableMaxKT = 8.0;
-constexpr int kTableSteps = 2048;
+constexpr int kTableSteps = 8192;
 
 double reflectionSquaredTabulated(double kT) {
   static const std::array<double, kTableSteps + 1> table = [] {
