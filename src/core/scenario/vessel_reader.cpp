@@ -464,8 +464,8 @@ ControlConfig readControl(const MapView& m, Model model, const ActuatorParams& a
 }  // namespace
 
 VesselConfig readVessel(const MapView& m, const std::string& default_name, const Georef& georef, const LandMap& map) {
-  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "loads", "initial", "control",
-           "sensors"});
+  m.allow({"name", "model", "preset", "coefficients", "actuators", "flowmeter", "hull", "initial", "control", "sensors",
+           "loads"});
   VesselConfig v;
   v.params.name = m.string("name", default_name);
   if (v.params.name.empty()) m.fail("name", "expected a non-empty string, found an empty string");
