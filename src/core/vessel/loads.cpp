@@ -100,7 +100,8 @@ BodyForce waveDriftLoad(const WaveDriftParams& p, double psi_rad, const WaveStat
   if (waves.field) {
     for (const WaveComponent& w : waves.field->components()) {
       // (cos chi, sin chi) of chi = toward - psi, from the wave-number vector
-      const double ex = w.kx / w.k_radpm, ey = w.ky / w.k_radpm;
+      const double inv_k = 1.0 / w.k_radpm;
+      const double ex = w.kx * inv_k, ey = w.ky * inv_k;
       addDrift(p, w.amplitude_m, w.k_radpm, cp * ex + sp * ey, -sp * ex + cp * ey, f);
     }
     return f;
