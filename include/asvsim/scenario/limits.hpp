@@ -14,6 +14,8 @@
 #include <cstdint>
 #include <string_view>
 
+#include "asvsim/world/boat_route.hpp"
+
 namespace asvsim {
 
 // the text
@@ -52,6 +54,7 @@ struct ListLimit {
 inline constexpr ListLimit kListLimits[] = {
     {"vessels", kMaxVessels, "vessels"},
     {"world.boats", kMaxBoats, "boats"},
+    {"world.boats.*.route.points", kMaxRoutePoints, "route points"},
     {"world.shallows", kMaxShallows, "shallows"},
     {"faults", kMaxFaults, "faults"},
     {"vessel.control.mission", kMaxMissionLegs, "mission legs"},

@@ -8,7 +8,8 @@
 /// edited world.
 ///
 /// Keys written (docs/scenarios.md): `world.boats` (positions, headings and
-/// speeds as they are now, and their shapes), `world.shallows`,
+/// speeds as they are now, and their shapes; a boat on a route is written
+/// with its route, so it starts again at the route's first point), `world.shallows`,
 /// `environment.current` and `environment.wind` (`mode`, `speed_kn`,
 /// `toward_deg`; the automatic `field` is kept), `environment.waves` (`mode`,
 /// `depth_m`, and the manual amplitude, period, length and `toward_deg`),

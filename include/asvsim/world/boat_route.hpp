@@ -8,13 +8,16 @@
 ///     RouteProgress progress;           // heading for point 1
 ///     followRoute(route, progress, pose, 10.0);
 ///
-/// Pure geometry: the world's traffic stage will call it for boats that have
-/// a route (not wired in yet).
+/// Pure geometry: the world's traffic stage calls it for the boats that have
+/// a route (BoatDef::route; docs/world.md, "Traffic").
 
 #include <cstddef>
 #include <vector>
 
 namespace asvsim {
+
+/// Most waypoints of one route (scenario `world.boats[i].route.points`, add_boat's `route`).
+inline constexpr std::size_t kMaxRoutePoints = 1000;
 
 /// One waypoint of a route.
 struct RoutePoint {

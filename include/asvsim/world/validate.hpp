@@ -74,7 +74,12 @@ enum class DefRules {
   kShape,     ///< only what the geometry needs (the shape rows' lower bounds): World's own check
 };
 
-/// Checks a boat definition. `map`: when given (kScenario), the boat must not be on its land.
+/// Checks a boat definition. `map`: when given (kScenario), the boat (and
+/// each point of its route) must not be on its land. A route needs 2 to
+/// kMaxRoutePoints points (kShape: at least 2, speeds >= 0), positions in
+/// range and the speed of every leg sailed in (0, kMaxBoatSpeedMps]: each
+/// point's after the first, and the first's too when the route loops. Route
+/// fields are named as the scenario spells them (`route.points.2.speed_mps`).
 std::optional<DefError> validateBoatDef(const BoatDef& d, const LandMap* map, DefRules rules = DefRules::kScenario);
 inline std::optional<DefError> validateBoatDef(const BoatDef& d, const LandMap& map) { return validateBoatDef(d, &map); }
 /// Checks a shallow definition.

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "asvsim/environment/environment.hpp"
+#include "asvsim/world/boat_route.hpp"
 #include "asvsim/world/geometry.hpp"
 #include "asvsim/world/grid.hpp"
 #include "asvsim/world/land_map.hpp"
@@ -56,6 +57,12 @@ struct BoatDef {
   double y_m = 0.0;            ///< initial position, east [m]
   double heading_rad = 0.0;    ///< initial heading from north, clockwise [rad]
   double speed_mps = 0.0;      ///< speed over ground, along the heading [m/s]
+  /// Waypoints to follow (docs/world.md, "Traffic"); empty: sail straight and
+  /// turn back at land (the thesis's traffic). With a route the boat starts
+  /// at its first point (x_m, y_m are that point), heading for the second at
+  /// that leg's speed, and the heading and speed above are the route's.
+  BoatRoute route;
+  bool hasRoute() const { return !route.points.empty(); }
 };
 
 /// Motion state of a boat.
@@ -65,6 +72,7 @@ struct BoatState {
   double heading_rad = 0.0;  ///< [rad], written by stepTraffic (turns 180 deg at land and map edge) / moveBoat
   double speed_mps = 0.0;    ///< [m/s], written by setBoatSpeed
   double heave_m = 0.0;      ///< elevation of the waterline (wave elevation at the boat, up) [m], written by stepTraffic
+  RouteProgress route;       ///< where a boat with a route is on it (unused without one), written by stepTraffic
 };
 
 /// A boat as the world holds it.
@@ -114,8 +122,12 @@ class World {
   bool contains(BoatId id) const;
   /// The boat; throws std::invalid_argument for a stale or unknown id.
   const Boat& boat(BoatId id) const;
-  /// Places a boat (run-time edit, GUI drag). Throws for a stale id.
+  /// Places a boat (run-time edit, GUI drag). Throws for a stale id. A boat
+  /// on a route goes on from there toward the waypoint it was heading for
+  /// (its heading turns to that leg's at the next step).
   void moveBoat(BoatId id, double x_m, double y_m, double heading_rad);
+  /// Sets a straight boat's speed. A boat on a route sails each leg at the
+  /// leg's speed: throws std::invalid_argument for one.
   void setBoatSpeed(BoatId id, double speed_mps);
   std::size_t boatCount() const { return boat_count_; }
   /// Ids of the live boats, in slot order.
@@ -183,8 +195,9 @@ class World {
 
   /// Moves every boat straight on for dt_s; a boat whose bow or shoulders
   /// would reach land or leave the map turns by 180 deg instead and keeps its
-  /// speed (thesis 3.3.2.2). Then each boat's heave follows the wave elevation
-  /// at its position. The traffic stage of the tick (docs/architecture.md).
+  /// speed (thesis 3.3.2.2). A boat with a route follows it (followRoute)
+  /// instead. Then each boat's heave follows the wave elevation at its
+  /// position. The traffic stage of the tick (docs/architecture.md).
   void stepTraffic(const WaveState& waves, double dt_s);
 
  private:
@@ -213,6 +226,8 @@ class World {
   BoatSlot& liveSlot(BoatId id);
   const BoatSlot& liveSlot(BoatId id) const;
   void updateHull(BoatSlot& bs) const;
+  void stepStraight(BoatSlot& bs, double dt_s) const;
+  static void stepRoute(BoatSlot& bs, double dt_s);
   void indexInsert(std::uint32_t slot);
   void indexRemove(std::uint32_t slot);
   void reindex(std::uint32_t slot);

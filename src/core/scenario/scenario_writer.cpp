@@ -55,10 +55,26 @@ std::string writeScenarioYaml(const std::string& base_yaml, const ScenarioEdits&
   for (const BoatDef& b : edits.boats) {
     YAML::Node n(YAML::NodeType::Map);
     n.SetStyle(YAML::EmitterStyle::Flow);
-    n["x_m"] = b.x_m;
-    n["y_m"] = b.y_m;
-    n["heading_deg"] = wrap360(radToDeg(b.heading_rad));
-    n["speed_mps"] = b.speed_mps;
+    if (b.hasRoute()) {
+      // the route as defined: the boat starts at its first point again
+      YAML::Node route(YAML::NodeType::Map);
+      YAML::Node points(YAML::NodeType::Sequence);
+      for (const RoutePoint& p : b.route.points) {
+        YAML::Node pn(YAML::NodeType::Map);
+        pn["x_m"] = p.x_m;
+        pn["y_m"] = p.y_m;
+        pn["speed_mps"] = p.speed_mps;
+        points.push_back(pn);
+      }
+      route["points"] = points;
+      route["loop"] = b.route.loop;
+      n["route"] = route;
+    } else {
+      n["x_m"] = b.x_m;
+      n["y_m"] = b.y_m;
+      n["heading_deg"] = wrap360(radToDeg(b.heading_rad));
+      n["speed_mps"] = b.speed_mps;
+    }
     n["length_m"] = b.length_m;
     n["width_m"] = b.width_m;
     n["height_m"] = b.height_m;

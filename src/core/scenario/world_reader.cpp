@@ -85,6 +85,28 @@ Range limitRange(const DefLimit<Def>& l) {
   return l.lo_open ? Range::openClosed(l.lo, l.hi) : Range::closed(l.lo, l.hi);
 }
 
+/// A boat's `route`: {points: [{x_m, y_m | lat_deg, lon_deg, speed_mps}, ...], loop}.
+BoatRoute readRoute(const MapView& m, const Georef& georef, const LandMap& map) {
+  m.allow({"points", "loop"});
+  BoatRoute r;
+  r.loop = m.boolean("loop", false);
+  const std::vector<YAML::Node> points = readList(m, "points", true);
+  if (points.size() < 2) m.fail("points", "expected at least 2 points, found " + std::to_string(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const MapView pm(m.context(), points[i], joinPath(m.path("points"), i));
+    pm.allow({"x_m", "y_m", "lat_deg", "lon_deg", "speed_mps"});
+    const PointNed p = readPosition(pm, georef, "route point");
+    rejectLand(pm, map, p, pm.has("x_m") ? "x_m" : "lat_deg", "the route point");
+    const Range speed = Range::openClosed(0.0, kMaxBoatSpeedMps);
+    // every leg's speed: the first point's only closes a loop
+    const double v = i > 0 || r.loop ? pm.requiredNumber("speed_mps", speed, i > 0 ? "for the leg that ends here"
+                                                                                    : "for the leg that closes the loop")
+                                     : pm.number("speed_mps", 0.0, Range::closed(0.0, kMaxBoatSpeedMps));
+    r.points.push_back({p.x_m, p.y_m, v});
+  }
+  return r;
+}
+
 }  // namespace
 
 void rejectLand(const MapView& m, const LandMap& map, const PointNed& p, const std::string& key, const std::string& what) {
@@ -121,17 +143,28 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
   for (std::size_t i = 0; i < boats.size(); ++i) {
     const MapView b(ctx, boats[i], scenario_detail::joinPath(m.path("boats"), i));
     b.allow({"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps", "length_m", "width_m", "height_m",
-             "draft_m"});
+             "draft_m", "route"});
     BoatDef d;
-    const PointNed p = readPosition(b, georef, "boat");
-    d.x_m = p.x_m;
-    d.y_m = p.y_m;
-    d.heading_rad = optionalAngle(b, "heading_deg").value_or(0.0);
+    if (b.has("route")) {
+      // the route gives the start, the heading and the speeds
+      for (const char* key : {"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps"})
+        if (b.has(key)) b.fail(key, "expected no " + std::string(key) + " beside route (the boat starts at the route's first point)");
+      d.route = readRoute(MapView(ctx, b.value("route"), b.path("route")), georef, *w.map);
+      d.x_m = d.route.points.front().x_m;
+      d.y_m = d.route.points.front().y_m;
+    } else {
+      const PointNed p = readPosition(b, georef, "boat");
+      d.x_m = p.x_m;
+      d.y_m = p.y_m;
+      d.heading_rad = optionalAngle(b, "heading_deg").value_or(0.0);
+    }
     // the ranges of the one boat table (world/validate.hpp), read here so a bad value is located in the file
     for (const DefLimit<BoatDef>& l : kBoatLimits)
       if (l.value != &BoatDef::x_m && l.value != &BoatDef::y_m) d.*l.value = b.number(l.field, d.*l.value, limitRange(l));
-    if (const auto err = validateBoatDef(d, w.map.get()))
+    if (const auto err = validateBoatDef(d, w.map.get())) {
+      if (d.hasRoute()) b.fail("route", err->field + ": " + err->message);
       b.fail(err->field == "x_m" && !b.has("x_m") ? "lat_deg" : err->field, err->message);
+    }
     w.boats.push_back(d);
   }
 

@@ -25,9 +25,10 @@ ASVSIM_HASHED_SIZE(ActuatorCommand, 24);
 ASVSIM_HASHED_SIZE(FaultState, 16);
 ASVSIM_HASHED_SIZE(SimEvent, 96);
 ASVSIM_HASHED_SIZE(World, 280);
-ASVSIM_HASHED_SIZE(Boat, 248);
-ASVSIM_HASHED_SIZE(BoatDef, 64);
-ASVSIM_HASHED_SIZE(BoatState, 40);
+ASVSIM_HASHED_SIZE(Boat, 296);
+ASVSIM_HASHED_SIZE(BoatDef, 96);
+ASVSIM_HASHED_SIZE(BoatState, 56);
+ASVSIM_HASHED_SIZE(RoutePoint, 24);
 ASVSIM_HASHED_SIZE(ShallowDef, 48);
 ASVSIM_HASHED_SIZE(LaserScan, 56);
 ASVSIM_HASHED_SIZE(SonarState, 32);
@@ -126,6 +127,15 @@ void hashWorld(Fnv& f, const World& w) {
     for (const double v : {d.length_m, d.width_m, d.height_m, d.draft_m, d.x_m, d.y_m, d.heading_rad, d.speed_mps}) f.num(v);
     const BoatState& s = b.state;
     for (const double v : {s.x_m, s.y_m, s.heading_rad, s.speed_mps, s.heave_m}) f.num(v);
+    // a route only where there is one: the straight boats' hashes stay the seed's
+    if (d.hasRoute()) {
+      f.num(static_cast<std::uint64_t>(d.route.points.size()));
+      for (const RoutePoint& p : d.route.points)
+        for (const double v : {p.x_m, p.y_m, p.speed_mps}) f.num(v);
+      f.num(d.route.loop ? 1u : 0u);
+      f.num(static_cast<std::uint64_t>(s.route.next));
+      f.num(s.route.finished ? 1u : 0u);
+    }
     // hull and box follow from def and state, but a stale one is a bug worth a different hash
     for (const Vec2& p : b.hull) {
       f.num(p.x);

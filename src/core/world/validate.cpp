@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "asvsim/core/units.hpp"
 
@@ -39,6 +40,35 @@ const DefLimit<Def>* find(const DefLimit<Def> (&table)[N], std::string_view fiel
   return nullptr;
 }
 
+std::string pointField(std::size_t i, const char* key) {
+  return "route.points." + std::to_string(i) + "." + key;
+}
+
+std::optional<DefError> validateRoute(const BoatRoute& r, const LandMap* map, DefRules rules) {
+  const std::size_t n = r.points.size();
+  if (n < 2 || (rules == DefRules::kScenario && n > kMaxRoutePoints))
+    return DefError{"route.points", "expected 2 to " + std::to_string(kMaxRoutePoints) + " points, found " + std::to_string(n)};
+  for (std::size_t i = 0; i < n; ++i) {
+    const RoutePoint& p = r.points[i];
+    const bool sailed = i > 0 || r.loop;  // the first point's speed is the closing leg's of a loop
+    if (rules == DefRules::kShape) {
+      if (!(p.speed_mps >= 0.0)) return DefError{pointField(i, "speed_mps"), "expected a number >= 0, found " + fmt(p.speed_mps)};
+      continue;
+    }
+    for (const auto& [key, v] : {std::pair{"x_m", p.x_m}, std::pair{"y_m", p.y_m}})
+      if (!(std::isfinite(v) && std::abs(v) <= kMaxPositionM))
+        return DefError{pointField(i, key), "expected a number in [" + fmt(-kMaxPositionM) + ", " + fmt(kMaxPositionM) +
+                                                "], found " + fmt(v)};
+    if (sailed && !(p.speed_mps > 0.0 && p.speed_mps <= kMaxBoatSpeedMps))
+      return DefError{pointField(i, "speed_mps"), "expected the leg's speed in (0, " + fmt(kMaxBoatSpeedMps) + "], found " +
+                                                      fmt(p.speed_mps)};
+    if (map && map->isLand({p.x_m, p.y_m}))
+      return DefError{pointField(i, "x_m"), "expected the route point on water, found a point on land of the map (x " +
+                                                fmt(p.x_m) + " m, y " + fmt(p.y_m) + " m)"};
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 const DefLimit<BoatDef>* boatLimit(std::string_view field) { return find(kBoatLimits, field); }
@@ -54,6 +84,7 @@ std::optional<DefError> validateBoatDef(const BoatDef& d, const LandMap* map, De
   if (rules == DefRules::kScenario && map && map->isLand({d.x_m, d.y_m}))
     return DefError{"x_m", "expected the boat on water, found a point on land of the map (x " + fmt(d.x_m) + " m, y " +
                                fmt(d.y_m) + " m)"};
+  if (d.hasRoute()) return validateRoute(d.route, map, rules);
   return std::nullopt;
 }
 

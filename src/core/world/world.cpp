@@ -133,8 +133,16 @@ BoatId World::addBoat(const BoatDef& def) {
   // the shape the geometry needs; the scenario's ranges are checked by whoever adds (loader, world edits)
   if (const auto err = validateBoatDef(def, nullptr, DefRules::kShape))
     throw std::invalid_argument("addBoat: " + err->field + ": " + err->message);
-  if (!map_->inBounds({def.x_m, def.y_m}))
+  if (def.hasRoute()) {
+    for (std::size_t i = 0; i < def.route.points.size(); ++i) {
+      const RoutePoint& p = def.route.points[i];
+      if (!map_->inBounds({p.x_m, p.y_m}))
+        throw std::invalid_argument("addBoat: route point " + std::to_string(i) + " (" + std::to_string(p.x_m) + ", " +
+                                    std::to_string(p.y_m) + ") m is off the map");
+    }
+  } else if (!map_->inBounds({def.x_m, def.y_m})) {
     throw std::invalid_argument("addBoat: position (" + std::to_string(def.x_m) + ", " + std::to_string(def.y_m) + ") m is off the map");
+  }
   std::uint32_t slot;
   if (!free_boats_.empty()) {
     slot = free_boats_.back();
@@ -146,7 +154,18 @@ BoatId World::addBoat(const BoatDef& def) {
   BoatSlot& bs = boats_[slot];
   bs.live = true;
   bs.boat.def = def;
-  bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0};
+  bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0, RouteProgress{}};
+  if (def.hasRoute()) {
+    // at the first point, heading along the first leg at its speed
+    RoutePoint& first = bs.boat.def.route.points.front();
+    bs.boat.def.x_m = first.x_m;
+    bs.boat.def.y_m = first.y_m;
+    RoutePose pose{first.x_m, first.y_m, bs.boat.state.heading_rad, 0.0};
+    followRoute(bs.boat.def.route, bs.boat.state.route, pose, 0.0);
+    bs.boat.def.heading_rad = pose.heading_rad;
+    bs.boat.def.speed_mps = pose.speed_mps;
+    bs.boat.state = BoatState{pose.x_m, pose.y_m, pose.heading_rad, pose.speed_mps, 0.0, bs.boat.state.route};
+  }
   updateHull(bs);
   indexInsert(slot);
   ++boat_count_;
@@ -192,7 +211,12 @@ void World::moveBoat(BoatId id, double x_m, double y_m, double heading_rad) {
   reindex(id.index);
 }
 
-void World::setBoatSpeed(BoatId id, double speed_mps) { liveSlot(id).boat.state.speed_mps = speed_mps; }
+void World::setBoatSpeed(BoatId id, double speed_mps) {
+  BoatSlot& bs = liveSlot(id);
+  if (bs.boat.def.hasRoute())
+    throw std::invalid_argument("setBoatSpeed: the boat follows a route: each leg's speed is the route's");
+  bs.boat.state.speed_mps = speed_mps;
+}
 
 std::vector<BoatId> World::boatIds() const {
   std::vector<BoatId> ids;
@@ -201,38 +225,58 @@ std::vector<BoatId> World::boatIds() const {
   return ids;
 }
 
+void World::stepStraight(BoatSlot& bs, double dt_s) const {
+  BoatState& st = bs.boat.state;
+  if (!(bs.rotated_heading == st.heading_rad)) updateHull(bs);
+  const double c = bs.cos_h, s = bs.sin_h;
+  const double step = st.speed_mps * dt_s;
+  const double nx = st.x_m + c * step, ny = st.y_m + s * step;
+  // bow and shoulders at the new position, on the side the boat moves toward
+  // (astern: the body's x mirrored, i.e. the rotated point reflected along the heading)
+  const double dir = step >= 0.0 ? 1.0 : -1.0;
+  bool blocked = false;
+  for (int k : {0, 1, 6}) {
+    Vec2 r = bs.rotated[static_cast<std::size_t>(k)];
+    if (dir < 0.0) {
+      const double along = c * r.x + s * r.y;
+      r = {r.x - 2.0 * along * c, r.y - 2.0 * along * s};
+    }
+    const Vec2 p{nx + r.x, ny + r.y};
+    if (!map_->inBounds(p) || map_->isLand(p)) {
+      blocked = true;
+      break;
+    }
+  }
+  if (blocked) {
+    st.heading_rad = wrapTwoPi(st.heading_rad + kPi);
+  } else {
+    st.x_m = nx;
+    st.y_m = ny;
+  }
+}
+
+void World::stepRoute(BoatSlot& bs, double dt_s) {
+  // the route is the boat's whole motion: no land test (the loader keeps waypoints on water)
+  BoatState& st = bs.boat.state;
+  RoutePose pose{st.x_m, st.y_m, st.heading_rad, st.speed_mps};
+  followRoute(bs.boat.def.route, st.route, pose, dt_s);
+  st.x_m = pose.x_m;
+  st.y_m = pose.y_m;
+  st.heading_rad = pose.heading_rad;
+  st.speed_mps = pose.speed_mps;
+}
+
 void World::stepTraffic(const WaveState& waves, double dt_s) {
   const bool wavy = waves.period_s > 0.0 && waves.amplitude_m != 0.0;
   for (std::uint32_t slot = 0; slot < boats_.size(); ++slot) {
     BoatSlot& bs = boats_[slot];
     if (!bs.live) continue;
-    BoatState& st = bs.boat.state;
-    if (!(bs.rotated_heading == st.heading_rad)) updateHull(bs);
-    const double c = bs.cos_h, s = bs.sin_h;
-    const double step = st.speed_mps * dt_s;
-    const double nx = st.x_m + c * step, ny = st.y_m + s * step;
-    // bow and shoulders at the new position, on the side the boat moves toward
-    // (astern: the body's x mirrored, i.e. the rotated point reflected along the heading)
-    const double dir = step >= 0.0 ? 1.0 : -1.0;
-    bool blocked = false;
-    for (int k : {0, 1, 6}) {
-      Vec2 r = bs.rotated[static_cast<std::size_t>(k)];
-      if (dir < 0.0) {
-        const double along = c * r.x + s * r.y;
-        r = {r.x - 2.0 * along * c, r.y - 2.0 * along * s};
-      }
-      const Vec2 p{nx + r.x, ny + r.y};
-      if (!map_->inBounds(p) || map_->isLand(p)) {
-        blocked = true;
-        break;
-      }
-    }
-    if (blocked) {
-      st.heading_rad = wrapTwoPi(st.heading_rad + kPi);
+    if (bs.boat.def.hasRoute()) {
+      stepRoute(bs, dt_s);
     } else {
-      st.x_m = nx;
-      st.y_m = ny;
+      stepStraight(bs, dt_s);
     }
+    BoatState& st = bs.boat.state;
     st.heave_m = wavy ? waveElevation(waves, st.x_m, st.y_m) : 0.0;
     updateHull(bs);
     reindex(slot);
