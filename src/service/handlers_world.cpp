@@ -84,6 +84,12 @@ void MessageHandlers::handle(Client& c, const proto::AddBoat& m) {
   }
   BoatDef d = m.def;
   placeAt(d, m.at, ctx_.run.model().georef);
+  for (std::size_t i = 0; i < m.route_at.size() && i < d.route.points.size(); ++i)
+    placeAt(d.route.points[i], m.route_at[i], ctx_.run.model().georef);
+  if (d.hasRoute()) {
+    d.x_m = d.route.points.front().x_m;
+    d.y_m = d.route.points.front().y_m;
+  }
   if (const auto err = validateBoatDef(d, world.map())) {
     error(c, m.at && (err->field == "x_m" || err->field == "y_m") ? "lat_deg" : err->field, err->message, "add_boat");
     return;
@@ -133,6 +139,11 @@ void MessageHandlers::handle(Client& c, const proto::SetBoatSpeed& m) {
   const BoatId id = proto::boatFromWireId(m.id);
   if (!world.contains(id)) {
     error(c, "id", staleBoat(m.id), "set_boat_speed");
+    return;
+  }
+  if (world.boat(id).def.hasRoute()) {
+    error(c, "id", "expected a boat without a route, found one on a route (it sails each leg at the leg's speed)",
+          "set_boat_speed");
     return;
   }
   world.setBoatSpeed(id, m.speed_mps);

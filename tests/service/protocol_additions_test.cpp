@@ -101,6 +101,42 @@ TEST(WorldObjectCodec, BoatsAndShallowsByValueId) {
   EXPECT_EQ(errorOf(R"({"type":"load_world","path":"/etc/passwd"})").field, "type");
 }
 
+TEST(WorldObjectCodec, ABoatOnARoute) {
+  const std::string line =
+      R"({"type":"add_boat","length_m":10,"route":{"loop":true,"points":[{"x_m":0,"y_m":5,"speed_mps":3},)"
+      R"({"lat_deg":43.501,"lon_deg":10.3,"speed_mps":2},{"x_m":50,"y_m":60,"speed_mps":1.5}]}})";
+  const auto add = messageOf<proto::AddBoat>(line);
+  ASSERT_TRUE(add.def.hasRoute());
+  EXPECT_TRUE(add.def.route.loop);
+  ASSERT_EQ(add.def.route.points.size(), 3u);
+  ASSERT_EQ(add.route_at.size(), 3u);
+  EXPECT_FALSE(add.route_at[0]);
+  ASSERT_TRUE(add.route_at[1]);
+  EXPECT_EQ(add.route_at[1]->lat_deg, 43.501);
+  EXPECT_EQ(add.def.route.points[2].y_m, 60.0);
+  EXPECT_EQ(add.def.route.points[1].speed_mps, 2.0);
+  EXPECT_EQ(add.def.y_m, 5.0);  // the start is the first point
+  EXPECT_EQ(add.def.length_m, 10.0);
+  // encoded and decoded again: the same route, lat/lon kept as given
+  const auto again = messageOf<proto::AddBoat>(proto::encodeClientMessage(add));
+  ASSERT_EQ(again.def.route.points.size(), 3u);
+  ASSERT_TRUE(again.route_at[1]);
+  EXPECT_EQ(again.route_at[1]->lon_deg, 10.3);
+  EXPECT_EQ(again.def.route.points[2].speed_mps, 1.5);
+  EXPECT_TRUE(again.def.route.loop);
+
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","route":[]})").field, "route");
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"points":[{"x_m":0,"y_m":0}]}})").field, "route.points");
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"points":[{"x_m":0,"y_m":0},{"x_m":1}]}})").field,
+            "route.points.1.y_m");
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"points":[{"x_m":0,"y_m":0},{"x_m":1,"y_m":1,"speed_mps":40}]}})").field,
+            "route.points.1.speed_mps");
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"loop":1,"points":[{"x_m":0,"y_m":0},{"x_m":1,"y_m":1}]}})").field,
+            "route.loop");
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","x_m":3,"route":{"points":[{"x_m":0,"y_m":0},{"x_m":1,"y_m":1}]}})").field,
+            "x_m");
+}
+
 TEST(WorldObjectCodec, DefinitionsAreCheckedWithTheScenarioRanges) {
   const LandMap open = *openSeaMap(Georef({43.5, 10.3}), 1000.0);
   BoatDef b;

@@ -230,6 +230,24 @@ TEST(WorldObjects, BoatsAndShallowsAddedMovedRemovedByIdStaleIdsNamed) {
   c.send({{"type", "add_boat"}, {"x_m", -30}, {"y_m", 0}, {"width_m", 0}});
   EXPECT_EQ((*c.readType("error"))["field"], "width_m");
 
+  // a boat on a route: added like any boat; its speed is the route's
+  const json route = {{"points", {{{"x_m", -30}, {"y_m", 0}}, {{"x_m", -60}, {"y_m", 0}, {"speed_mps", 2}}}}};
+  c.send({{"type", "add_boat"}, {"route", route}});
+  auto route_ack = c.readType("ack");
+  ASSERT_TRUE(route_ack);
+  const std::uint64_t rid = (*route_ack)["id"];
+  c.send({{"type", "set_boat_speed"}, {"id", rid}, {"speed_mps", 1}});
+  auto on_route = c.readType("error");
+  ASSERT_TRUE(on_route);
+  EXPECT_EQ((*on_route)["field"], "id");
+  EXPECT_NE((*on_route)["message"].get<std::string>().find("route"), std::string::npos);
+  const json stalled = {{"points", {{{"x_m", -30}, {"y_m", 0}}, {{"x_m", -60}, {"y_m", 0}, {"speed_mps", 0}}}}};
+  c.send({{"type", "add_boat"}, {"route", stalled}});
+  EXPECT_EQ((*c.readType("error"))["field"], "route.points.1.speed_mps");
+  const json ashore = {{"points", {{{"x_m", -30}, {"y_m", 0}}, {{"x_m", -30}, {"y_m", 5000}, {"speed_mps", 1}}}}};
+  c.send({{"type", "add_boat"}, {"route", ashore}});
+  EXPECT_EQ((*c.readType("error"))["field"], "route.points.1.x_m");
+
   c.send({{"type", "add_shallow"}, {"x_m", -20}, {"y_m", -20}, {"length_m", 8}, {"width_m", 3}, {"depth_m", 0.3}});
   const std::uint64_t sid = (*c.readType("ack"))["id"];
   c.send({{"type", "move_shallow"}, {"id", sid}, {"x_m", -25}, {"axis_deg", 30}});

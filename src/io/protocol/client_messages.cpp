@@ -175,10 +175,49 @@ Ping decodePing(const Fields& f) {
   return p;
 }
 
+// an add_boat's `route`: {points: [{x_m, y_m | lat_deg, lon_deg, speed_mps}, ...], loop}
+void readRoute(const Fields& f, AddBoat& a) {
+  const json& v = *f.find("route");
+  if (!v.is_object()) f.fail("route", std::string("expected an object {points, loop}, found ") + kindOf(v));
+  for (const char* key : {"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps"})
+    if (f.find(key)) f.fail(key, std::string("expected no ") + key + " beside route (the boat starts at the route's first point)");
+  const Fields r(v, f.type());
+  if (const json* loop = r.find("loop")) {
+    if (!loop->is_boolean()) f.fail("route.loop", std::string("expected a boolean, found ") + kindOf(*loop));
+    a.def.route.loop = loop->get<bool>();
+  }
+  const json* points = r.find("points");
+  if (!points) f.fail("route.points", "required field missing: expected an array of points");
+  if (!points->is_array()) f.fail("route.points", std::string("expected an array of points, found ") + kindOf(*points));
+  if (points->size() < 2 || points->size() > kMaxRoutePoints)
+    f.fail("route.points", "expected 2 to " + std::to_string(kMaxRoutePoints) + " points, found " + std::to_string(points->size()));
+  for (std::size_t i = 0; i < points->size(); ++i) {
+    const std::string prefix = "route.points." + std::to_string(i) + ".";
+    const json& pj = (*points)[i];
+    if (!pj.is_object()) f.fail(prefix.substr(0, prefix.size() - 1), std::string("expected an object {x_m, y_m, speed_mps}, found ") + kindOf(pj));
+    const Fields pf(pj, f.type(), prefix);
+    RoutePoint point;
+    std::optional<LatLon> at;
+    const Waypoint w = *pf.position(prefix, true);
+    if (const auto* ned = std::get_if<PointNed>(&w)) {
+      point.x_m = ned->x_m;
+      point.y_m = ned->y_m;
+    } else {
+      at = std::get<LatLon>(w);
+    }
+    if (const auto speed = pf.rangedP("speed_mps", 0.0, kMaxBoatSpeedMps)) point.speed_mps = *speed;
+    a.def.route.points.push_back(point);
+    a.route_at.push_back(at);
+  }
+  a.def.x_m = a.def.route.points.front().x_m;
+  a.def.y_m = a.def.route.points.front().y_m;
+}
+
 AddBoat decodeAddBoat(const Fields& f) {
   AddBoat a;
   BoatDef& d = a.def;
-  readAddPosition(f, d.x_m, d.y_m, a.at);
+  if (f.find("route")) readRoute(f, a);
+  else readAddPosition(f, d.x_m, d.y_m, a.at);
   d.heading_rad = f.number("heading_deg").value_or(0.0);  // degrees here; converted below
   d.speed_mps = f.number("speed_mps").value_or(0.0);
   d.length_m = f.number("length_m").value_or(d.length_m);
@@ -331,9 +370,21 @@ void encodePing(json& j, const Ping& msg) { j["id"] = pingIdJson(msg.id); }
 void encodeMoveTo(json& j, const MoveToMsg& msg) { encodeMoveToFields(j, msg); }
 
 void encodeAddBoat(json& j, const AddBoat& msg) {
-  putPosition(j, msg.def.x_m, msg.def.y_m, msg.at);
-  j["heading_deg"] = radToDeg(msg.def.heading_rad);
-  j["speed_mps"] = msg.def.speed_mps;
+  if (msg.def.hasRoute()) {
+    json points = json::array();
+    for (std::size_t i = 0; i < msg.def.route.points.size(); ++i) {
+      const RoutePoint& p = msg.def.route.points[i];
+      json pj = json::object();
+      putPosition(pj, p.x_m, p.y_m, i < msg.route_at.size() ? msg.route_at[i] : std::nullopt);
+      pj["speed_mps"] = p.speed_mps;
+      points.push_back(pj);
+    }
+    j["route"] = {{"points", points}, {"loop", msg.def.route.loop}};
+  } else {
+    putPosition(j, msg.def.x_m, msg.def.y_m, msg.at);
+    j["heading_deg"] = radToDeg(msg.def.heading_rad);
+    j["speed_mps"] = msg.def.speed_mps;
+  }
   j["length_m"] = msg.def.length_m;
   j["width_m"] = msg.def.width_m;
   j["height_m"] = msg.def.height_m;

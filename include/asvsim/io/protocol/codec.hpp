@@ -149,8 +149,10 @@ MoveToMsg fromMoveTo(const MoveTo& m, std::size_t vessel);
 /// World edits with value ids. An id on the wire is one integer,
 /// generation * 2^32 + slot index (boatWireId / shallowWireId).
 struct AddBoat {
-  BoatDef def;  ///< position in x_m/y_m (lat_deg/lon_deg converted by the server)
+  BoatDef def;  ///< position in x_m/y_m (lat_deg/lon_deg converted by the server); def.route: its `route`
   std::optional<LatLon> at;  ///< given as lat_deg/lon_deg instead of x_m/y_m
+  /// Per point of def.route: given as lat_deg/lon_deg instead of x_m/y_m (empty without a route).
+  std::vector<std::optional<LatLon>> route_at;
 };
 struct MoveBoat {
   std::uint64_t id = 0;
