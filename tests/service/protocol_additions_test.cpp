@@ -125,6 +125,10 @@ TEST(WorldObjectCodec, ABoatOnARoute) {
   EXPECT_EQ(again.def.route.points[2].speed_mps, 1.5);
   EXPECT_TRUE(again.def.route.loop);
 
+  const auto colregs = messageOf<proto::AddBoat>(R"({"type":"add_boat","x_m":1,"y_m":2,"conduct":"colregs"})");
+  EXPECT_EQ(colregs.def.conduct, BoatConduct::kColregs);
+  EXPECT_EQ(messageOf<proto::AddBoat>(proto::encodeClientMessage(colregs)).def.conduct, BoatConduct::kColregs);
+  EXPECT_EQ(errorOf(R"({"type":"add_boat","x_m":1,"y_m":2,"conduct":"polite"})").field, "conduct");
   EXPECT_EQ(errorOf(R"({"type":"add_boat","route":[]})").field, "route");
   EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"points":[{"x_m":0,"y_m":0}]}})").field, "route.points");
   EXPECT_EQ(errorOf(R"({"type":"add_boat","route":{"points":[{"x_m":0,"y_m":0},{"x_m":1}]}})").field,

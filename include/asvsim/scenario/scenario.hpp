@@ -54,6 +54,7 @@ struct WorldConfig {
   std::shared_ptr<const LandMap> map;       ///< loaded by the scenario loader (never null after loading)
   std::vector<BoatDef> boats;
   std::vector<ShallowDef> shallows;
+  TrafficParams traffic;                    ///< how the COLREGS boats decide (`world.traffic`)
 };
 
 struct OutputsConfig {

@@ -23,7 +23,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include <span>
+
 #include "asvsim/environment/environment.hpp"
+#include "asvsim/traffic/colregs.hpp"
 #include "asvsim/world/boat_route.hpp"
 #include "asvsim/world/geometry.hpp"
 #include "asvsim/world/grid.hpp"
@@ -47,6 +50,15 @@ struct ShallowId {
   friend bool operator==(ShallowId, ShallowId) = default;
 };
 
+/// How a boat meets the vessels and boats around it (docs/traffic.md).
+enum class BoatConduct : std::uint8_t {
+  kPlain,    ///< the thesis's traffic: its course and speed (or its route) whatever comes
+  kColregs,  ///< keeps COLREGS rules 13-17 toward every vessel and boat (traffic/colregs.hpp)
+  kReckless, ///< ignores the rules: sails as a plain boat (named so in scenarios of encounters)
+};
+/// "plain", "colregs", "reckless".
+const char* boatConductName(BoatConduct c);
+
 /// Definition of a traffic boat: its shape (fixed) and its initial motion.
 struct BoatDef {
   double length_m = 8.0;       ///< overall length [m]
@@ -62,7 +74,20 @@ struct BoatDef {
   /// at its first point (x_m, y_m are that point), heading for the second at
   /// that leg's speed, and the heading and speed above are the route's.
   BoatRoute route;
+  BoatConduct conduct = BoatConduct::kPlain;
   bool hasRoute() const { return !route.points.empty(); }
+};
+
+/// What a COLREGS boat keeps between steps.
+struct ColregsBoatState {
+  ColregsMemory memory;
+  double nominal_heading_rad = 0.0;  ///< a straight boat's own course (a route boat's is its leg's) [rad]
+  double nominal_speed_mps = 0.0;    ///< a straight boat's own speed [m/s]
+  double steer_heading_rad = 0.0;    ///< the last decision's course [rad]
+  double steer_speed_mps = 0.0;      ///< the last decision's speed [m/s]
+  ColregsAction action = ColregsAction::kNominal;
+  double since_decision_s = 0.0;     ///< time since the last decision [s]
+  bool decided = false;              ///< a decision has been taken
 };
 
 /// Motion state of a boat.
@@ -73,6 +98,7 @@ struct BoatState {
   double speed_mps = 0.0;    ///< [m/s], written by setBoatSpeed
   double heave_m = 0.0;      ///< elevation of the waterline (wave elevation at the boat, up) [m], written by stepTraffic
   RouteProgress route;       ///< where a boat with a route is on it (unused without one), written by stepTraffic
+  ColregsBoatState colregs;  ///< a COLREGS boat's decisions (unused otherwise), written by stepTraffic
 };
 
 /// A boat as the world holds it.
@@ -105,6 +131,15 @@ struct WorldParams {
   double boat_cell_m = 20.0;  ///< fine cell of the boat grid [m]
   int boat_block_cells = 8;   ///< cells per block side
 };
+
+/// How the COLREGS boats decide (scenario `world.traffic`, docs/traffic.md).
+struct TrafficParams {
+  ColregsParams colregs;
+  double decision_period_s = 1.0;  ///< a COLREGS boat decides this often [s]
+};
+
+/// Key of a vessel among a COLREGS boat's targets (a boat's key is its slot).
+inline constexpr std::uint64_t vesselTargetKey(std::size_t vessel) { return (std::uint64_t{1} << 63) | vessel; }
 
 class World {
  public:
@@ -198,7 +233,16 @@ class World {
   /// speed (thesis 3.3.2.2). A boat with a route follows it (followRoute)
   /// instead. Then each boat's heave follows the wave elevation at its
   /// position. The traffic stage of the tick (docs/architecture.md).
-  void stepTraffic(const WaveState& waves, double dt_s);
+  void stepTraffic(const WaveState& waves, double dt_s) { stepTraffic(waves, dt_s, {}); }
+  /// The same, with the vessels the COLREGS boats also give way to or stand
+  /// on for (each with vesselTargetKey). Every COLREGS boat due for a
+  /// decision decides on the same picture (the boats and vessels as they
+  /// were before this step), then all boats move.
+  void stepTraffic(const WaveState& waves, double dt_s, std::span<const ColregsTarget> vessels);
+  /// Boats with BoatConduct::kColregs.
+  std::size_t colregsBoatCount() const { return colregs_count_; }
+  void setTrafficParams(const TrafficParams& p) { traffic_ = p; }
+  const TrafficParams& trafficParams() const { return traffic_; }
 
  private:
   struct BoatSlot {
@@ -228,6 +272,8 @@ class World {
   void updateHull(BoatSlot& bs) const;
   void stepStraight(BoatSlot& bs, double dt_s) const;
   static void stepRoute(BoatSlot& bs, double dt_s);
+  void decideColregs(std::uint32_t slot, std::span<const ColregsTarget> vessels, std::vector<ColregsTarget>& scratch);
+  void stepColregs(BoatSlot& bs, double dt_s) const;
   void indexInsert(std::uint32_t slot);
   void indexRemove(std::uint32_t slot);
   void reindex(std::uint32_t slot);
@@ -247,6 +293,8 @@ class World {
   /// to its edge): a ray that leaves the grid is offered them too.
   std::vector<std::uint32_t> overhang_;
   std::size_t boat_count_ = 0;
+  std::size_t colregs_count_ = 0;
+  TrafficParams traffic_;
   std::vector<ShallowSlot> shallows_;
   std::vector<std::uint32_t> free_shallows_;
 };

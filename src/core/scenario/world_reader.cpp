@@ -85,6 +85,22 @@ Range limitRange(const DefLimit<Def>& l) {
   return l.lo_open ? Range::openClosed(l.lo, l.hi) : Range::closed(l.lo, l.hi);
 }
 
+/// `world.traffic`: how the COLREGS boats decide (docs/traffic.md).
+TrafficParams readTraffic(const MapView& m) {
+  m.allow({"detection_range_m", "risk_cpa_m", "alteration_deg", "max_alteration_deg", "last_moment_range_m",
+           "slow_factor", "decision_period_s"});
+  TrafficParams t;
+  ColregsParams& c = t.colregs;
+  c.detection_range_m = m.number("detection_range_m", c.detection_range_m, Range::openClosed(0.0, 1e5));
+  c.risk_cpa_m = m.number("risk_cpa_m", c.risk_cpa_m, Range::openClosed(0.0, 1e4));
+  c.alteration_deg = m.number("alteration_deg", c.alteration_deg, Range::openClosed(0.0, 90.0));
+  c.max_alteration_deg = m.number("max_alteration_deg", c.max_alteration_deg, Range::closed(c.alteration_deg, 135.0));
+  c.last_moment_range_m = m.number("last_moment_range_m", c.last_moment_range_m, Range::closed(0.0, c.detection_range_m));
+  c.slow_factor = m.number("slow_factor", c.slow_factor, Range::closed(0.0, 1.0));
+  t.decision_period_s = m.number("decision_period_s", t.decision_period_s, Range::openClosed(0.0, 60.0));
+  return t;
+}
+
 /// A boat's `route`: {points: [{x_m, y_m | lat_deg, lon_deg, speed_mps}, ...], loop}.
 BoatRoute readRoute(const MapView& m, const Georef& georef, const LandMap& map) {
   m.allow({"points", "loop"});
@@ -117,7 +133,7 @@ void rejectLand(const MapView& m, const LandMap& map, const PointNed& p, const s
 }
 
 WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin) {
-  m.allow({"map", "coast_height_m", "depth_m", "boats", "shallows"});
+  m.allow({"map", "coast_height_m", "depth_m", "boats", "shallows", "traffic"});
   WorldConfig w;
   MapOptions opt;
   opt.origin = origin;
@@ -143,8 +159,10 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
   for (std::size_t i = 0; i < boats.size(); ++i) {
     const MapView b(ctx, boats[i], scenario_detail::joinPath(m.path("boats"), i));
     b.allow({"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps", "length_m", "width_m", "height_m",
-             "draft_m", "route"});
+             "draft_m", "route", "conduct"});
     BoatDef d;
+    d.conduct = b.choice("conduct", BoatConduct::kPlain,
+                         {{"plain", BoatConduct::kPlain}, {"colregs", BoatConduct::kColregs}, {"reckless", BoatConduct::kReckless}});
     if (b.has("route")) {
       // the route gives the start, the heading and the speeds
       for (const char* key : {"x_m", "y_m", "lat_deg", "lon_deg", "heading_deg", "speed_mps"})
@@ -167,6 +185,9 @@ WorldConfig readWorld(const MapView& m, const Context& ctx, const LatLon& origin
     }
     w.boats.push_back(d);
   }
+
+  w.traffic = readTraffic(m.has("traffic") ? MapView(ctx, m.value("traffic"), m.path("traffic"))
+                                           : MapView::absent(ctx, m.node(), m.path("traffic")));
 
   const std::vector<YAML::Node> shallows = readList(m, "shallows", false);
   for (std::size_t i = 0; i < shallows.size(); ++i) {

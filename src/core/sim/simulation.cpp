@@ -103,6 +103,11 @@ SimState makeInitialState(const SimModel& model, const Scenario& scenario, Senso
   SimState s;
   s.environment = makeEnvironmentState(model.environment);
   s.world = World(model.map);
+  // the COLREGS boats classify encounters with the metrics' own tolerances
+  TrafficParams traffic = scenario.world.traffic;
+  traffic.colregs.head_on_course_deg = scenario.encounters.head_on_course_deg;
+  traffic.colregs.head_on_bearing_deg = scenario.encounters.head_on_bearing_deg;
+  s.world.setTrafficParams(traffic);
   for (const BoatDef& b : scenario.world.boats) s.world.addBoat(b);
   for (const ShallowDef& sh : scenario.world.shallows) s.world.addShallow(sh);
   for (const VesselConfig& v : scenario.vessels) {
@@ -406,7 +411,18 @@ void step(const SimModel& model, SimState& state, SensorRecords* records) {
   }
 
   // traffic, then what the vessels touch and see
-  state.world.stepTraffic(state.environment.waves, dt);
+  if (state.world.colregsBoatCount() == 0) {
+    state.world.stepTraffic(state.environment.waves, dt);
+  } else {
+    // the vessels as the COLREGS boats see them: position, heading, speed over ground
+    std::vector<ColregsTarget> vessels;
+    vessels.reserve(state.vessels.size());
+    for (std::size_t i = 0; i < state.vessels.size(); ++i) {
+      const VesselState& v = state.vessels[i];
+      vessels.push_back({vesselTargetKey(i), {v.x_m, v.y_m, v.psi_rad, std::hypot(v.vn_mps, v.ve_mps)}});
+    }
+    state.world.stepTraffic(state.environment.waves, dt, vessels);
+  }
   for (std::size_t i = 0; i < state.vessels.size(); ++i) {
     VesselState& s = state.vessels[i];
     if (!s.stopped) checkContacts(model.vessels[i], i, t_next_s, state.world, s, state.events);

@@ -15,7 +15,7 @@ namespace asvsim {
 #if defined(__x86_64__) && defined(__GLIBCXX__)
 #define ASVSIM_HASHED_SIZE(T, bytes) \
   static_assert(sizeof(T) == (bytes), #T " changed: hash its new field in stateHash (state_hash.cpp), then update this size")
-ASVSIM_HASHED_SIZE(SimState, 5664);
+ASVSIM_HASHED_SIZE(SimState, 5744);
 ASVSIM_HASHED_SIZE(EnvironmentState, 5168);
 ASVSIM_HASHED_SIZE(Arrow, 32);
 ASVSIM_HASHED_SIZE(WaveState, 64);
@@ -24,10 +24,10 @@ ASVSIM_HASHED_SIZE(VesselState, 160);
 ASVSIM_HASHED_SIZE(ActuatorCommand, 24);
 ASVSIM_HASHED_SIZE(FaultState, 16);
 ASVSIM_HASHED_SIZE(SimEvent, 96);
-ASVSIM_HASHED_SIZE(World, 280);
-ASVSIM_HASHED_SIZE(Boat, 296);
-ASVSIM_HASHED_SIZE(BoatDef, 96);
-ASVSIM_HASHED_SIZE(BoatState, 56);
+ASVSIM_HASHED_SIZE(World, 360);
+ASVSIM_HASHED_SIZE(Boat, 384);
+ASVSIM_HASHED_SIZE(BoatDef, 104);
+ASVSIM_HASHED_SIZE(BoatState, 136);
 ASVSIM_HASHED_SIZE(RoutePoint, 24);
 ASVSIM_HASHED_SIZE(ShallowDef, 48);
 ASVSIM_HASHED_SIZE(LaserScan, 56);
@@ -120,6 +120,14 @@ void hashVessel(Fnv& f, const VesselState& s) {
 
 void hashWorld(Fnv& f, const World& w) {
   f.num(static_cast<std::uint64_t>(w.boatCount()));
+  if (w.colregsBoatCount() > 0) {
+    const TrafficParams& t = w.trafficParams();
+    const ColregsParams& c = t.colregs;
+    for (const double v : {c.detection_range_m, c.risk_cpa_m, c.alteration_deg, c.max_alteration_deg,
+                           c.last_moment_range_m, c.slow_factor, c.head_on_course_deg, c.head_on_bearing_deg,
+                           t.decision_period_s})
+      f.num(v);
+  }
   w.forEachBoat([&](const Boat& b, BoatId id) {
     f.num(id.index);
     f.num(id.generation);
@@ -127,6 +135,21 @@ void hashWorld(Fnv& f, const World& w) {
     for (const double v : {d.length_m, d.width_m, d.height_m, d.draft_m, d.x_m, d.y_m, d.heading_rad, d.speed_mps}) f.num(v);
     const BoatState& s = b.state;
     for (const double v : {s.x_m, s.y_m, s.heading_rad, s.speed_mps, s.heave_m}) f.num(v);
+    // a conduct and its decisions only where there are some: the plain boats' hashes stay the seed's
+    if (d.conduct != BoatConduct::kPlain) f.num(static_cast<std::uint64_t>(d.conduct));
+    if (d.conduct == BoatConduct::kColregs) {
+      const ColregsBoatState& c = s.colregs;
+      f.num(static_cast<std::uint64_t>(c.memory.entries.size()));
+      for (const ColregsMemory::Entry& e : c.memory.entries) {
+        f.num(e.key);
+        f.num(static_cast<std::uint64_t>(e.kind));
+      }
+      for (const double v : {c.nominal_heading_rad, c.nominal_speed_mps, c.steer_heading_rad, c.steer_speed_mps,
+                             c.since_decision_s})
+        f.num(v);
+      f.num(static_cast<std::uint64_t>(c.action));
+      f.num(c.decided ? 1u : 0u);
+    }
     // a route only where there is one: the straight boats' hashes stay the seed's
     if (d.hasRoute()) {
       f.num(static_cast<std::uint64_t>(d.route.points.size()));

@@ -17,6 +17,15 @@ std::string describe(const char* what, std::uint32_t index, std::uint32_t genera
 
 }  // namespace
 
+const char* boatConductName(BoatConduct c) {
+  switch (c) {
+    case BoatConduct::kPlain: return "plain";
+    case BoatConduct::kColregs: return "colregs";
+    case BoatConduct::kReckless: return "reckless";
+  }
+  return "?";
+}
+
 std::array<Vec2, 7> heptagonHull(double length_m, double width_m) {
   const double l = length_m, w = 0.5 * width_m;
   return {Vec2{0.5 * l, 0.0}, Vec2{l / 6.0, w}, Vec2{-l / 3.0, w}, Vec2{-0.5 * l, 0.8 * w},
@@ -154,7 +163,7 @@ BoatId World::addBoat(const BoatDef& def) {
   BoatSlot& bs = boats_[slot];
   bs.live = true;
   bs.boat.def = def;
-  bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0, RouteProgress{}};
+  bs.boat.state = BoatState{def.x_m, def.y_m, wrapTwoPi(def.heading_rad), def.speed_mps, 0.0, RouteProgress{}, ColregsBoatState{}};
   if (def.hasRoute()) {
     // at the first point, heading along the first leg at its speed
     RoutePoint& first = bs.boat.def.route.points.front();
@@ -164,7 +173,13 @@ BoatId World::addBoat(const BoatDef& def) {
     followRoute(bs.boat.def.route, bs.boat.state.route, pose, 0.0);
     bs.boat.def.heading_rad = pose.heading_rad;
     bs.boat.def.speed_mps = pose.speed_mps;
-    bs.boat.state = BoatState{pose.x_m, pose.y_m, pose.heading_rad, pose.speed_mps, 0.0, bs.boat.state.route};
+    bs.boat.state = BoatState{pose.x_m, pose.y_m, pose.heading_rad, pose.speed_mps, 0.0, bs.boat.state.route, ColregsBoatState{}};
+  }
+  if (def.conduct == BoatConduct::kColregs) {
+    ColregsBoatState& c = bs.boat.state.colregs;
+    c.nominal_heading_rad = c.steer_heading_rad = bs.boat.state.heading_rad;
+    c.nominal_speed_mps = c.steer_speed_mps = bs.boat.state.speed_mps;
+    ++colregs_count_;
   }
   updateHull(bs);
   indexInsert(slot);
@@ -191,6 +206,7 @@ bool World::removeBoat(BoatId id) {
   if (!contains(id)) return false;
   indexRemove(id.index);
   BoatSlot& bs = boats_[id.index];
+  if (bs.boat.def.conduct == BoatConduct::kColregs) --colregs_count_;
   bs.live = false;
   ++bs.generation;
   free_boats_.push_back(id.index);
@@ -207,6 +223,9 @@ void World::moveBoat(BoatId id, double x_m, double y_m, double heading_rad) {
   bs.boat.state.x_m = x_m;
   bs.boat.state.y_m = y_m;
   bs.boat.state.heading_rad = wrapTwoPi(heading_rad);
+  // a COLREGS boat takes the new heading as its own course and decides again at the next step
+  bs.boat.state.colregs.nominal_heading_rad = bs.boat.state.heading_rad;
+  bs.boat.state.colregs.decided = false;
   updateHull(bs);
   reindex(id.index);
 }
@@ -216,6 +235,8 @@ void World::setBoatSpeed(BoatId id, double speed_mps) {
   if (bs.boat.def.hasRoute())
     throw std::invalid_argument("setBoatSpeed: the boat follows a route: each leg's speed is the route's");
   bs.boat.state.speed_mps = speed_mps;
+  bs.boat.state.colregs.nominal_speed_mps = speed_mps;
+  bs.boat.state.colregs.decided = false;
 }
 
 std::vector<BoatId> World::boatIds() const {
@@ -266,12 +287,96 @@ void World::stepRoute(BoatSlot& bs, double dt_s) {
   st.speed_mps = pose.speed_mps;
 }
 
-void World::stepTraffic(const WaveState& waves, double dt_s) {
+namespace {
+
+// the course and speed a COLREGS boat would sail with nothing around: its route's leg, or its own
+TrackPoint nominalTrack(const Boat& b) {
+  const BoatState& st = b.state;
+  TrackPoint own{st.x_m, st.y_m, st.colregs.nominal_heading_rad, st.colregs.nominal_speed_mps};
+  if (b.def.hasRoute()) {
+    own.heading_rad = st.heading_rad;
+    own.speed_mps = 0.0;
+    if (!st.route.finished) {
+      const RoutePoint& next = b.def.route.points[st.route.next];
+      const double dx = next.x_m - st.x_m, dy = next.y_m - st.y_m;
+      if (dx != 0.0 || dy != 0.0) own.heading_rad = wrapTwoPi(std::atan2(dy, dx));
+      own.speed_mps = next.speed_mps;
+    }
+  }
+  return own;
+}
+
+}  // namespace
+
+void World::decideColregs(std::uint32_t slot, std::span<const ColregsTarget> vessels, std::vector<ColregsTarget>& scratch) {
+  BoatSlot& bs = boats_[slot];
+  const TrackPoint own = nominalTrack(bs.boat);
+  const double range = traffic_.colregs.detection_range_m;
+  scratch.assign(vessels.begin(), vessels.end());
+  const Box2 around{own.x_m - range, own.y_m - range, own.x_m + range, own.y_m + range};
+  forEachBoatInBox(around, [&](const Boat& b, BoatId id) {
+    if (id.index != slot) scratch.push_back({id.index, {b.state.x_m, b.state.y_m, b.state.heading_rad, b.state.speed_mps}});
+  });
+  ColregsBoatState& c = bs.boat.state.colregs;
+  const ColregsDecision d = asvsim::decideColregs(own, scratch, traffic_.colregs, c.memory);
+  c.steer_heading_rad = d.heading_rad;
+  c.steer_speed_mps = d.speed_mps;
+  c.action = d.action;
+  c.decided = true;
+  c.since_decision_s = 0.0;
+}
+
+void World::stepColregs(BoatSlot& bs, double dt_s) const {
+  BoatState& st = bs.boat.state;
+  ColregsBoatState& c = st.colregs;
+  if (c.action == ColregsAction::kNominal) {
+    if (bs.boat.def.hasRoute()) {
+      stepRoute(bs, dt_s);
+      return;
+    }
+    st.heading_rad = c.nominal_heading_rad;
+    st.speed_mps = c.nominal_speed_mps;
+    stepStraight(bs, dt_s);
+    c.nominal_heading_rad = st.heading_rad;  // turned back at land: its course is the new one
+    return;
+  }
+  // avoiding: the decision's course and speed
+  st.heading_rad = c.steer_heading_rad;
+  st.speed_mps = c.steer_speed_mps;
+  if (bs.boat.def.hasRoute()) {
+    // off its route for a while (no land test, as on the route); it heads for its waypoint again after
+    st.x_m += std::cos(st.heading_rad) * st.speed_mps * dt_s;
+    st.y_m += std::sin(st.heading_rad) * st.speed_mps * dt_s;
+    return;
+  }
+  stepStraight(bs, dt_s);
+  if (st.heading_rad != c.steer_heading_rad) {
+    // turned back at land while avoiding: its own course turns too, and it decides again
+    c.nominal_heading_rad = wrapTwoPi(c.nominal_heading_rad + kPi);
+    c.decided = false;
+    c.action = ColregsAction::kNominal;
+  }
+}
+
+void World::stepTraffic(const WaveState& waves, double dt_s, std::span<const ColregsTarget> vessels) {
   const bool wavy = waves.period_s > 0.0 && waves.amplitude_m != 0.0;
+  if (colregs_count_ > 0) {
+    // every COLREGS boat due decides on the picture before anyone moves
+    std::vector<ColregsTarget> scratch;
+    for (std::uint32_t slot = 0; slot < boats_.size(); ++slot) {
+      BoatSlot& bs = boats_[slot];
+      if (!bs.live || bs.boat.def.conduct != BoatConduct::kColregs) continue;
+      ColregsBoatState& c = bs.boat.state.colregs;
+      c.since_decision_s += dt_s;
+      if (!c.decided || c.since_decision_s >= traffic_.decision_period_s - 1e-9) decideColregs(slot, vessels, scratch);
+    }
+  }
   for (std::uint32_t slot = 0; slot < boats_.size(); ++slot) {
     BoatSlot& bs = boats_[slot];
     if (!bs.live) continue;
-    if (bs.boat.def.hasRoute()) {
+    if (bs.boat.def.conduct == BoatConduct::kColregs) {
+      stepColregs(bs, dt_s);
+    } else if (bs.boat.def.hasRoute()) {
       stepRoute(bs, dt_s);
     } else {
       stepStraight(bs, dt_s);

@@ -225,6 +225,12 @@ AddBoat decodeAddBoat(const Fields& f) {
   d.height_m = f.number("height_m").value_or(d.height_m);
   d.draft_m = f.number("draft_m").value_or(d.draft_m);
   d.heading_rad = degToRad(wrap360(d.heading_rad));
+  if (const auto conduct = f.string("conduct")) {
+    if (*conduct == "plain") d.conduct = BoatConduct::kPlain;
+    else if (*conduct == "colregs") d.conduct = BoatConduct::kColregs;
+    else if (*conduct == "reckless") d.conduct = BoatConduct::kReckless;
+    else f.fail("conduct", "expected \"plain\", \"colregs\" or \"reckless\", found \"" + *conduct + "\"");
+  }
   return a;
 }
 
@@ -389,6 +395,7 @@ void encodeAddBoat(json& j, const AddBoat& msg) {
   j["width_m"] = msg.def.width_m;
   j["height_m"] = msg.def.height_m;
   j["draft_m"] = msg.def.draft_m;
+  if (msg.def.conduct != BoatConduct::kPlain) j["conduct"] = boatConductName(msg.def.conduct);
 }
 
 // a move_boat or move_shallow: the id, the position given, the angle when given
