@@ -181,6 +181,7 @@ const char* const kRouteScenario = R"(world:
   boats:
     - {x_m: 100, y_m: 0, heading_deg: 90, speed_mps: 1}
     - length_m: 12
+      conduct: colregs
       route:
         loop: true
         points:
@@ -223,6 +224,8 @@ TEST(RouteTraffic, TheScenarioWriterWritesTheRouteBack) {
     EXPECT_EQ(b.route.points[i].speed_mps, s.world.boats[1].route.points[i].speed_mps);
   }
   EXPECT_FALSE(again.world.boats[0].hasRoute());
+  EXPECT_EQ(b.conduct, BoatConduct::kColregs);
+  EXPECT_EQ(again.world.boats[0].conduct, BoatConduct::kPlain);
 }
 
 std::string boatsError(const std::string& boat) {

@@ -9,7 +9,8 @@
 ///
 /// Keys written (docs/scenarios.md): `world.boats` (positions, headings and
 /// speeds as they are now, and their shapes; a boat on a route is written
-/// with its route, so it starts again at the route's first point), `world.shallows`,
+/// with its route, so it starts again at the route's first point; a boat's
+/// `conduct` unless plain), `world.shallows`,
 /// `environment.current` and `environment.wind` (`mode`, `speed_kn`,
 /// `toward_deg`; the automatic `field` is kept), `environment.waves` (`mode`,
 /// `depth_m`, and the manual amplitude, period, length and `toward_deg`),

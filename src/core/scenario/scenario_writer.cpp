@@ -79,6 +79,7 @@ std::string writeScenarioYaml(const std::string& base_yaml, const ScenarioEdits&
     n["width_m"] = b.width_m;
     n["height_m"] = b.height_m;
     n["draft_m"] = b.draft_m;
+    if (b.conduct != BoatConduct::kPlain) n["conduct"] = boatConductName(b.conduct);
     boats.push_back(n);
   }
   world["boats"] = boats;
