@@ -1,6 +1,7 @@
 // Physics tests of the fossen3dof model and its `otter` parameter set.
 
 #include "asvsim/vessel/fossen3dof.hpp"
+#include "asvsim/vessel/fossen3dof_matrices.hpp"
 
 #include <gtest/gtest.h>
 

@@ -46,7 +46,6 @@
 /// payload at r_p = [0.05, 0, -0.35] m), reduced to surge, sway and yaw; the
 /// cross-flow drag follows gnc.py's crossFlowDrag and Hoerner.
 
-#include <Eigen/Core>
 #include <numbers>
 
 #include "asvsim/vessel/types.hpp"
@@ -173,25 +172,11 @@ struct Fossen3DofParams {
 /// The Maritime Robotics Otter USV as published in Fossen's MSS / PythonVehicleSimulator.
 Fossen3DofParams otterParams();
 
-/// M = M_RB + M_A (3x3 surge/sway/yaw about CO, symmetric positive definite).
-Eigen::Matrix3d fossen3dofMassMatrix(const Fossen3DofParams& p);
-
-/// C(nu_r) = C_RB(nu_r) + C_A(nu_r), skew-symmetric.
-Eigen::Matrix3d fossen3dofCoriolis(const Fossen3DofParams& p, const BodyVelocity& nu_r);
-
-/// Linear damping diag(Xu, Yv, Nr) (the damping force is -D nu_r).
-Eigen::Matrix3d fossen3dofLinearDamping(const Fossen3DofParams& p);
-
-/// Cross-flow drag [X = 0, Y, N] on the hull [N, N, N m] by strip theory.
-Eigen::Vector3d fossen3dofCrossFlowDrag(const Fossen3DofParams& p, const BodyVelocity& nu_r);
-
 /// Thrust of one propeller [N] at `n_rpm`: k_pos n|n| forward, k_neg n|n| in reverse (n in rad/s).
 double fossen3dofPropellerThrust(const Fossen3DofParams& p, double n_rpm);
 
-/// Control forces tau = [X, Y, N] [N, N, N m] of the propellers and rudder.
-Eigen::Vector3d fossen3dofControlForces(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act);
-
 /// d(nu_r)/dt of the model for the body velocity through the water and the actual actuators.
+/// The model's matrices (M, C, D, the cross-flow drag, tau) are in fossen3dof_matrices.hpp.
 BodyVelocity fossen3dofAccelerations(const Fossen3DofParams& p, const BodyVelocity& nu_r, const ActuatorState& act);
 
 }  // namespace asvsim

@@ -1,4 +1,5 @@
 #include "asvsim/vessel/fossen3dof.hpp"
+#include "asvsim/vessel/fossen3dof_matrices.hpp"
 
 #include <Eigen/Core>
 #include <array>
