@@ -11,6 +11,8 @@
 #         the programs they start; a fraction of the full asan build
 # Usage: tools/test-sanitizers.sh [asan|asan-full|tsan|asan-service|all] [ctest args...]   (default all)
 # Each preset builds in build/<preset>; the first report fails the test.
+# The ROS 2 adapter (its 42 generated type sources, Fast DDS) is built only for
+# asan-full: no test of the other stages' labels uses it (tests/ros2 is label ros2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which="${1:-all}"
@@ -32,7 +34,7 @@ test_targets() {
 
 run_asan_full() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=ON >/dev/null
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs" "$@"
   echo "test-sanitizers: asan-full build + tests took $((SECONDS - t0)) s"
@@ -40,7 +42,7 @@ run_asan_full() {
 
 run_asan() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=OFF >/dev/null
   local targets
   mapfile -t targets < <(test_targets "${asan_domains[@]}")
   cmake --build build/asan -j "$jobs" --target asvsim asvsim-nav "${targets[@]}"
@@ -52,7 +54,7 @@ run_asan() {
 
 run_asan_service() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=OFF >/dev/null
   local targets
   mapfile -t targets < <(test_targets service reliability)
   cmake --build build/asan -j "$jobs" --target asvsim asvsim-nav "${targets[@]}"
