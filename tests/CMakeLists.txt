@@ -1,9 +1,19 @@
-# each tests/<domain>/*_test.cpp is its own GoogleTest binary, registered with ctest
+# the tests of each folder (domain) are one GoogleTest program, <domain>_tests
+# (tests/service/*_test.cpp -> service_tests), compiled as a unity build: a few
+# files per translation unit, so gtest, json, Qt and asvsim's headers are parsed
+# once per batch, and the program links and lists its tests once per domain
+# (docs/reliability.md, CI). ctest has one test per GoogleTest case (Suite.Test),
+# labelled with the domain. A file's helpers in its anonymous namespace share the
+# batch with other files': give them names of their own (or move shared ones to
+# tests/support/). -DASVSIM_UNITY_TESTS=OFF compiles each file on its own.
 include(GoogleTest)
+option(ASVSIM_UNITY_TESTS "Compile each test program as a unity build (batches of ASVSIM_TEST_UNITY_BATCH files)" ON)
+set(ASVSIM_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit")
 file(GLOB_RECURSE ASVSIM_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp")
 # tests/gui/* are QTest programs over the GUI's widgets (below); matched below
 # this folder, so a checkout under a directory named gui keeps its tests
 list(FILTER ASVSIM_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/gui/")
+set(ASVSIM_TEST_DOMAINS "")
 foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   get_filename_component(name "${src}" NAME_WE)
   # the folder (domain) labels the tests: ctest -L service (the tsan preset runs the threaded ones)
@@ -28,51 +38,81 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   if(domain STREQUAL "ros2" AND NOT ASVSIM_BUILD_ROS2)
     continue()
   endif()
-  add_executable(${name} ${src})
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(${name} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
-  target_compile_definitions(${name} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # only the tests that run a program wait for the programs to link
+  # a domain's program gets the union of what its files need
+  list(APPEND ASVSIM_TEST_DOMAINS ${domain})
+  list(APPEND asvsim_${domain}_sources "${src}")
   if(runs_programs)
-    target_compile_definitions(${name} PRIVATE ASVSIM_CLI="$<TARGET_FILE:asvsim>" ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
-    add_dependencies(${name} asvsim asvsim-nav)
+    set(asvsim_${domain}_runs_programs ON)
   endif()
-  # tests/service/* talk to the service (Qt transport) as a client would
   if(needs_service)
-    target_link_libraries(${name} PRIVATE asvsim::service)
+    set(asvsim_${domain}_needs_service ON)
   endif()
-  # tests/{nmea,can,ardupilot}/* run the adapters' Qt transports (their codec tests need only io)
   if(needs_adapters)
-    target_link_libraries(${name} PRIVATE asvsim::service asvsim::adapters)
+    set(asvsim_${domain}_needs_adapters ON)
   endif()
   # the geodesy test compares asvsim's georeference with GeographicLib itself
   if(name STREQUAL "ardupilot_geodesy_test")
-    target_link_libraries(${name} PRIVATE ${GeographicLib_LIBRARIES})
-    target_include_directories(${name} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
-  endif()
-  # tests/imagery/* write their GeoTIFFs with GDAL itself
-  if(domain STREQUAL "imagery")
-    target_link_libraries(${name} PRIVATE asvsim::imagery GDAL::GDAL ${GeographicLib_LIBRARIES})
-    target_include_directories(${name} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
-  endif()
-  # tests/ros2/* use the generated ROS 2 types (and Fast DDS) in process
-  if(domain STREQUAL "ros2")
-    target_link_libraries(${name} PRIVATE asvsim::ros2_types)
-    file(STRINGS "${src}" uses_ros2_adapter REGEX "asvsim/adapters/ros2/")
-    if(uses_ros2_adapter)
-      target_link_libraries(${name} PRIVATE asvsim::service asvsim::adapter_ros2)
-    endif()
+    set(asvsim_${domain}_needs_geographiclib ON)
   endif()
   # the track plot's test reads the PNG it wrote
   if(name STREQUAL "track_plot_test")
-    target_link_libraries(${name} PRIVATE PNG::PNG)
+    set(asvsim_${domain}_needs_png ON)
+  endif()
+  # tests/ros2/* that use the adapter itself (not only the generated types)
+  if(domain STREQUAL "ros2")
+    file(STRINGS "${src}" uses_ros2_adapter REGEX "asvsim/adapters/ros2/")
+    if(uses_ros2_adapter)
+      set(asvsim_${domain}_needs_ros2_adapter ON)
+    endif()
+  endif()
+endforeach()
+list(REMOVE_DUPLICATES ASVSIM_TEST_DOMAINS)
+
+foreach(domain IN LISTS ASVSIM_TEST_DOMAINS)
+  set(t ${domain}_tests)
+  add_executable(${t} ${asvsim_${domain}_sources})
+  set_target_properties(${t} PROPERTIES UNITY_BUILD ${ASVSIM_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE ${ASVSIM_TEST_UNITY_BATCH})
+  target_include_directories(${t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${t} PRIVATE asvsim::core asvsim::io GTest::gtest_main GTest::gmock nlohmann_json::nlohmann_json asvsim_warnings)
+  target_compile_definitions(${t} PRIVATE ASVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # only the tests that run a program wait for the programs to link
+  if(asvsim_${domain}_runs_programs)
+    target_compile_definitions(${t} PRIVATE ASVSIM_CLI="$<TARGET_FILE:asvsim>" ASVSIM_NAV="$<TARGET_FILE:asvsim-nav>")
+    add_dependencies(${t} asvsim asvsim-nav)
+  endif()
+  # tests/service/* talk to the service (Qt transport) as a client would
+  if(asvsim_${domain}_needs_service)
+    target_link_libraries(${t} PRIVATE asvsim::service)
+  endif()
+  # tests/{nmea,can,ardupilot}/* run the adapters' Qt transports (their codec tests need only io)
+  if(asvsim_${domain}_needs_adapters)
+    target_link_libraries(${t} PRIVATE asvsim::service asvsim::adapters)
+  endif()
+  if(asvsim_${domain}_needs_geographiclib)
+    target_link_libraries(${t} PRIVATE ${GeographicLib_LIBRARIES})
+    target_include_directories(${t} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  endif()
+  # tests/imagery/* write their GeoTIFFs with GDAL itself
+  if(domain STREQUAL "imagery")
+    target_link_libraries(${t} PRIVATE asvsim::imagery GDAL::GDAL ${GeographicLib_LIBRARIES})
+    target_include_directories(${t} SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+  endif()
+  # tests/ros2/* use the generated ROS 2 types (and Fast DDS) in process
+  if(domain STREQUAL "ros2")
+    target_link_libraries(${t} PRIVATE asvsim::ros2_types)
+    if(asvsim_${domain}_needs_ros2_adapter)
+      target_link_libraries(${t} PRIVATE asvsim::service asvsim::adapter_ros2)
+    endif()
+  endif()
+  if(asvsim_${domain}_needs_png)
+    target_link_libraries(${t} PRIVATE PNG::PNG)
   endif()
   # tests/ros2/* that start programs run the Cyclone DDS peer against `asvsim serve --ros2`
-  if(domain STREQUAL "ros2" AND runs_programs)
-    target_compile_definitions(${name} PRIVATE ASVSIM_ROS2_PEER="$<TARGET_FILE:asvsim-ros2-peer>")
-    add_dependencies(${name} asvsim-ros2-peer)
+  if(domain STREQUAL "ros2" AND asvsim_${domain}_runs_programs)
+    target_compile_definitions(${t} PRIVATE ASVSIM_ROS2_PEER="$<TARGET_FILE:asvsim-ros2-peer>")
+    add_dependencies(${t} asvsim-ros2-peer)
   endif()
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${domain})
+  gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${domain})
 endforeach()
 
 # the Cyclone DDS peer of the ROS 2 tests (tests/ros2/peer; docs/ros2.md)

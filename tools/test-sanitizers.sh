@@ -22,14 +22,20 @@ jobs="${JOBS:-$(nproc)}"
 # the test domains (tests/<domain>/) that read outside input or run threads and sockets
 asan_domains=(service reliability batch cli io scenario world nmea can ardupilot imagery)
 
-# test_targets <domain...>: the test programs of those folders (target = file name)
+# test_targets <domain...>: the test programs of those folders: one per folder,
+# <domain>_tests (tests/CMakeLists.txt); the GUI's QTest programs are one per file
 test_targets() {
   local d f
   for d in "$@"; do
-    for f in tests/"$d"/*_test.cpp; do
-      [ -e "$f" ] && basename "${f%.cpp}"
-    done
+    if [ "$d" = gui ]; then
+      for f in tests/gui/*_test.cpp; do
+        [ -e "$f" ] && basename "${f%.cpp}"
+      done
+    else
+      compgen -G "tests/$d/*_test.cpp" >/dev/null && echo "${d}_tests"
+    fi
   done
+  return 0
 }
 
 run_asan_full() {

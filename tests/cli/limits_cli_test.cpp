@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 using asvsim::testing::CliResult;
 using asvsim::testing::runCli;
 
-fs::path freshDir(const std::string& name) { return asvsim::testing::freshTestDir("limits_cli_test", name); }
+fs::path limitsDir(const std::string& name) { return asvsim::testing::freshTestDir("limits_cli_test", name); }
 
 void writeFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
@@ -49,7 +49,7 @@ void expectRefused(const CliResult& r, const std::string& message, const fs::pat
 }
 
 TEST(LimitsCli, TooManyBoatsRefusedByRunServeAndBatch) {
-  const fs::path dir = freshDir("boats");
+  const fs::path dir = limitsDir("boats");
   const fs::path scenario = boatsScenario(dir, 12000);
   const std::string message = scenario.string() + ":5:5: world.boats: 12000 boats, at most 10000";
   expectRefused(runCli("run " + scenario.string() + " --quiet --out " + (dir / "out").string(), dir), message, dir / "out");
@@ -60,14 +60,14 @@ TEST(LimitsCli, TooManyBoatsRefusedByRunServeAndBatch) {
 }
 
 TEST(LimitsCli, TooManyVesselsRefusedBeforeAnyFile) {
-  const fs::path dir = freshDir("vessels");
+  const fs::path dir = limitsDir("vessels");
   const fs::path scenario = vesselsScenario(dir, 2000);
   expectRefused(runCli("run " + scenario.string() + " --quiet --out " + (dir / "out").string(), dir),
                 scenario.string() + ":5:3: vessels: 2000 vessels, at most 100", dir / "out");
 }
 
 TEST(LimitsCli, AnOverrideBeyondALimitIsRefusedToo) {
-  const fs::path dir = freshDir("override");
+  const fs::path dir = limitsDir("override");
   const fs::path scenario = boatsScenario(dir, 1);
   const CliResult r = runCli("run " + scenario.string() + " --quiet --out " + (dir / "out").string() +
                                  " --set vessels.99999999999999999999.name=x",
@@ -76,7 +76,7 @@ TEST(LimitsCli, AnOverrideBeyondALimitIsRefusedToo) {
 }
 
 TEST(LimitsCli, AFiftyMegabyteScenarioIsRefused) {
-  const fs::path dir = freshDir("big");
+  const fs::path dir = limitsDir("big");
   const fs::path p = dir / "big.yaml";
   {
     std::ofstream out(p, std::ios::binary);
@@ -91,7 +91,7 @@ TEST(LimitsCli, AFiftyMegabyteScenarioIsRefused) {
 
 TEST(LimitsCli, AtTheVesselLimitARunFitsInTheDefaultDescriptors) {
   // one time series per vessel, all open for the run: 100 of them in `ulimit -n 1024`
-  const fs::path dir = freshDir("fds");
+  const fs::path dir = limitsDir("fds");
   const fs::path scenario = vesselsScenario(dir, asvsim::kMaxVessels);
   const fs::path err = dir / "stderr.txt";
   const std::string cmd = "ulimit -n 1024 && " + std::string(ASVSIM_CLI) + " run " + scenario.string() +

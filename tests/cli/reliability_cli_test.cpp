@@ -32,9 +32,9 @@ using asvsim::testing::CliResult;
 using asvsim::testing::runCli;
 using asvsim::testing::slurp;
 
-fs::path freshDir(const std::string& name) { return asvsim::testing::freshTestDir("reliability_test", name); }
+fs::path reliabilityDir(const std::string& name) { return asvsim::testing::freshTestDir("reliability_test", name); }
 
-void writeFile(const fs::path& p, const std::string& text) {
+void writeTextFile(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
 }
@@ -76,7 +76,7 @@ void waitForBytes(const fs::path& p, std::uintmax_t bytes) {
 // a long run on open sea with the laser: the recordings grow steadily
 fs::path longScenario(const fs::path& dir) {
   const fs::path p = dir / "long.yaml";
-  writeFile(p, R"(name: long
+  writeTextFile(p, R"(name: long
 duration_s: 1000000
 world: {map: none}
 vessel:
@@ -142,8 +142,8 @@ void expectCompleteJsonLinesParse(const std::string& text, std::size_t* lines_ou
 }
 
 TEST(RunReliability, AModelThatBlowsUpExits1WithOneLineNamingVesselTimeAndField) {
-  const fs::path dir = freshDir("blowup");
-  writeFile(dir / "unstable.yaml", R"(physics_step_s: 0.05
+  const fs::path dir = reliabilityDir("blowup");
+  writeTextFile(dir / "unstable.yaml", R"(physics_step_s: 0.05
 world: {map: none}
 vessel:
   coefficients: {mass_kg: 0.2, Xu: -400}
@@ -161,7 +161,7 @@ vessel:
 
 TEST(RunReliability, SigtermAndSigintWriteTheResultsSoFarAndSayInterrupted) {
   for (const int sig : {SIGTERM, SIGINT}) {
-    const fs::path dir = freshDir("interrupt_" + std::to_string(sig));
+    const fs::path dir = reliabilityDir("interrupt_" + std::to_string(sig));
     const fs::path out = dir / "out";
     fs::create_directories(out);
     const pid_t pid = spawnRun(longScenario(dir), out, {"--record", "laser"});
@@ -195,7 +195,7 @@ TEST(RunReliability, SigkillAtRandomTimesLeavesEveryCompleteLineReadable) {
   std::mt19937 rng(12345);
   std::uniform_int_distribution<int> delay_ms(150, 1200);
   for (int iteration = 0; iteration < 4; ++iteration) {
-    const fs::path dir = freshDir("kill_" + std::to_string(iteration));
+    const fs::path dir = reliabilityDir("kill_" + std::to_string(iteration));
     const fs::path out = dir / "out";
     fs::create_directories(out);
     const pid_t pid = spawnRun(longScenario(dir), out, {"--record", "laser"});
@@ -221,7 +221,7 @@ TEST(MergeReliability, AResultsFileCutAtAnyByteIsReadUpToItsLastCompleteRow) {
       "0,1,ok,12.5,\"a, quoted\"\n"
       "1,2,failed,,plain\n"
       "2,3,ok,9.25,\"say \"\"hi\"\"\"\n";
-  const fs::path dir = freshDir("merge_cut");
+  const fs::path dir = reliabilityDir("merge_cut");
   std::vector<std::size_t> line_ends;
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] == '\n') line_ends.push_back(i + 1);
@@ -230,7 +230,7 @@ TEST(MergeReliability, AResultsFileCutAtAnyByteIsReadUpToItsLastCompleteRow) {
     const fs::path shard = dir / "shard";
     fs::remove_all(shard);
     fs::create_directories(shard);
-    writeFile(shard / "results.partial.csv", text.substr(0, cut));
+    writeTextFile(shard / "results.partial.csv", text.substr(0, cut));
     const CliResult r = runCli("merge " + shard.string() + " --out " + (dir / "merged").string(), dir);
     if (cut < line_ends[0]) {
       EXPECT_EQ(r.exit_code, 2) << "cut at " << cut << ": " << r.err;  // no header yet: a clear error
@@ -247,17 +247,17 @@ TEST(MergeReliability, AResultsFileCutAtAnyByteIsReadUpToItsLastCompleteRow) {
 }
 
 TEST(MergeReliability, ADamagedRowIsDroppedNotACrash) {
-  const fs::path dir = freshDir("merge_damaged");
+  const fs::path dir = reliabilityDir("merge_damaged");
   fs::create_directories(dir / "shard");
-  writeFile(dir / "shard" / "results.csv", "run,seed,status\n0,1,ok\nx,2,ok\n,3,ok\n-1,4,ok\n5,5,ok\n");
+  writeTextFile(dir / "shard" / "results.csv", "run,seed,status\n0,1,ok\nx,2,ok\n,3,ok\n-1,4,ok\n5,5,ok\n");
   const CliResult r = runCli("merge " + (dir / "shard").string() + " --out " + (dir / "merged").string(), dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(dir / "merged" / "results.csv"), "run,seed,status\n0,1,ok\n5,5,ok\n");
 }
 
 TEST(OutputsConfinement, NoScenarioKeyNamesAnOutputPath) {
-  const fs::path dir = freshDir("confine");
-  writeFile(dir / "s.yaml", "duration_s: 1\nworld: {map: none}\nvessel: {}\n");
+  const fs::path dir = reliabilityDir("confine");
+  writeTextFile(dir / "s.yaml", "duration_s: 1\nworld: {map: none}\nvessel: {}\n");
   for (const char* set : {"outputs.x=../../etc", "outputs.dir=/tmp/elsewhere", "outputs.path=../x",
                                  "outputs.timeseries=../../etc/passwd", "out=/tmp/x", "outputs.record=[../x]"}) {
     const CliResult r = runCli("run " + (dir / "s.yaml").string() + " --quiet --set " + std::string(set) + " --out " +
@@ -271,9 +271,9 @@ TEST(OutputsConfinement, NoScenarioKeyNamesAnOutputPath) {
 
 TEST(OutputsConfinement, VesselNamesCannotLeadOutOfTheOutputDirectory) {
   // a vessel's name is part of its time series' file name: names with path separators are refused
-  const fs::path dir = freshDir("confine_names");
+  const fs::path dir = reliabilityDir("confine_names");
   fs::create_directories(dir / "out" / "timeseries_1_x");  // a first path component that exists
-  writeFile(dir / "s.yaml", R"(duration_s: 1
+  writeTextFile(dir / "s.yaml", R"(duration_s: 1
 world: {map: none}
 vessels:
   - {name: a}

@@ -29,7 +29,7 @@ std::string readBytes(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+std::string limitsErrorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     parseScenario(text, "test.yaml", overrides);
   } catch (const ScenarioError& e) {
@@ -87,41 +87,41 @@ TEST(ScenarioLimits, TheServiceWorldAndTheScenarioShareOneLimit) {
 }
 
 TEST(ScenarioLimits, EachListLimitIsRefusedLocatedAndItsValueAccepted) {
-  EXPECT_EQ(errorOf(boats(12000)), "test.yaml:5:5: world.boats: 12000 boats, at most 10000");
-  EXPECT_EQ(errorOf(boats(kMaxBoats)), "");
-  EXPECT_EQ(errorOf(shallows(kMaxShallows + 1)), "test.yaml:5:5: world.shallows: 1001 shallows, at most 1000");
-  EXPECT_EQ(errorOf(shallows(kMaxShallows)), "");
-  EXPECT_EQ(errorOf(vessels(kMaxVessels + 1)), "test.yaml:5:3: vessels: 101 vessels, at most 100");
-  EXPECT_EQ(errorOf(vessels(kMaxVessels)), "");
-  EXPECT_EQ(errorOf(faults(kMaxFaults + 1)), "test.yaml:6:3: faults: 1001 faults, at most 1000");
-  EXPECT_EQ(errorOf(faults(kMaxFaults)), "");
-  EXPECT_EQ(errorOf(missionLegs(kMaxMissionLegs + 1)),
+  EXPECT_EQ(limitsErrorOf(boats(12000)), "test.yaml:5:5: world.boats: 12000 boats, at most 10000");
+  EXPECT_EQ(limitsErrorOf(boats(kMaxBoats)), "");
+  EXPECT_EQ(limitsErrorOf(shallows(kMaxShallows + 1)), "test.yaml:5:5: world.shallows: 1001 shallows, at most 1000");
+  EXPECT_EQ(limitsErrorOf(shallows(kMaxShallows)), "");
+  EXPECT_EQ(limitsErrorOf(vessels(kMaxVessels + 1)), "test.yaml:5:3: vessels: 101 vessels, at most 100");
+  EXPECT_EQ(limitsErrorOf(vessels(kMaxVessels)), "");
+  EXPECT_EQ(limitsErrorOf(faults(kMaxFaults + 1)), "test.yaml:6:3: faults: 1001 faults, at most 1000");
+  EXPECT_EQ(limitsErrorOf(faults(kMaxFaults)), "");
+  EXPECT_EQ(limitsErrorOf(missionLegs(kMaxMissionLegs + 1)),
             "test.yaml:8:7: vessel.control.mission: 1001 mission legs, at most 1000");
-  EXPECT_EQ(errorOf(missionLegs(kMaxMissionLegs)), "");
-  EXPECT_EQ(errorOf(scheduleEntries(kMaxScheduleEntries + 1)),
+  EXPECT_EQ(limitsErrorOf(missionLegs(kMaxMissionLegs)), "");
+  EXPECT_EQ(limitsErrorOf(scheduleEntries(kMaxScheduleEntries + 1)),
             "test.yaml:7:7: vessel.control.schedule: 10001 schedule entries, at most 10000");
-  EXPECT_EQ(errorOf(scheduleEntries(kMaxScheduleEntries)), "");
+  EXPECT_EQ(limitsErrorOf(scheduleEntries(kMaxScheduleEntries)), "");
 }
 
 TEST(ScenarioLimits, AListOfVesselsIndexedByKeyPath) {
   // a vessels list's mission is bounded like the single vessel's
   std::string s = std::string(kHead) + "vessels:\n  - {name: a}\n  - name: b\n    control:\n      mode: navigation\n      mission:\n";
   for (std::size_t i = 0; i <= kMaxMissionLegs; ++i) s += "        - {mode: waypoint, wp2: {x_m: 10, y_m: 0}}\n";
-  EXPECT_EQ(errorOf(s), "test.yaml:10:9: vessels.1.control.mission: 1001 mission legs, at most 1000");
+  EXPECT_EQ(limitsErrorOf(s), "test.yaml:10:9: vessels.1.control.mission: 1001 mission legs, at most 1000");
 }
 
 TEST(ScenarioLimits, AnyOtherListIsBoundedToo) {
   std::string s = std::string(kHead) + "vessel: {name: a}\noutputs: {record: [";
   for (std::size_t i = 0; i <= kMaxListItems; ++i) s += "laser, ";
   s += "]}\n";
-  EXPECT_EQ(errorOf(s), "test.yaml:5:19: outputs.record: 10001 list elements, at most 10000");
+  EXPECT_EQ(limitsErrorOf(s), "test.yaml:5:19: outputs.record: 10001 list elements, at most 10000");
 }
 
 TEST(ScenarioLimits, ASetOverrideIsBoundedLikeTheFile) {
   std::string list = "world.boats=[";
   for (std::size_t i = 0; i <= kMaxBoats; ++i) list += "{x_m: " + std::to_string(100 + i) + ", y_m: 1000},";
   list += "]";
-  const std::string e = errorOf(boats(1), {list});
+  const std::string e = limitsErrorOf(boats(1), {list});
   EXPECT_THAT(e, HasSubstr(": world.boats: 10001 boats, at most 10000"));
   EXPECT_EQ(e.rfind("--set world.boats=[", 0), 0u) << e;
 }
@@ -133,7 +133,7 @@ TEST(ScenarioLimits, NodesAreCountedWhileParsing) {
   for (int i = 0; i < 1000; ++i) row += "0,";
   row += "]\n";
   for (std::size_t i = 0; i <= kMaxYamlNodes / 1000; ++i) s += row;
-  const std::string e = errorOf(s);
+  const std::string e = limitsErrorOf(s);
   EXPECT_THAT(e, HasSubstr("expected at most 1000000 YAML nodes (scalars, maps and lists), found more"));
   EXPECT_EQ(e.rfind("test.yaml:", 0), 0u) << e;
 }
@@ -141,39 +141,39 @@ TEST(ScenarioLimits, NodesAreCountedWhileParsing) {
 TEST(ScenarioLimits, DeepNestingIsRefusedWithItsBound) {
   // 10,000 '[' (yaml-cpp alone says "bad file"): refused by the bound, no stack overflow
   const std::string deep = std::string(kHead) + "vessel: {name: a}\nx: " + std::string(10000, '[') + "\n";
-  EXPECT_THAT(errorOf(deep), HasSubstr("expected maps and lists nested at most 32 deep, found deeper nesting"));
+  EXPECT_THAT(limitsErrorOf(deep), HasSubstr("expected maps and lists nested at most 32 deep, found deeper nesting"));
   // located at the 32nd list (the 33rd level, under the top map)
   const std::string closed = std::string(kHead) + "vessel: {name: a}\nx: " + std::string(40, '[') + std::string(40, ']') + "\n";
   std::string path = "x";
   for (int i = 0; i < 31; ++i) path += ".0";
-  EXPECT_EQ(errorOf(closed), "test.yaml:5:35: " + path + ": expected maps and lists nested at most 32 deep, found deeper nesting");
+  EXPECT_EQ(limitsErrorOf(closed), "test.yaml:5:35: " + path + ": expected maps and lists nested at most 32 deep, found deeper nesting");
   // at the bound: parsed (and then refused as the unknown key it is)
   const std::string ok = std::string(kHead) + "vessel: {name: a}\nx: " + std::string(kMaxYamlDepth - 1, '[') +
                          std::string(kMaxYamlDepth - 1, ']') + "\n";
-  EXPECT_THAT(errorOf(ok), HasSubstr("unknown key 'x'"));
+  EXPECT_THAT(limitsErrorOf(ok), HasSubstr("unknown key 'x'"));
   // a --set value counts the maps of its path
-  EXPECT_THAT(errorOf(boats(0), {"a.b=" + std::string(40, '[')}),
+  EXPECT_THAT(limitsErrorOf(boats(0), {"a.b=" + std::string(40, '[')}),
               HasSubstr("expected maps and lists nested at most 32 deep"));
   std::string keys = "a";
   for (int i = 0; i < 40; ++i) keys += ".a";
-  EXPECT_EQ(errorOf(boats(0), {keys + "=1"}), "--set " + keys + "=1: expected a key path of at most 32 keys, found 41");
+  EXPECT_EQ(limitsErrorOf(boats(0), {keys + "=1"}), "--set " + keys + "=1: expected a key path of at most 32 keys, found 41");
 }
 
 TEST(ScenarioLimits, MergeKeysAreRefused) {
   const std::string text = std::string(kHead) + "vessel:\n  <<: {name: a}\n";
-  EXPECT_EQ(errorOf(text),
+  EXPECT_EQ(limitsErrorOf(text),
             "test.yaml:5:3: vessel: expected plain keys, found a YAML merge key '<<' (merge keys are not supported: "
             "write the keys out)");
 }
 
 TEST(ScenarioLimits, SecondDocumentStillRefused) {
-  EXPECT_THAT(errorOf(std::string(kHead) + "vessel: {name: a}\n---\nx: 1\n"),
+  EXPECT_THAT(limitsErrorOf(std::string(kHead) + "vessel: {name: a}\n---\nx: 1\n"),
               HasSubstr("test.yaml:5:1: expected one YAML document, found a second one here"));
 }
 
 TEST(ScenarioLimits, TheTextIsBoundedBeforeParsing) {
   const std::string big(kMaxScenarioFileBytes + 1, '#');
-  EXPECT_EQ(errorOf(big), "test.yaml: expected at most 8 MiB of YAML, found 8388609 bytes");
+  EXPECT_EQ(limitsErrorOf(big), "test.yaml: expected at most 8 MiB of YAML, found 8388609 bytes");
 }
 
 TEST(ScenarioLimits, AFileTooLargeIsRefusedBeforeItIsRead) {
@@ -213,7 +213,7 @@ TEST(ScenarioLimits, AMapFileIsBoundedBeforeItIsRead) {
   const std::filesystem::path map = dir / "huge.geojson";
   { std::ofstream(map, std::ios::binary) << "{"; }
   std::filesystem::resize_file(map, kMaxMapFileBytes + 1);
-  const std::string e = errorOf(std::string("world: {map: ") + map.string() + "}\nvessel: {name: a}\n");
+  const std::string e = limitsErrorOf(std::string("world: {map: ") + map.string() + "}\nvessel: {name: a}\n");
   EXPECT_THAT(e, HasSubstr("test.yaml:1:14: world.map: expected livorno, none or a readable map file, found an error: "));
   EXPECT_THAT(e, HasSubstr("huge.geojson: expected a file of at most 33554432 bytes, found 33554433"));
   // and a world file beside a PNG map
@@ -221,7 +221,7 @@ TEST(ScenarioLimits, AMapFileIsBoundedBeforeItIsRead) {
   std::filesystem::copy_file(std::string(ASVSIM_SOURCE_DIR) + "/data/maps/livorno/livorno_harbour_1m.png", png,
                              std::filesystem::copy_options::overwrite_existing);
   { std::ofstream(dir / "m.pgw", std::ios::binary) << std::string(kMaxWorldFileBytes + 1, '1'); }
-  EXPECT_THAT(errorOf(std::string("world: {map: ") + png.string() + "}\nvessel: {name: a}\n"),
+  EXPECT_THAT(limitsErrorOf(std::string("world: {map: ") + png.string() + "}\nvessel: {name: a}\n"),
               HasSubstr("m.pgw: expected a file of at most 4096 bytes, found 4097"));
   std::filesystem::remove_all(dir);
 }
@@ -246,7 +246,7 @@ TEST(ScenarioLimits, AMapsPointsAndPixelsAreBounded) {
     for (std::size_t i = 0; i < kMaxMapPoints; ++i) out << "[10,43],";
     out << "[10,43]]]}}]}";
   }
-  EXPECT_THAT(errorOf("world: {map: " + (dir / "many.geojson").string() + "}\nvessel: {name: a}\n"),
+  EXPECT_THAT(limitsErrorOf("world: {map: " + (dir / "many.geojson").string() + "}\nvessel: {name: a}\n"),
               HasSubstr("many.geojson: features[0].geometry.coordinates[0]: expected at most 1000000 positions in all the "
                         "polygons, found more"));
   {
@@ -262,7 +262,7 @@ TEST(ScenarioLimits, AMapsPointsAndPixelsAreBounded) {
     std::ofstream(dir / "huge.png", std::ios::binary) << png;
     std::ofstream(dir / "huge.pgw") << "1\n0\n0\n-1\n0\n0\n";
   }
-  EXPECT_THAT(errorOf("world: {map: " + (dir / "huge.png").string() + "}\nvessel: {name: a}\n"),
+  EXPECT_THAT(limitsErrorOf("world: {map: " + (dir / "huge.png").string() + "}\nvessel: {name: a}\n"),
               HasSubstr("huge.png: expected at most 100000000 pixels, found 20000 x 20000"));
   std::filesystem::remove_all(dir);
 }
@@ -270,19 +270,19 @@ TEST(ScenarioLimits, AMapsPointsAndPixelsAreBounded) {
 TEST(ScenarioOverrideIndex, AnIndexIntoNoListSaysSo) {
   // the file has `vessel`, not `vessels`: no map named vessels is made (it said "found both")
   const std::string one = std::string(kHead) + "vessel: {name: a}\n";
-  EXPECT_EQ(errorOf(one, {"vessels.99999999999999999999.name=x"}),
+  EXPECT_EQ(limitsErrorOf(one, {"vessels.99999999999999999999.name=x"}),
             "--set vessels.99999999999999999999.name=x: vessels: expected a list to address element "
             "99999999999999999999 of, found nothing (the scenario has no vessels)");
-  EXPECT_EQ(errorOf(one, {"vessels.0.name=x"}),
+  EXPECT_EQ(limitsErrorOf(one, {"vessels.0.name=x"}),
             "--set vessels.0.name=x: vessels: expected a list to address element 0 of, found nothing (the scenario "
             "has no vessels)");
   const std::string list = std::string(kHead) + "vessels: [{name: a}]\n";
-  EXPECT_EQ(errorOf(list, {"vessels.99999999999999999999.name=x"}),
+  EXPECT_EQ(limitsErrorOf(list, {"vessels.99999999999999999999.name=x"}),
             "--set vessels.99999999999999999999.name=x: vessels.99999999999999999999: expected a list index from 0 "
             "to 0, found '99999999999999999999' (out of range)");
-  EXPECT_EQ(errorOf(list, {"vessels.-1.name=x"}),
+  EXPECT_EQ(limitsErrorOf(list, {"vessels.-1.name=x"}),
             "--set vessels.-1.name=x: vessels.-1: expected a list index from 0 to 0, found '-1' (not a list index)");
-  EXPECT_EQ(errorOf(list, {"vessels.0.name=x"}), "");
+  EXPECT_EQ(limitsErrorOf(list, {"vessels.0.name=x"}), "");
 }
 
 }  // namespace

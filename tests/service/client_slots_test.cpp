@@ -13,7 +13,7 @@
 namespace asvsim::testing {
 namespace {
 
-service::ServiceOptions tcpAndUnix(const fs::path& dir) {
+service::ServiceOptions slotsListen(const fs::path& dir) {
   service::ServiceOptions opt;
   opt.listen = {service::parseListenAddress("tcp:127.0.0.1:0"),
                 service::parseListenAddress("unix:" + (dir / "slots.sock").string())};
@@ -33,7 +33,7 @@ void expectClosedWith(LineClient& c, const std::string& what, double timeout_s) 
 
 TEST(ClientSlots, SilentConnectionsAreClosedAfterTheHelloDeadlineAndARealClientGetsIn) {
   TempDir tmp("slots_hello");
-  service::ServiceOptions opt = tcpAndUnix(tmp.path);
+  service::ServiceOptions opt = slotsListen(tmp.path);
   opt.max_clients = 3;
   opt.reserved_clients = 0;
   opt.hello_timeout_s = 0.5;
@@ -54,7 +54,7 @@ TEST(ClientSlots, SilentConnectionsAreClosedAfterTheHelloDeadlineAndARealClientG
 
 TEST(ClientSlots, AnAuthenticatedClientGetsInThroughTheReserveWhileTheSlotsAreFull) {
   TempDir tmp("slots_reserve");
-  service::ServiceOptions opt = tcpAndUnix(tmp.path);
+  service::ServiceOptions opt = slotsListen(tmp.path);
   opt.max_clients = 2;
   opt.reserved_clients = 1;
   ServedScenario srv(stillWaterScenario(600.0), opt, tmp.path / "run");
@@ -86,7 +86,7 @@ TEST(ClientSlots, AnAuthenticatedClientGetsInThroughTheReserveWhileTheSlotsAreFu
 
 TEST(ClientSlots, AnIdleClientIsClosedAndAReadingOrPingingOneIsNot) {
   TempDir tmp("slots_idle");
-  service::ServiceOptions opt = tcpAndUnix(tmp.path);
+  service::ServiceOptions opt = slotsListen(tmp.path);
   opt.idle_timeout_s = 0.6;
   ServedScenario srv(stillWaterScenario(600.0), opt, tmp.path / "run");
   const std::string tcp = srv.endpoint("tcp:");

@@ -22,8 +22,8 @@ int serve(const std::string& args, const fs::path& err, const std::string& env =
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string scenario(const std::string& rel) { return std::string(ASVSIM_SOURCE_DIR) + "/scenarios/" + rel; }
-const std::string kAutopilot = scenario("validation/4.1-autopilot.yaml");
+std::string scenarioPath(const std::string& rel) { return std::string(ASVSIM_SOURCE_DIR) + "/scenarios/" + rel; }
+const std::string kAutopilot = scenarioPath("validation/4.1-autopilot.yaml");
 const std::string kFastShort = " --clock fast --duration 1 --max-wall 30 -q";
 
 /// Waits for RUN/endpoints.json of a server started in the background.
@@ -118,7 +118,7 @@ TEST(RunDirectory, ARefusedLaserListenLeavesNoRunDirectory) {
   TempDir tmp("laser_refused");
   const HeldLoopbackPort busy;  // a port in use
   const std::string laser = " --laser-listen tcp:127.0.0.1:" + std::to_string(busy.port());
-  const std::string sensors = scenario("validation/4.5-sensors.yaml");
+  const std::string sensors = scenarioPath("validation/4.5-sensors.yaml");
   const fs::path err = tmp.path / "err.txt";
   // a --run-dir the service would create
   const fs::path run = tmp.path / "run";

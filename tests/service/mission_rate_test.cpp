@@ -25,7 +25,7 @@ using service::ClockMode;
 using service::ServiceOptions;
 namespace proto = asvsim::protocol;
 
-ServiceOptions options(ClockMode clock, double duration_s) {
+ServiceOptions rateOptions(ClockMode clock, double duration_s) {
   ServiceOptions o;
   o.clock = clock;
   o.duration_s = duration_s;
@@ -40,7 +40,7 @@ void stepAndWait(LineClient& controller, int count) {
 }
 
 /// Every message that has arrived (a short wait for the ones in flight).
-std::vector<std::string> drain(LineClient& c, double wait_s = 0.05) {
+std::vector<std::string> drainLines(LineClient& c, double wait_s = 0.05) {
   std::vector<std::string> out;
   while (auto l = c.readLine(wait_s)) out.push_back(*l);
   return out;
@@ -62,7 +62,7 @@ json moveTo(const std::string& flag, double x_m, double y_m) {
 
 TEST(MissionTopic, SentOnSubscribeAndOnEveryChangeOfTheInProcessMission) {
   TempDir tmp("mission");
-  ServedScenario server(nearWaypointScenario(), options(ClockMode::kLockstep, 200.0), tmp.path / "run");
+  ServedScenario server(nearWaypointScenario(), rateOptions(ClockMode::kLockstep, 200.0), tmp.path / "run");
   LineClient gui(server.endpoint("unix:"));
   LineClient ctl(server.endpoint("unix:"));
   ASSERT_TRUE(gui.connected() && ctl.connected());
@@ -98,7 +98,7 @@ TEST(MissionTopic, SentOnSubscribeAndOnEveryChangeOfTheInProcessMission) {
   EXPECT_EQ((*started)["t_s"].get<double>(), 0.05);
   // nothing changes while the leg runs: no more mission messages
   stepAndWait(ctl, 5);
-  for (const std::string& l : drain(gui)) EXPECT_NE(json::parse(l)["type"], "mission") << l;
+  for (const std::string& l : drainLines(gui)) EXPECT_NE(json::parse(l)["type"], "mission") << l;
 
   // move_to ADD_WP accepted: the ack, then the mission with the new leg waiting behind the running one
   gui.send(moveTo("add_wp", 10.0, 10.0));
@@ -118,7 +118,7 @@ TEST(MissionTopic, SentOnSubscribeAndOnEveryChangeOfTheInProcessMission) {
   std::optional<json> advanced;
   for (int chunk = 0; chunk < 200 && !advanced; ++chunk) {
     stepAndWait(ctl, 10);
-    for (const std::string& l : drain(gui, 0.01)) {
+    for (const std::string& l : drainLines(gui, 0.01)) {
       const json j = json::parse(l);
       if (j["type"] == "mission") advanced = j;
     }
@@ -171,7 +171,7 @@ TEST(MissionTopic, ANavigationProgramReportsItsMissionAndTheServerPassesItOn) {
   // the thesis's virtual configuration: asvsim-nav drives the vessel in lockstep, with a mission of two
   // waypoints from its own file; a display sees the mission it holds
   TempDir tmp("mission_nav");
-  ServiceOptions o = options(ClockMode::kLockstep, 60.0);
+  ServiceOptions o = rateOptions(ClockMode::kLockstep, 60.0);
   o.nav = service::NavMode::kExternal;
   ServedScenario server(nearWaypointScenario(), o, tmp.path / "run");
   LineClient gui(server.endpoint("unix:"));
@@ -221,7 +221,7 @@ TEST(MissionTopic, ANavigationProgramReportsItsMissionAndTheServerPassesItOn) {
 
 TEST(MissionTopic, AVesselWithoutNavigationHasSourceNone) {
   TempDir tmp("mission_none");
-  ServedScenario server(stillWaterScenario(10.0), options(ClockMode::kLockstep, 10.0), tmp.path / "run");
+  ServedScenario server(stillWaterScenario(10.0), rateOptions(ClockMode::kLockstep, 10.0), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("gui", "observer");
   c.send({{"type", "subscribe"}, {"topics", {"mission"}}});
@@ -320,7 +320,7 @@ TEST(SubscribeRate, MaxHzAndRateClockAreChecked) {
 TEST(SubscribeRate, SimClockLimitInLockstepGetsTheNewestStateEveryIntervalAndTheLastAtTheEnd) {
   TempDir tmp("rate_sim");
   // 10.1 s: 202 periods; the run stops by itself after the last
-  ServedScenario server(stillWaterScenario(10.1), options(ClockMode::kLockstep, 10.1), tmp.path / "run");
+  ServedScenario server(stillWaterScenario(10.1), rateOptions(ClockMode::kLockstep, 10.1), tmp.path / "run");
   LineClient limited(server.endpoint("unix:"));
   LineClient all(server.endpoint("unix:"));
   LineClient ctl(server.endpoint("unix:"));
@@ -341,11 +341,11 @@ TEST(SubscribeRate, SimClockLimitInLockstepGetsTheNewestStateEveryIntervalAndThe
   std::vector<std::pair<double, std::string>> limited_states;
   bool stopped = false;
   const auto collect = [&] {
-    for (const std::string& l : drain(all, 0.01)) {
+    for (const std::string& l : drainLines(all, 0.01)) {
       const json j = json::parse(l);
       if (j["type"] == "state") all_states[std::llround(j["t_s"].get<double>() * 1000)] = l;
     }
-    for (const std::string& l : drain(limited, 0.01)) {
+    for (const std::string& l : drainLines(limited, 0.01)) {
       const json j = json::parse(l);
       if (j["type"] == "state") {
         EXPECT_FALSE(stopped) << "a state after stopped";
@@ -383,7 +383,7 @@ TEST(SubscribeRate, SimClockLimitInLockstepGetsTheNewestStateEveryIntervalAndThe
 TEST(SubscribeRate, WallClockLimitSendsTheHeldStateWhenTheSimulationPauses) {
   // a display attached to a lockstep run whose controller stops stepping still gets the newest state
   TempDir tmp("rate_wall");
-  ServedScenario server(stillWaterScenario(60.0), options(ClockMode::kLockstep, 60.0), tmp.path / "run");
+  ServedScenario server(stillWaterScenario(60.0), rateOptions(ClockMode::kLockstep, 60.0), tmp.path / "run");
   LineClient display(server.endpoint("unix:"));
   LineClient ctl(server.endpoint("unix:"));
   display.hello("display", "observer");
@@ -403,7 +403,7 @@ TEST(SubscribeRate, WallClockLimitSendsTheHeldStateWhenTheSimulationPauses) {
 
 TEST(SubscribeRate, FastClockLimitedClientGetsTheIntervalUnlimitedGetsEveryState) {
   TempDir tmp("rate_fast");
-  ServiceOptions o = options(ClockMode::kFast, 3600.0);
+  ServiceOptions o = rateOptions(ClockMode::kFast, 3600.0);
   ServedScenario server(stillWaterScenario(3600.0), o, tmp.path / "run");
   LineClient limited(server.endpoint("unix:"));
   LineClient wall(server.endpoint("unix:"));

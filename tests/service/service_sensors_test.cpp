@@ -19,7 +19,7 @@ using service::ClockMode;
 using service::ServiceOptions;
 namespace lp = laser_protocol;
 
-ServiceOptions lockstep() {
+ServiceOptions lockstepOptions() {
   ServiceOptions o;
   o.clock = ClockMode::kLockstep;
   return o;
@@ -75,7 +75,7 @@ float f32(const std::string& b, std::size_t off) { return lp::readF32(b.data() +
 TEST(LaserEndpoint, HandshakeThenRangesEqualTheInProcessLaserAtTheSameTime) {
   const Scenario sc = shipped("scenarios/validation/4.5-sensors.yaml");
   TempDir tmp("laser");
-  ServedScenario server(sc, lockstep(), tmp.path / "run");
+  ServedScenario server(sc, lockstepOptions(), tmp.path / "run");
   const fs::path sock = tmp.path / "run" / "laser.sock";
   ASSERT_TRUE(fs::exists(sock));
   EXPECT_EQ(json::parse(slurp(tmp.path / "run" / "endpoints.json"))["laser_endpoints"][0], "unix:" + sock.string());
@@ -147,7 +147,7 @@ TEST(LaserEndpoint, HandshakeThenRangesEqualTheInProcessLaserAtTheSameTime) {
 
 TEST(SensorTopics, EveryLaserScanEveryPingAndEachGpsFix) {
   TempDir tmp("sensors");
-  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstep(), tmp.path / "run");
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("sensors", "controller");
   c.send({{"type", "subscribe"}, {"topics", {"state", "laser", "sonar_ping", "sonar_sweep", "gps"}}});
@@ -192,7 +192,7 @@ TEST(SensorTopics, EveryLaserScanEveryPingAndEachGpsFix) {
 
 TEST(WorldObjects, BoatsAndShallowsAddedMovedRemovedByIdStaleIdsNamed) {
   TempDir tmp("boats");
-  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstep(), tmp.path / "run");
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("editor", "observer");
   c.send({{"type", "subscribe"}, {"topics", {"events"}}});
@@ -242,7 +242,7 @@ TEST(WorldObjects, BoatsAndShallowsAddedMovedRemovedByIdStaleIdsNamed) {
 
 TEST(MoveTo, GoesToTheInProcessNavigationAndIsCheckedLikeTheScenario) {
   TempDir tmp("moveto");
-  ServedScenario server(shipped("scenarios/validation/4.3-waypoint.yaml"), lockstep(), tmp.path / "run");
+  ServedScenario server(shipped("scenarios/validation/4.3-waypoint.yaml"), lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("gui", "observer");
   c.send({{"type", "move_to"}, {"flag", "add_wp"}, {"wp2", {{"x_m", 100}, {"y_m", 300}}}, {"cruise_speed_mps", 1.2},
@@ -264,7 +264,7 @@ TEST(MoveTo, GoesToTheInProcessNavigationAndIsCheckedLikeTheScenario) {
 // the `world` topic: the whole world on subscribe, after every edit, and each simulated second
 TEST(WorldTopic, BoatsAndShallowsOnSubscribeAfterEditsAndEverySecond) {
   TempDir tmp("world");
-  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstep(), tmp.path / "run");
+  ServedScenario server(shipped("scenarios/validation/4.5-sensors.yaml"), lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   const json w = c.hello("viewer", "controller");
   EXPECT_NE(std::find(w["topics"].begin(), w["topics"].end(), "world"), w["topics"].end());
@@ -355,7 +355,7 @@ vessel:
 faults:
   - {kind: rudder_jammed, t_s: 0.5, duration_s: 0.25, angle_deg: 10}
 )", "<test>");
-  ServedScenario server(sc, lockstep(), tmp.path / "run");
+  ServedScenario server(sc, lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("watcher", "controller");
   c.send({{"type", "subscribe"}, {"topics", {"events", "state"}}});
@@ -388,7 +388,7 @@ TEST(WorldTopic, AWorldOfTwoThousandBoatsComesInPartsThatAddUp) {
     yaml += "    - {x_m: " + std::to_string(100 + 12 * (i % 50)) + ".125, y_m: " + std::to_string(-300 + 12 * (i / 50)) +
             ".5, heading_deg: " + std::to_string(i % 360) + ", speed_mps: 1.25}\n";
   yaml += "vessel: {name: v, control: {mode: direct, rudder_deg: 0, nL_rpm: 0, nR_rpm: 0}}\n";
-  ServedScenario server(parseScenario(yaml, "<test>"), lockstep(), tmp.path / "run");
+  ServedScenario server(parseScenario(yaml, "<test>"), lockstepOptions(), tmp.path / "run");
   LineClient c(server.endpoint("unix:"));
   c.hello("viewer", "controller");
   c.send({{"type", "subscribe"}, {"topics", {"world"}}});

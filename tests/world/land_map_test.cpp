@@ -25,7 +25,7 @@ Vec2 ned(const LandMap& m, double lat, double lon) {
   return {p.x_m, p.y_m};
 }
 
-std::string loadError(const std::filesystem::path& p) {
+std::string mapLoadError(const std::filesystem::path& p) {
   return asvsim::testing::errorMessage<MapLoadError>([&] { (void)loadMap(p); });
 }
 
@@ -124,30 +124,30 @@ TEST(LandMap, SmallGeoJsonWrittenByTheTest) {
 
 TEST(LandMap, BadFilesGiveClearErrors) {
   const auto dir = tmpDir();
-  EXPECT_NE(loadError(dir / "missing.geojson").find("cannot open"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "missing.geojson").find("cannot open"), std::string::npos);
   writeText(dir / "bad.geojson", "{ not json");
-  EXPECT_NE(loadError(dir / "bad.geojson").find("bad.geojson: not valid JSON"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "bad.geojson").find("bad.geojson: not valid JSON"), std::string::npos);
   // found by fuzz/geojson_map_fuzz.cpp in CI: a number beyond a double made nlohmann throw
   // out_of_range (not parse_error), which escaped the loader
   writeText(dir / "huge.geojson", R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[10.3295e491,43],[10.01,43],[10.01,43.01],[10,43]]]}}]})");
-  EXPECT_NE(loadError(dir / "huge.geojson").find("huge.geojson: not valid JSON"), std::string::npos)
-      << loadError(dir / "huge.geojson");
+  EXPECT_NE(mapLoadError(dir / "huge.geojson").find("huge.geojson: not valid JSON"), std::string::npos)
+      << mapLoadError(dir / "huge.geojson");
   writeText(dir / "open.geojson", R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[10,43],[10.01,43],[10.01,43.01],[10,43.02]]]}}]})");
-  const std::string open = loadError(dir / "open.geojson");
+  const std::string open = mapLoadError(dir / "open.geojson");
   EXPECT_NE(open.find("features[0].geometry.coordinates[0]: linear ring is not closed"), std::string::npos) << open;
   writeText(dir / "pos.geojson", R"({"type":"FeatureCollection","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[10,43],["x",43],[10.01,43.01],[10,43]]]}}]})");
-  EXPECT_NE(loadError(dir / "pos.geojson").find("coordinates[0][1]: expected a position"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "pos.geojson").find("coordinates[0][1]: expected a position"), std::string::npos);
   writeText(dir / "empty.geojson", R"({"type":"FeatureCollection","features":[]})");
-  EXPECT_NE(loadError(dir / "empty.geojson").find("no Polygon"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "empty.geojson").find("no Polygon"), std::string::npos);
   writeText(dir / "x.png", "this is not a png");
-  EXPECT_NE(loadError(dir / "x.png").find("x.png: not a readable PNG"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "x.png").find("x.png: not a readable PNG"), std::string::npos);
   writeGreyPng(dir / "nowf.png", 2, 2, {0, 0, 0, 0});
-  EXPECT_NE(loadError(dir / "nowf.png").find("no world file"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "nowf.png").find("no world file"), std::string::npos);
   writeGreyPng(dir / "rot.png", 2, 2, {0, 0, 0, 0});
   writeText(dir / "rot.pgw", "0.001\n0.0001\n0\n-0.001\n10\n43\n");
-  EXPECT_NE(loadError(dir / "rot.png").find("rot.pgw: rotated world files"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "rot.png").find("rot.pgw: rotated world files"), std::string::npos);
   writeGreyPng(dir / "short.png", 2, 2, {0, 0, 0, 0});
   writeText(dir / "short.pgw", "0.001\n0\n0\n");
-  EXPECT_NE(loadError(dir / "short.png").find("needs 6 lines"), std::string::npos);
-  EXPECT_NE(loadError(dir / "map.tif").find("unknown map format"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "short.png").find("needs 6 lines"), std::string::npos);
+  EXPECT_NE(mapLoadError(dir / "map.tif").find("unknown map format"), std::string::npos);
 }
