@@ -5,7 +5,8 @@
 # (docs/reliability.md, CI). ctest has one test per GoogleTest case (Suite.Test),
 # labelled with the domain. A file's helpers in its anonymous namespace share the
 # batch with other files': give them names of their own (or move shared ones to
-# tests/support/). -DASVSIM_UNITY_TESTS=OFF compiles each file on its own.
+# tests/support/); a file with a `using namespace` at file scope is compiled
+# alone. -DASVSIM_UNITY_TESTS=OFF compiles each file on its own.
 include(GoogleTest)
 option(ASVSIM_UNITY_TESTS "Compile each test program as a unity build (batches of ASVSIM_TEST_UNITY_BATCH files)" ON)
 set(ASVSIM_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity translation unit")
@@ -41,6 +42,12 @@ foreach(src IN LISTS ASVSIM_TEST_SOURCES)
   # a domain's program gets the union of what its files need
   list(APPEND ASVSIM_TEST_DOMAINS ${domain})
   list(APPEND asvsim_${domain}_sources "${src}")
+  # a `using namespace` at file scope would reach the next files of its batch
+  # (asvsim::testing against ::testing in gmock): such a file is compiled alone
+  file(STRINGS "${src}" global_using REGEX "^using namespace ")
+  if(global_using)
+    set_source_files_properties("${src}" PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  endif()
   if(runs_programs)
     set(asvsim_${domain}_runs_programs ON)
   endif()
