@@ -11,6 +11,8 @@
 #         the programs they start; a fraction of the full asan build
 # Usage: tools/test-sanitizers.sh [asan|asan-full|tsan|asan-service|all] [ctest args...]   (default all)
 # Each preset builds in build/<preset>; the first report fails the test.
+# The ROS 2 adapter (its 42 generated type sources, Fast DDS) is built only for
+# asan-full: no test of the other stages' labels uses it (tests/ros2 is label ros2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which="${1:-all}"
@@ -20,19 +22,25 @@ jobs="${JOBS:-$(nproc)}"
 # the test domains (tests/<domain>/) that read outside input or run threads and sockets
 asan_domains=(service reliability batch cli io scenario world nmea can ardupilot imagery)
 
-# test_targets <domain...>: the test programs of those folders (target = file name)
+# test_targets <domain...>: the test programs of those folders: one per folder,
+# <domain>_tests (tests/CMakeLists.txt); the GUI's QTest programs are one per file
 test_targets() {
   local d f
   for d in "$@"; do
-    for f in tests/"$d"/*_test.cpp; do
-      [ -e "$f" ] && basename "${f%.cpp}"
-    done
+    if [ "$d" = gui ]; then
+      for f in tests/gui/*_test.cpp; do
+        [ -e "$f" ] && basename "${f%.cpp}"
+      done
+    else
+      compgen -G "tests/$d/*_test.cpp" >/dev/null && echo "${d}_tests"
+    fi
   done
+  return 0
 }
 
 run_asan_full() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=ON >/dev/null
   cmake --build --preset asan -j "$jobs"
   ctest --preset asan -j "$jobs" "$@"
   echo "test-sanitizers: asan-full build + tests took $((SECONDS - t0)) s"
@@ -40,7 +48,7 @@ run_asan_full() {
 
 run_asan() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=OFF >/dev/null
   local targets
   mapfile -t targets < <(test_targets "${asan_domains[@]}")
   cmake --build build/asan -j "$jobs" --target asvsim asvsim-serve asvsim-nav "${targets[@]}"
@@ -52,7 +60,7 @@ run_asan() {
 
 run_asan_service() {
   local t0=$SECONDS
-  cmake --preset asan >/dev/null
+  cmake --preset asan -DASVSIM_BUILD_ROS2=OFF >/dev/null
   local targets
   mapfile -t targets < <(test_targets service reliability)
   cmake --build build/asan -j "$jobs" --target asvsim asvsim-serve asvsim-nav "${targets[@]}"
