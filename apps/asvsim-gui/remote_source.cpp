@@ -82,7 +82,7 @@ void RemoteSource::setWaves(const WaveEdit& e) { sendLine(protocol::encodeClient
 
 void RemoteSource::addBoat(const BoatDef& d) {
   if (!capabilities().boats) return emit message(capabilities().why_boats);
-  sendLine(protocol::encodeClientMessage(protocol::AddBoat{d, std::nullopt}));
+  sendLine(protocol::encodeClientMessage(protocol::AddBoat{d, std::nullopt, {}}));
 }
 
 void RemoteSource::moveBoat(BoatId id, double x_m, double y_m) {
