@@ -12,12 +12,11 @@
 #include <random>
 #include <vector>
 
+#include "asvsim/core/units.hpp"
 #include "asvsim/vessel/vessel.hpp"
 
 namespace asvsim {
 namespace {
-
-constexpr double kPi = std::numbers::pi;
 
 double radps(double rpm) { return rpm * kPi / 30.0; }
 
