@@ -3,6 +3,7 @@
 #include "messages.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -138,6 +139,35 @@ void ImuFromState::advance(const VesselState& st, double t_s) {
   prev_heave_ = st.heave_m;
   prev_vn_ = st.vn_mps;
   prev_ve_ = st.ve_mps;
+}
+
+bool imuNoisy(const Ros2Options& o) {
+  return o.imu_gyro_std_dps > 0.0 || o.imu_accel_std_mps2 > 0.0 || o.imu_orientation_std_deg > 0.0;
+}
+
+ImuNoise drawImuNoise(const Ros2Options& o, std::mt19937_64& rng) {
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const auto vec = [&](double std) { return Vec3{std * unit(rng), std * unit(rng), std * unit(rng)}; };
+  ImuNoise n;
+  n.rpy = vec(degToRad(o.imu_orientation_std_deg));
+  n.rates = vec(degToRad(o.imu_gyro_std_dps));
+  n.accel = vec(o.imu_accel_std_mps2);
+  return n;
+}
+
+void addImuNoise(const Ros2Options& o, const VesselState& st, const ImuNoise& n, sm::Imu_& imu) {
+  imu.orientation(toMsg(quaternionFromRpy(st.roll_rad + n.rpy.x, -st.pitch_rad + n.rpy.y, yawFromHeading(st.psi_rad) + n.rpy.z)));
+  const auto& w = imu.angular_velocity();
+  imu.angular_velocity(toMsg(Vec3{w.x() + n.rates.x, w.y() + n.rates.y, w.z() + n.rates.z}));
+  const auto& a = imu.linear_acceleration();
+  imu.linear_acceleration(toMsg(Vec3{a.x() + n.accel.x, a.y() + n.accel.y, a.z() + n.accel.z}));
+  const auto diagonal = [](double std) {
+    const double var = std * std;
+    return std::array<double, 9>{var, 0, 0, 0, var, 0, 0, 0, var};
+  };
+  imu.orientation_covariance(diagonal(degToRad(o.imu_orientation_std_deg)));
+  imu.angular_velocity_covariance(diagonal(degToRad(o.imu_gyro_std_dps)));
+  imu.linear_acceleration_covariance(diagonal(o.imu_accel_std_mps2));
 }
 
 }  // namespace asvsim::ros2

@@ -3,6 +3,7 @@
 // transforms, the laser scan, the sonar ping and the IMU. Pure builders: the
 // adapter decides when and where each is written.
 
+#include <random>
 #include <string>
 
 #include <builtin_interfacesPubSubTypes.h>
@@ -10,6 +11,7 @@
 #include <sensor_msgsPubSubTypes.h>
 #include <std_msgsPubSubTypes.h>
 
+#include "asvsim/adapters/ros2/ros2_adapter.hpp"
 #include "asvsim/core/time.hpp"
 #include "asvsim/io/ros2/frames.hpp"
 #include "asvsim/sensors/laser.hpp"
@@ -65,5 +67,16 @@ class ImuFromState {
   double prev_t_s_ = 0.0, prev_roll_ = 0.0, prev_pitch_ = 0.0, prev_heave_ = 0.0, prev_heave_rate_ = 0.0;
   double prev_vn_ = 0.0, prev_ve_ = 0.0;
 };
+
+/// The IMU's noise of one sample: roll, pitch, yaw [rad], rates [rad/s] (FLU), specific force [m/s^2] (FLU).
+struct ImuNoise {
+  Vec3 rpy{}, rates{}, accel{};
+};
+/// Whether the options ask for IMU noise (any of the ros2.imu_*_std keys above 0).
+bool imuNoisy(const Ros2Options& o);
+/// One sample's noise, Gaussian with the options' standard deviations.
+ImuNoise drawImuNoise(const Ros2Options& o, std::mt19937_64& rng);
+/// The IMU message of `st` with noise `n` added and its covariances (the variances on the diagonals).
+void addImuNoise(const Ros2Options& o, const VesselState& st, const ImuNoise& n, sensor_msgs::msg::dds_::Imu_& imu);
 
 }  // namespace asvsim::ros2

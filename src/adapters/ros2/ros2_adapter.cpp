@@ -44,6 +44,7 @@
 #include "asvsim/sim/runner.hpp"
 #include "asvsim/sim/simulation.hpp"
 #include "asvsim/service/service.hpp"
+#include "commands.hpp"
 #include "inbox.hpp"
 #include "messages.hpp"
 
@@ -56,18 +57,11 @@ namespace gm = geometry_msgs::msg::dds_;
 namespace sm = sensor_msgs::msg::dds_;
 namespace stdm = std_msgs::msg::dds_;
 
-// VRX's WAM-V thrusters take thrust in newtons; its plugin limits them to +-1000 N
-constexpr double kVrxMaxThrustN = 1000.0;
-constexpr double kVrxMaxAngleRad = kPi / 2.0;
-// the largest cmd_vel the autopilot is asked to hold
-constexpr double kMaxCmdSpeedMps = 20.0;
-constexpr double kMaxCmdYawRateRadps = kPi;
 constexpr std::uint32_t kMaxStepPeriods = 100000;
 // a cmd_vel older than this (simulated time) no longer drives: the speed set-point
 // becomes 0 and the heading is held, as VRX's thrust plugin (cmdTimeout) and Nav2's
 // velocity smoother (velocity_timeout) do after 1 s without a command (docs/ros2.md)
 constexpr double kCmdVelTimeoutS = 1.0;
-constexpr std::size_t kMaxPathPoses = 1000;
 
 // a stream due every 1/rate simulated seconds, on the grid of its period
 struct Schedule {
@@ -112,21 +106,6 @@ class Out final : public DataWriterListener {
 
  private:
   std::atomic<int> readers_{0};
-};
-
-// what a vessel is told to do by ROS 2
-struct VesselCommand {
-  enum class Mode { kNone, kDirect, kAutopilot, kNavigation } mode = Mode::kNone;
-  ActuatorCommand direct;            // kDirect: held until changed
-  bool direct_changed = false;
-  double vrx_angle_left_rad = 0.0, vrx_angle_right_rad = 0.0;
-  AutopilotSetpoint setpoint;        // kAutopilot
-  double yaw_rate_radps = 0.0;       // cmd_vel's angular.z, counter-clockwise
-  double cmd_vel_t_s = 0.0;          // when the latest cmd_vel arrived (simulated time)
-  bool cmd_vel_timed_out = false;    // it is older than kCmdVelTimeoutS: held at zero speed
-  AutopilotState autopilot;
-  std::unique_ptr<NavigationController> navigation;  // kNavigation
-  std::uint64_t navigations = 0;     // goals and paths accepted (each a new navigation)
 };
 
 struct VesselTopics {
@@ -427,10 +406,6 @@ class Ros2Adapter final : public service::Adapter {
     publishEvent(v, nlohmann::json{{"t_s", t_s}, {"kind", "cmd_vel_timeout"}, {"detail", detail}}.dump());
   }
 
-  bool acceptsFrame(std::size_t v, const std::string& frame) const {
-    return frame.empty() || frame == "map" || frame == "odom" || frame == vessels_[v].prefix + "odom";
-  }
-
   // commands are applied here; step requests only add to pending_steps_ (run by
   // runPendingSteps from the event loop, never from inside a step's pollCommands)
   void handleInbox() {
@@ -468,139 +443,10 @@ class Ros2Adapter final : public service::Adapter {
   }
 
   void handleCommand(const Inbound& in) {
-    using K = Inbound::Kind;
     const std::size_t v = in.vessel;
-    const VesselParams& params = host_->run().model().vessels[v];
-    const ActuatorParams& lim = params.actuators;
-    VesselCommand& c = commands_[v];
-    const auto finite = [&in] {
-      for (double x : in.values)
-        if (!std::isfinite(x)) return false;
-      return true;
-    };
-    const auto direct = [&c, this, v] {
-      if (c.mode != VesselCommand::Mode::kDirect) {
-        c.mode = VesselCommand::Mode::kDirect;
-        const ActuatorState& a = host_->run().state().vessels[v].actuators;
-        c.direct = ActuatorCommand{a.rudder_rad, a.nL_rpm, a.nR_rpm};
-      }
-      c.direct_changed = true;
-    };
-    const auto rpm = [&](double value, const char* what) -> std::optional<double> {
-      if (!std::isfinite(value) || value < lim.rpm_min || value > lim.rpm_max) {
-        refuse(v, std::string(what) + " = " + service::specNumber(value) + " rpm outside [" + service::specNumber(lim.rpm_min) +
-                      ", " + service::specNumber(lim.rpm_max) + "]");
-        return std::nullopt;
-      }
-      return value;
-    };
-    switch (in.kind) {
-      case K::kRpmLeft:
-      case K::kRpmRight:
-        if (auto r = rpm(in.values[0], in.kind == K::kRpmLeft ? "thrusters/left/rpm" : "thrusters/right/rpm")) {
-          direct();
-          (in.kind == K::kRpmLeft ? c.direct.nL_rpm : c.direct.nR_rpm) = *r;
-        }
-        break;
-      case K::kThrustLeft:
-      case K::kThrustRight: {
-        const double f = in.values[0];
-        const char* name = in.kind == K::kThrustLeft ? "thrusters/left/thrust" : "thrusters/right/thrust";
-        if (!std::isfinite(f) || std::abs(f) > kVrxMaxThrustN) {
-          refuse(v, std::string(name) + " = " + service::specNumber(f) + " N outside [-1000, 1000]");
-          break;
-        }
-        // linear in the command: full thrust is the propeller's limit, forward or reverse
-        const double n_rpm = f >= 0.0 ? f / kVrxMaxThrustN * lim.rpm_max : -f / kVrxMaxThrustN * lim.rpm_min;
-        direct();
-        (in.kind == K::kThrustLeft ? c.direct.nL_rpm : c.direct.nR_rpm) = n_rpm;
-        break;
-      }
-      case K::kAngleLeft:
-      case K::kAngleRight: {
-        const double a = in.values[0];
-        if (!std::isfinite(a) || std::abs(a) > kVrxMaxAngleRad) {
-          refuse(v, std::string(in.kind == K::kAngleLeft ? "thrusters/left/pos" : "thrusters/right/pos") + " = " +
-                        service::specNumber(a) + " rad outside [-pi/2, pi/2]");
-          break;
-        }
-        direct();
-        (in.kind == K::kAngleLeft ? c.vrx_angle_left_rad : c.vrx_angle_right_rad) = a;
-        // asvsim steers with one rudder: the mean thruster angle, counter-clockwise -> starboard positive
-        c.direct.rudder_rad = std::clamp(-(c.vrx_angle_left_rad + c.vrx_angle_right_rad) / 2.0, -lim.rudder_max_rad, lim.rudder_max_rad);
-        break;
-      }
-      case K::kRudder: {
-        const double a = in.values[0];
-        if (!std::isfinite(a) || std::abs(a) > lim.rudder_max_rad) {
-          refuse(v, "rudder = " + service::specNumber(a) + " rad outside [-" + service::specNumber(lim.rudder_max_rad) + ", " +
-                        service::specNumber(lim.rudder_max_rad) + "]");
-          break;
-        }
-        direct();
-        c.direct.rudder_rad = -a;  // ROS: counter-clockwise (to port) positive; asvsim: to starboard
-        break;
-      }
-      case K::kCmdVel: {
-        const double u = in.values[0], w = in.values[1];
-        if (!finite() || u < -kMaxCmdSpeedMps || u > kMaxCmdSpeedMps || std::abs(w) > kMaxCmdYawRateRadps) {
-          refuse(v, "cmd_vel linear.x = " + service::specNumber(u) + " m/s, angular.z = " + service::specNumber(w) +
-                        " rad/s (expected |linear.x| <= 20, |angular.z| <= pi)");
-          break;
-        }
-        if (c.mode != VesselCommand::Mode::kAutopilot) {
-          c.mode = VesselCommand::Mode::kAutopilot;
-          c.autopilot = AutopilotState{};
-          c.setpoint.heading_rad = host_->run().state().vessels[v].psi_rad;
-        }
-        c.setpoint.speed_mps = u;
-        c.yaw_rate_radps = w;
-        c.cmd_vel_t_s = host_->run().timeSeconds();
-        c.cmd_vel_timed_out = false;
-        break;
-      }
-      case K::kGoal:
-      case K::kPath: {
-        if (!finite()) {
-          refuse(v, in.kind == K::kGoal ? "goal_pose: a non-finite number"
-                                        : in.values.size() == 2 ? "plan: " + service::specNumber(in.values[1]) +
-                                                                      " poses (at most " + std::to_string(kMaxPathPoses) + ")"
-                                                                : "plan: a non-finite number");
-          break;
-        }
-        if (!acceptsFrame(v, in.frame_id)) {
-          refuse(v, std::string(in.kind == K::kGoal ? "goal_pose" : "plan") + ": frame \"" + in.frame_id +
-                        "\" (expected map or " + vessels_[v].prefix + "odom)");
-          break;
-        }
-        std::vector<MoveTo> moves;
-        const std::size_t points = in.kind == K::kGoal ? 1 : in.values.size() / 2;
-        for (std::size_t i = 0; i < points; ++i) {
-          MoveTo m;
-          m.mode = MoveToMode::kWaypoint;
-          m.flag = i == 0 ? MoveToFlag::kNewWp : MoveToFlag::kAddWp;
-          // ENU (x east, y north) to asvsim's NED
-          m.wp2 = PointNed{in.values[2 * i + 1], in.values[2 * i]};
-          moves.push_back(m);
-        }
-        if (moves.empty()) {
-          refuse(v, "plan: no poses");
-          break;
-        }
-        try {
-          auto nav = std::make_unique<NavigationController>(NavigationParams{}, AutopilotParams{}, std::vector<MoveTo>{},
-                                                            host_->run().model().georef);
-          for (const MoveTo& m : moves) nav->send(m);
-          c.navigation = std::move(nav);
-          c.mode = VesselCommand::Mode::kNavigation;
-          ++c.navigations;
-        } catch (const std::invalid_argument& e) {
-          refuse(v, std::string(in.kind == K::kGoal ? "goal_pose: " : "plan: ") + e.what());
-        }
-        break;
-      }
-      case K::kStep: break;
-    }
+    const CommandContext ctx{host_->run().model(), host_->run().state().vessels[v], host_->run().timeSeconds(),
+                             vessels_[v].prefix};
+    if (const std::string refused = applyCommand(in, ctx, commands_[v]); !refused.empty()) refuse(v, refused);
   }
 
   // ---- publishing -------------------------------------------------------------------
@@ -758,45 +604,11 @@ class Ros2Adapter final : public service::Adapter {
 
   std::uint64_t imuSeed(std::size_t v) const { return opt_.seed * 0x9E3779B97F4A7C15ull + v + 1; }
 
-  bool imuNoisy() const {
-    return opt_.imu_gyro_std_dps > 0.0 || opt_.imu_accel_std_mps2 > 0.0 || opt_.imu_orientation_std_deg > 0.0;
-  }
-
-  // the IMU's noise of one sample: roll, pitch, yaw [rad], rates [rad/s] (FLU), specific force [m/s^2] (FLU)
-  struct ImuNoise {
-    Vec3 rpy{}, rates{}, accel{};
-  };
-  ImuNoise drawImuNoise(std::mt19937_64& rng) const {
-    std::normal_distribution<double> unit(0.0, 1.0);
-    const auto vec = [&](double std) { return Vec3{std * unit(rng), std * unit(rng), std * unit(rng)}; };
-    ImuNoise n;
-    n.rpy = vec(degToRad(opt_.imu_orientation_std_deg));
-    n.rates = vec(degToRad(opt_.imu_gyro_std_dps));
-    n.accel = vec(opt_.imu_accel_std_mps2);
-    return n;
-  }
-
-  // the IMU message with noise added and its covariances (the variances on the diagonals)
-  void addImuNoise(const VesselState& st, const ImuNoise& n, sm::Imu_& imu) const {
-    imu.orientation(toMsg(quaternionFromRpy(st.roll_rad + n.rpy.x, -st.pitch_rad + n.rpy.y, yawFromHeading(st.psi_rad) + n.rpy.z)));
-    const auto& w = imu.angular_velocity();
-    imu.angular_velocity(toMsg(Vec3{w.x() + n.rates.x, w.y() + n.rates.y, w.z() + n.rates.z}));
-    const auto& a = imu.linear_acceleration();
-    imu.linear_acceleration(toMsg(Vec3{a.x() + n.accel.x, a.y() + n.accel.y, a.z() + n.accel.z}));
-    const auto diagonal = [](double std) {
-      const double var = std * std;
-      return std::array<double, 9>{var, 0, 0, 0, var, 0, 0, 0, var};
-    };
-    imu.orientation_covariance(diagonal(degToRad(opt_.imu_orientation_std_deg)));
-    imu.angular_velocity_covariance(diagonal(degToRad(opt_.imu_gyro_std_dps)));
-    imu.linear_acceleration_covariance(diagonal(opt_.imu_accel_std_mps2));
-  }
-
   // odom, the odom -> base_link transform and the IMU, at the odom rate
   void publishMotion(VesselTopics& t, const VesselState& st, SimTimeNs now, double t_s, tf2_msgs::msg::dds_::TFMessage_& tf) {
     // drawn for every sample, read or not: the noise of a sample depends on the seed only
-    const bool noisy = imuNoisy();
-    const ImuNoise noise = noisy ? drawImuNoise(t.imu_rng) : ImuNoise{};
+    const bool noisy = imuNoisy(opt_);
+    const ImuNoise noise = noisy ? drawImuNoise(opt_, t.imu_rng) : ImuNoise{};
     const bool odom = t.odom->wanted(), imu = t.imu->wanted(), tf_wanted = tf_->wanted();
     if (!odom && !imu && !tf_wanted) {
       t.imu_state.advance(st, t_s);  // the finite differences stay current for when a reader comes
@@ -823,7 +635,7 @@ class Ros2Adapter final : public service::Adapter {
     if (tf_wanted) tf.transforms().push_back(transform(now, t.odom_frame, t.base_frame, p, q));
     if (imu) {
       t.imu_state.fill(st, q, rates, now, t_s, t.imu_frame, t.imu_msg);
-      if (noisy) addImuNoise(st, noise, t.imu_msg);
+      if (noisy) addImuNoise(opt_, st, noise, t.imu_msg);
       write(t.imu, t.imu_msg);
     } else {
       t.imu_state.advance(st, t_s);
