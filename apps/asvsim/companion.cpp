@@ -31,8 +31,7 @@ std::string findCompanionProgram(const char* name, const char* env_var) {
   return "";
 }
 
-int execServeProgram(int argc, char** argv) {
-  (void)argc;
+int execServeProgram(char** argv) {
   const std::string program = findCompanionProgram("asvsim-serve", "ASVSIM_SERVE");
   if (program.empty()) {
     std::fprintf(stderr, "asvsim: error: serve: cannot find asvsim-serve (beside asvsim, on PATH or in $ASVSIM_SERVE); "

@@ -12,8 +12,8 @@ namespace asvsim::cli {
 std::string findCompanionProgram(const char* name, const char* env_var);
 
 /// `asvsim serve ...`: replaces this process with asvsim-serve, same pid and
-/// arguments (argv[1] is "serve"). Returns only on failure, with the exit code
+/// arguments (`argv`, null-terminated as main's; argv[1] is "serve"). Returns only on failure, with the exit code
 /// after the error is printed.
-int execServeProgram(int argc, char** argv);
+int execServeProgram(char** argv);
 
 }  // namespace asvsim::cli

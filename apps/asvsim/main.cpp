@@ -126,7 +126,7 @@ int runCommand(const RunArgs& args) {
 
 int main(int argc, char** argv) {
   // `serve` is its own program (Qt, the adapters, DDS): this one stays light for run and batch
-  if (argc > 1 && std::string_view(argv[1]) == "serve") return asvsim::cli::execServeProgram(argc, argv);
+  if (argc > 1 && std::string_view(argv[1]) == "serve") return asvsim::cli::execServeProgram(argv);
 
   CLI::App app{"asvsim: a simulator for small autonomous surface vehicles"};
   app.set_version_flag("--version", std::string("asvsim ") + asvsim::versionString());
